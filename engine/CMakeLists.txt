@@ -1,0 +1,19 @@
+# sssp_engine: the SSSP engine library (input, case model, and the physics as it lands).
+sssp_embed_text(SSSP_EMBEDDED_TABLES sssp::model
+  ${CMAKE_CURRENT_SOURCE_DIR}/model/parameters_data1.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/model/parameters_data2.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/model/parameters_data3.csv
+  ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere/patrick-1963-atmosphere.csv)
+
+add_library(sssp_engine
+  ${SSSP_EMBEDDED_TABLES}
+  model/text_table.cpp
+  model/parameter_registry.cpp
+  model/case_input.cpp
+  model/validation.cpp
+  input/diagnostics.cpp
+  input/namelist.cpp
+  input/deck.cpp
+  input/json_case.cpp)
+target_include_directories(sssp_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sssp_engine PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -1,0 +1,307 @@
+#include "engine/input/deck.h"
+
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+#include "engine/input/namelist.h"
+#include "engine/model/validation.h"
+
+namespace sssp::input {
+namespace {
+
+using model::Block;
+using model::CaseInput;
+using model::ParameterRegistry;
+using model::ParameterSet;
+using model::ParameterSpec;
+using model::Scope;
+
+bool IsBlankText(std::string_view text) {
+  return text.find_first_not_of(" \t\r") == std::string_view::npos;
+}
+
+// IOS card, format 6I2: six right-justified two-column integer fields.
+IosCard ReadIos(CardReader& cards, std::vector<Diagnostic>& warnings) {
+  const std::string card = cards.Peek();
+  const int line = cards.PeekLine();
+  cards.Advance();
+  static constexpr const char* kNames[6] = {"JO", "JB", "MPRNTO", "MPRNTB", "MPNCHO", "MPNCHB"};
+  int values[6] = {0, 0, 0, 0, 0, 0};
+  auto valid = [](int field, int v) { return field < 2 ? (v >= 0 && v <= 2) : (v == 0 || v == 1); };
+  bool strict_ok = true;
+  for (int f = 0; f < 6 && strict_ok; ++f) {
+    std::string field = card.size() > static_cast<size_t>(2 * f)
+                            ? card.substr(static_cast<size_t>(2 * f), 2)
+                            : std::string();
+    // Fortran I-format reads blanks in a numeric field as zeros.
+    int v = 0;
+    bool digits = true;
+    for (char c : field) {
+      if (c == ' ') {
+        v = v * 10;
+      } else if (std::isdigit(static_cast<unsigned char>(c))) {
+        v = v * 10 + (c - '0');
+      } else {
+        digits = false;
+      }
+    }
+    if (!digits || !valid(f, v)) strict_ok = false;
+    values[f] = v;
+  }
+  if (!strict_ok) {
+    // A card such as "1 1 1 1 0 0" written from column 1: read it free-form.
+    std::istringstream in(card);
+    std::vector<std::string> tokens;
+    for (std::string t; in >> t;) tokens.push_back(t);
+    bool free_ok = tokens.size() >= 2 && tokens.size() <= 6;
+    for (size_t f = 0; free_ok && f < tokens.size(); ++f) {
+      free_ok = tokens[f].size() == 1 && std::isdigit(static_cast<unsigned char>(tokens[f][0])) &&
+                valid(static_cast<int>(f), tokens[f][0] - '0');
+      if (free_ok) values[f] = tokens[f][0] - '0';
+    }
+    for (size_t f = tokens.size(); free_ok && f < 6; ++f) values[f] = 0;
+    if (!free_ok) {
+      throw InputError({{Severity::kError, cards.Position(line, 1), "IOS",
+                         "the IOS card must hold JO, JB (0, 1 or 2) and MPRNTO, MPRNTB, MPNCHO, "
+                         "MPNCHB (0 or 1) in format 6I2, e.g. ' 1 1 1 1 0 0'; found '" + card +
+                             "'"}});
+    }
+    warnings.push_back({Severity::kWarning, cards.Position(line, 1), "IOS",
+                        "the flags are not right-justified in 2-column fields (6I2); read "
+                        "free-form as " +
+                            [&] {
+                              std::string s;
+                              for (int f = 0; f < 6; ++f) s += std::string(kNames[f]) + "=" +
+                                                               std::to_string(values[f]) + " ";
+                              return s.substr(0, s.size() - 1);
+                            }()});
+  } else if (card.size() > 12 && !IsBlankText(std::string_view(card).substr(12))) {
+    warnings.push_back({Severity::kWarning, cards.Position(line, 13), "IOS",
+                        "text after column 12 of the IOS card is ignored"});
+  }
+  return {values[0], values[1], values[2], values[3], values[4], values[5]};
+}
+
+// TITLES card: columns 2-60 are the run title.
+std::string ReadTitle(CardReader& cards, std::string_view stage) {
+  if (cards.AtEnd()) {
+    throw InputError({{Severity::kError, cards.Position(cards.PeekLine() - 1, 0), "TITLES",
+                       "end of file where the TITLES card before the " + std::string(stage) +
+                           " $DATA3 block was expected"}});
+  }
+  std::string card = cards.Peek();
+  const size_t first = card.find_first_not_of(' ');
+  if (first == 1 && card.size() > 1 && card[1] == '$') {
+    throw InputError({{Severity::kError, cards.Position(cards.PeekLine(), 2), "TITLES",
+                       "a TITLES card (or a blank card) must precede the " + std::string(stage) +
+                           " $DATA3 block (manual §4.1.3)"}});
+  }
+  cards.Advance();
+  std::string title = card.size() > 1 ? card.substr(1, 59) : std::string();
+  while (!title.empty() && (title.back() == ' ' || title.back() == '\t')) title.pop_back();
+  return title;
+}
+
+// Reports the value problems of one case at the position each value came from.
+void ReportValueProblems(const CaseInput& input, const std::array<ElementPositions, 4>& positions,
+                         const CasePositions& blocks, std::vector<Diagnostic>& errors) {
+  for (const model::ValueProblem& p : model::ValidateCase(input)) {
+    const size_t scope = static_cast<size_t>(p.scope);
+    const auto& by_offset = positions[scope].by_offset;
+    const size_t slot = static_cast<size_t>(p.spec->offset + p.flat_index);
+    SourcePosition at;
+    if (slot < by_offset.size() && by_offset[slot]) {
+      at = *by_offset[slot];
+    } else {
+      switch (p.scope) {
+        case Scope::kOrbiter: at = blocks.orbiter; break;
+        case Scope::kBooster: at = blocks.booster; break;
+        case Scope::kSynthesis: at = blocks.synthesis; break;
+        case Scope::kTrajectory: at = blocks.trajectory; break;
+      }
+    }
+    errors.push_back({Severity::kError, at, p.spec->ElementName(p.flat_index), p.message});
+  }
+}
+
+}  // namespace
+
+Deck ReadDeck(std::string_view text, const std::string& file) {
+  Deck deck;
+  deck.file = file;
+  CardReader cards(text, file);
+  std::vector<Diagnostic> errors;
+  CaseInput current;
+  std::string title;
+  const ParameterSpec& mult = *ParameterRegistry::Get().Find(Block::kData1, "MULT");
+  if (cards.RemainingNonBlank() == 0) {
+    throw InputError({{Severity::kError, cards.Position(1, 1), "IOS",
+                       "the deck is empty: it must start with the IOS card"}});
+  }
+  for (;;) {
+    if (cards.AtEnd()) {
+      errors.push_back({Severity::kError, cards.Position(cards.PeekLine() - 1, 0), "IOS",
+                        "MULT=1 asked for another case but the deck ends before its IOS card"});
+      break;
+    }
+    CasePositions where;
+    where.ios = cards.Position(cards.PeekLine(), 1);
+    IosCard ios = ReadIos(cards, deck.warnings);
+    std::array<ElementPositions, 4> positions;
+    if (ios.JO != 0) {
+      title = ReadTitle(cards, "orbiter");
+      if (ios.JO == 1) current.orbiter.ResetToDefaults();
+      NamelistBlock block = ReadNamelist(cards, "DATA3", "orbiter weight/volume data");
+      where.orbiter = block.position;
+      ApplyNamelist(block, Scope::kOrbiter, current.orbiter, positions[0], deck.warnings, errors);
+    } else {
+      where.orbiter = where.ios;
+    }
+    if (ios.JB != 0) {
+      title = ReadTitle(cards, "booster");
+      if (ios.JB == 1) current.booster.ResetToDefaults();
+      NamelistBlock block = ReadNamelist(cards, "DATA3", "booster weight/volume data");
+      where.booster = block.position;
+      ApplyNamelist(block, Scope::kBooster, current.booster, positions[1], deck.warnings, errors);
+    } else {
+      where.booster = where.ios;
+    }
+    {
+      NamelistBlock block = ReadNamelist(cards, "DATA2", "synthesis data");
+      where.synthesis = block.position;
+      ApplyNamelist(block, Scope::kSynthesis, current.synthesis, positions[2], deck.warnings,
+                    errors);
+    }
+    {
+      NamelistBlock block = ReadNamelist(cards, "DATA1", "GTSM trajectory data");
+      where.trajectory = block.position;
+      ApplyNamelist(block, Scope::kTrajectory, current.trajectory, positions[3], deck.warnings,
+                    errors);
+    }
+    // MULT asks for one more case and is reset to zero (manual §4.2.3.1).
+    const double mult_value = current.trajectory.Get(mult, 0);
+    current.trajectory.Set(mult, 0, 0.0);
+    if (mult_value != 0.0 && mult_value != 1.0) {
+      const size_t slot = static_cast<size_t>(mult.offset);
+      errors.push_back({Severity::kError,
+                        positions[3].by_offset.size() > slot && positions[3].by_offset[slot]
+                            ? *positions[3].by_offset[slot]
+                            : where.trajectory,
+                        "MULT", "MULT must be 0 (last case) or 1 (another case follows)"});
+    }
+    current.title = title;
+    current.print = {ios.MPRNTO, ios.MPRNTB, ios.MPNCHO, ios.MPNCHB};
+    ReportValueProblems(current, positions, where, errors);
+    deck.cases.push_back(current);
+    deck.ios.push_back(ios);
+    deck.positions.push_back(where);
+    if (mult_value != 1.0) break;
+  }
+  if (int rest = cards.RemainingNonBlank(); rest > 0) {
+    deck.warnings.push_back({Severity::kWarning, cards.Position(cards.PeekLine(), 1), "MULT",
+                             std::to_string(rest) +
+                                 " non-blank card(s) after the last case are ignored (the last "
+                                 "case's $DATA1 has MULT=0)"});
+  }
+  if (!errors.empty()) throw InputError(std::move(errors));
+  return deck;
+}
+
+std::string ReadTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError({{Severity::kError, {path.string(), 0, 0}, "", "cannot open the file"}});
+  }
+  std::ostringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+Deck ReadDeckFile(const std::filesystem::path& path) {
+  return ReadDeck(ReadTextFile(path), path.string());
+}
+
+std::string WriteNamelistBlock(const ParameterSet& set, const ParameterSet& base) {
+  std::vector<std::string> items;
+  for (const ParameterSpec& spec : ParameterRegistry::Get().Parameters(set.block())) {
+    const auto values = set.Values(spec);
+    for (const model::ElementRun& run : model::ChangedRuns(set, base, spec)) {
+      std::string item = spec.ElementName(run.first) + "=";
+      for (int j = run.first; j < run.end;) {
+        int k = j;
+        while (k < run.end && values[static_cast<size_t>(k)] == values[static_cast<size_t>(j)]) ++k;
+        const std::string number = FormatCardNumber(values[static_cast<size_t>(j)]);
+        item += (k - j > 1 ? std::to_string(k - j) + "*" : "") + number + ",";
+        j = k;
+      }
+      items.push_back(std::move(item));
+    }
+  }
+  // Cards of at most 72 columns; column 1 blank; a long item is split after a comma.
+  std::string out;
+  std::string card = " ";
+  auto flush = [&] {
+    if (card.size() > 1) out += card + "\n";
+    card = " ";
+  };
+  for (const std::string& item : items) {
+    if (card.size() + 1 + item.size() <= 72) {
+      card += (card.size() > 1 ? " " : "") + item;
+      continue;
+    }
+    flush();
+    size_t pos = 0;
+    while (item.size() - pos > 71) {
+      size_t cut = item.rfind(',', pos + 70);
+      if (cut == std::string::npos || cut < pos) cut = pos + 70;  // cannot happen: values are short
+      card += item.substr(pos, cut + 1 - pos);
+      flush();
+      pos = cut + 1;
+    }
+    card += item.substr(pos);
+  }
+  flush();
+  return out;
+}
+
+std::string WriteDeck(const std::vector<CaseInput>& cases) {
+  std::string out;
+  const CaseInput defaults;
+  const CaseInput* previous = nullptr;
+  const ParameterSpec& mult = *ParameterRegistry::Get().Find(Block::kData1, "MULT");
+  for (size_t c = 0; c < cases.size(); ++c) {
+    const CaseInput& now = cases[c];
+    int jo = 1, jb = 1;
+    if (previous) {
+      jo = now.orbiter == previous->orbiter ? 0 : 2;
+      jb = now.booster == previous->booster ? 0 : 2;
+      // The title kept is the last TITLES card read: read a booster card when it changes.
+      if (now.title != previous->title && jb == 0) jb = 2;
+    }
+    char ios[32];
+    std::snprintf(ios, sizeof ios, "%2d%2d%2d%2d%2d%2d\n", jo, jb, now.print.MPRNTO,
+                  now.print.MPRNTB, now.print.MPNCHO, now.print.MPNCHB);
+    out += ios;
+    auto stage = [&](int flag, const ParameterSet& set, const ParameterSet& before) {
+      if (flag == 0) return;
+      out += " " + now.title + "\n $DATA3\n";
+      out += WriteNamelistBlock(set, flag == 1 ? defaults.orbiter : before);
+      out += " $END\n";
+    };
+    stage(jo, now.orbiter, previous ? previous->orbiter : defaults.orbiter);
+    stage(jb, now.booster, previous ? previous->booster : defaults.booster);
+    out += " $DATA2\n";
+    out += WriteNamelistBlock(now.synthesis, previous ? previous->synthesis : defaults.synthesis);
+    out += " $END\n $DATA1\n";
+    ParameterSet trajectory = now.trajectory;
+    ParameterSet base = previous ? previous->trajectory : defaults.trajectory;
+    if (c + 1 < cases.size()) trajectory.Set(mult, 0, 1.0);
+    out += WriteNamelistBlock(trajectory, base);
+    out += " $END\n";
+    previous = &now;
+  }
+  return out;
+}
+
+}  // namespace sssp::input

@@ -1,0 +1,91 @@
+// The NAMELIST card reader (manual §4, rules 1-6):
+//   1) card column 1 is unused;
+//   2) the $ before the block name is in column 2;
+//   3) NAME=value, pairs, values with or without a decimal point, E (or D)
+//      exponents, a comma after each value;
+//   4) serial input from the first element given (first index fastest) and
+//      repeat counts n*value; several pairs per card;
+//   5) input may start on the card with the block name;
+//   6) the terminator ($ or $END) may end a data card.
+// The reader only parses; binding names to parameters is ApplyNamelist's job.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/input/diagnostics.h"
+#include "engine/model/case_input.h"
+
+namespace sssp::input {
+
+/// The cards of one input file, read in order.
+class CardReader {
+ public:
+  CardReader(std::string_view text, std::string file);
+
+  bool AtEnd() const { return next_ >= cards_.size(); }
+  /// The next card (whole line, column 1 included) and its one-based line number.
+  const std::string& Peek() const { return cards_[next_]; }
+  int PeekLine() const { return static_cast<int>(next_) + 1; }
+  void Advance() { ++next_; }
+  const std::string& file() const { return file_; }
+  SourcePosition Position(int line, int column) const { return {file_, line, column}; }
+  /// Lines not yet read that hold anything but blanks.
+  int RemainingNonBlank() const;
+
+ private:
+  std::string file_;
+  std::vector<std::string> cards_;
+  size_t next_ = 0;
+};
+
+/// One value of a value list: `value`, `n*value`, or `n*` (n elements left unchanged).
+struct NamelistItem {
+  int repeat = 1;
+  std::optional<double> value;  ///< nullopt: "n*" leaves the elements as they are
+  SourcePosition position;
+};
+
+/// NAME(subscripts)=value, value, ...
+struct NamelistAssignment {
+  std::string name;  ///< as written, upper-cased
+  bool has_subscripts = false;
+  std::vector<int> subscripts;
+  std::vector<SourcePosition> subscript_positions;
+  SourcePosition position;  ///< of the name
+  std::vector<NamelistItem> items;
+};
+
+struct NamelistBlock {
+  std::string name;         ///< "DATA3" ...
+  SourcePosition position;  ///< of the '$' that opens the block
+  std::vector<NamelistAssignment> assignments;
+};
+
+/// Reads the next block. Blank cards before it are skipped. Throws InputError
+/// when the next non-blank card is not `$expected_name` (with `what` naming
+/// the block for the message, e.g. "booster weight/volume data"), or on a
+/// syntax error, or when the terminator is missing.
+NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
+                           std::string_view what);
+
+/// Applies a block's assignments to one parameter set. Errors (unknown name,
+/// subscript outside the dimension, too many values, a parameter not available
+/// to the user) go to `errors`; advice (orbiter-only input in the booster block
+/// and the reverse, inputs the synthesis overwrites, unused inputs, an element
+/// set twice) to `warnings`. `positions[offset]` records where each element
+/// got its value, for later value checks.
+struct ElementPositions {
+  std::vector<std::optional<SourcePosition>> by_offset;
+};
+void ApplyNamelist(const NamelistBlock& block, model::Scope scope, model::ParameterSet& set,
+                   ElementPositions& positions, std::vector<Diagnostic>& warnings,
+                   std::vector<Diagnostic>& errors);
+
+/// Formats a value the way a NAMELIST card carries it: shortest exact form
+/// with a decimal point ("25000.", "0.03", "1.407654E+16").
+std::string FormatCardNumber(double value);
+
+}  // namespace sssp::input

@@ -1,0 +1,99 @@
+// CaseInput: everything one SSSP case reads (manual §4.1-4.2), each value
+// starting at the manual's compiled value. It is a plain value: copy it,
+// compare it, hand it to the engine; nothing in it refers to a file.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/model/parameter_registry.h"
+
+namespace sssp::model {
+
+/// The values of one NAMELIST block: one double per element of every
+/// parameter of the block, laid out in registry order.
+class ParameterSet {
+ public:
+  explicit ParameterSet(Block block);  ///< every element at its compiled value
+
+  Block block() const { return block_; }
+  /// Every element of `spec` (which must belong to this block).
+  std::span<const double> Values(const ParameterSpec& spec) const;
+  std::span<double> Values(const ParameterSpec& spec);
+  double Get(const ParameterSpec& spec, int flat_index) const;
+  void Set(const ParameterSpec& spec, int flat_index, double value);
+
+  /// Convenience lookup by name and one-based subscripts, e.g.
+  /// Get("C", {103}); throws std::out_of_range for an unknown name or subscript.
+  double Get(std::string_view name, std::initializer_list<int> subscripts = {}) const;
+  void Set(std::string_view name, std::initializer_list<int> subscripts, double value);
+
+  /// Resets every element to the compiled value (SET0 of the original for $DATA3).
+  void ResetToDefaults();
+  bool IsDefault(const ParameterSpec& spec, int flat_index) const;
+
+  bool operator==(const ParameterSet& other) const = default;
+
+ private:
+  const ParameterSpec& Spec(std::string_view name) const;
+
+  Block block_;
+  std::vector<double> values_;
+};
+
+/// A run of consecutive elements [first, end) that differ from a base set.
+struct ElementRun {
+  int first = 0;
+  int end = 0;
+};
+
+/// The runs of elements of `spec` whose values in `set` differ from `base`,
+/// as the writers (JSON, punch) group them: serial runs for tables and
+/// section arrays; one element a run for arrays whose elements are distinct
+/// coefficients (those with element notes, such as C, K, MR, STGV), so that
+/// "C(68)" is written under its own name.
+std::vector<ElementRun> ChangedRuns(const ParameterSet& set, const ParameterSet& base,
+                                    const ParameterSpec& spec);
+
+/// The print and punch flags of the IOS card (manual §4.1.2.2-4.1.2.3).
+struct PrintFlags {
+  int MPRNTO = 0;  ///< 1 = print the orbiter $DATA3 input
+  int MPRNTB = 0;  ///< 1 = print the booster $DATA3 input
+  int MPNCHO = 0;  ///< 1 = punch the cleaned orbiter $DATA3 block
+  int MPNCHB = 0;  ///< 1 = punch the cleaned booster $DATA3 block
+  bool operator==(const PrintFlags& other) const = default;
+};
+
+/// MPRNT, the internal flag that prints the $DATA2 input, from the IOS card
+/// (manual §4.1.2.2 table): MPRNTB when the booster block is read, else MPRNTO
+/// when the orbiter block is read, else 0. A JSON case has no JO/JB and
+/// prints $DATA2 as a first case (JO=JB=1) would: MPRNTB.
+int EffectiveMprnt(int jo, int jb, int mprnto, int mprntb);
+
+/// One SSSP case: title, print flags and the four NAMELIST blocks.
+struct CaseInput {
+  CaseInput();
+
+  std::string title;  ///< columns 2-60 of the TITLES card before the booster block
+  PrintFlags print;
+  ParameterSet orbiter;     ///< $DATA3, orbiter weight/volume data
+  ParameterSet booster;     ///< $DATA3, booster weight/volume data
+  ParameterSet synthesis;   ///< $DATA2, synthesis driver data
+  ParameterSet trajectory;  ///< $DATA1, GTSM trajectory data
+
+  bool operator==(const CaseInput& other) const = default;
+};
+
+/// Scope names used by JSON cases and study variables: "orbiter", "booster",
+/// "synthesis", "trajectory".
+enum class Scope { kOrbiter, kBooster, kSynthesis, kTrajectory };
+std::string_view ScopeName(Scope scope);
+Block ScopeBlock(Scope scope);
+ParameterSet& ScopeSet(CaseInput& input, Scope scope);
+const ParameterSet& ScopeSet(const CaseInput& input, Scope scope);
+inline constexpr Scope kAllScopes[] = {Scope::kOrbiter, Scope::kBooster, Scope::kSynthesis,
+                                       Scope::kTrajectory};
+
+}  // namespace sssp::model

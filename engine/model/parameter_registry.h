@@ -1,0 +1,115 @@
+// The table of every input parameter of the manual (§4.2): its block, its
+// subscripts and dimension limits, its compiled value, its input code number,
+// its unit and who may set it. The NAMELIST reader, the JSON case format, the
+// punch writer, the schema generator and the GIS control-variable lookup all
+// read this one table, so a parameter is described once.
+//
+// Source of the rows: engine/model/parameters_data{1,2,3}.csv, embedded at
+// build time. See docs/inputs.md for how each column was decided.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sssp::model {
+
+/// The NAMELIST blocks of a deck (manual §4.1.4).
+enum class Block {
+  kData3,  ///< weight/volume data, read once per stage
+  kData2,  ///< synthesis driver data
+  kData1,  ///< GTSM trajectory data
+};
+
+std::string_view BlockName(Block block);  ///< "DATA3", "DATA2", "DATA1"
+
+/// Who may set a parameter (or one element of it).
+enum class Use {
+  kUser,        ///< ordinary input
+  kRequired,    ///< has no compiled value and must be input (IDVEL)
+  kInternal,    ///< "not available to user": input is an error
+  kUnused,      ///< read by the original but not used ("NOT USED", reserved)
+  kOrbiterOnly, ///< $DATA3 input that only the orbiter block uses
+  kBoosterOnly, ///< $DATA3 input that only the booster block uses
+  kSynthesis,   ///< overwritten by the synthesis or the compiled ascent profile
+};
+
+std::string_view UseName(Use use);
+
+/// Description of one element when it differs from its array's row
+/// (e.g. C(103), the payload, inside the C(300) coefficient array).
+struct ElementNote {
+  int flat_index = 0;  ///< zero-based, Fortran (first index fastest) order
+  Use use = Use::kUser;
+  std::string unit;
+  std::string description;
+};
+
+/// One parameter of the manual.
+struct ParameterSpec {
+  Block block = Block::kData1;
+  std::string name;                  ///< canonical acronym, upper case (e.g. "LNG")
+  std::vector<std::string> aliases;  ///< other spellings the manual uses (e.g. "LONG")
+  std::vector<int> extents;          ///< Fortran extents, first index first; empty = scalar
+  std::string subscripts;            ///< the manual's letters, e.g. "K", "I,J,L"
+  std::optional<int> code;           ///< $DATA1 input code number (GIS control variables)
+  std::string internal;              ///< the original's internal slot, e.g. "V(5)", "Q(7,K)"
+  std::vector<double> defaults;      ///< compiled value of every element
+  std::string unit;                  ///< manual unit (lb, ft, s, deg, n.mi., psf, psia ...)
+  Use use = Use::kUser;
+  std::string description;
+  std::vector<ElementNote> element_notes;  ///< sorted by flat_index
+  int offset = 0;  ///< first slot of this parameter in its block's storage
+
+  int element_count() const;
+  int rank() const { return static_cast<int>(extents.size()); }
+  bool is_scalar() const { return extents.empty(); }
+
+  /// Zero-based flat index of one-based subscripts, or nullopt when outside
+  /// the dimension. Scalars take an empty subscript list.
+  std::optional<int> FlatIndex(std::span<const int> subscripts_one_based) const;
+  /// One-based subscripts of a flat index.
+  std::vector<int> Subscripts(int flat_index) const;
+  /// "C(103)", "XM2(1,2)" or "LAT" for a scalar.
+  std::string ElementName(int flat_index) const;
+  /// "C(300)", "C2(25,12,5)", "LAT".
+  std::string DeclaredName() const;
+
+  /// The use and description that apply to one element.
+  Use ElementUse(int flat_index) const;
+  const ElementNote* Note(int flat_index) const;
+};
+
+/// All parameters of the three blocks. Built once from the embedded tables,
+/// immutable afterwards, safe to share between threads.
+class ParameterRegistry {
+ public:
+  static const ParameterRegistry& Get();
+
+  /// Look up a name or alias (case-insensitive) in one block.
+  const ParameterSpec* Find(Block block, std::string_view name) const;
+  /// Which other block knows this name, if any (for "wrong block" errors).
+  std::optional<Block> BlockOf(std::string_view name) const;
+  /// The known name (of this block) closest to a misspelling.
+  std::string Nearest(Block block, std::string_view name) const;
+
+  std::span<const ParameterSpec> Parameters(Block block) const;
+  int StorageSize(Block block) const;
+
+  /// The $DATA1 parameter with an input code number (GIS control variable).
+  /// Section (K) and block (M) parameters share code numbers with scalars
+  /// (manual §4.2.3.2): `section_parameter` picks the Q/VQ table.
+  const ParameterSpec* FindByCode(int code, bool section_parameter) const;
+
+  /// Parses the embedded tables; throws std::runtime_error on a malformed row
+  /// (a build defect, caught by the tests).
+  ParameterRegistry();
+
+ private:
+  std::array<std::vector<ParameterSpec>, 3> blocks_;
+};
+
+}  // namespace sssp::model

@@ -1,0 +1,192 @@
+// sssp: the command-line front door of the SSSP sweep service.
+// Exit codes: 0 all good; 1 usage; 2 bad input (file:line:column: parameter: message);
+// 3 ran, but some case did not converge.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/input/deck.h"
+#include "engine/input/json_case.h"
+#include "engine/input/namelist.h"
+#include "engine/model/parameter_registry.h"
+#include "sweep/identity/case_identity.h"
+
+namespace {
+
+using sssp::input::Diagnostic;
+using sssp::input::InputError;
+
+constexpr int kExitUsage = 1;
+constexpr int kExitBadInput = 2;
+
+void PrintWarnings(const std::vector<Diagnostic>& warnings) {
+  for (const Diagnostic& w : warnings) std::cerr << w.Format() << '\n';
+}
+
+// Writes to a file, or to stdout when the path is empty or "-".
+int WriteOutput(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text;
+    return 0;
+  }
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) {
+    std::cerr << path << ": error: cannot write the file\n";
+    return kExitBadInput;
+  }
+  return 0;
+}
+
+int DeckToJson(const std::string& file, const std::string& output) {
+  std::vector<Diagnostic> warnings;
+  auto cases = sssp::input::ReadCasesFile(file, &warnings);
+  PrintWarnings(warnings);
+  return WriteOutput(output, sssp::input::CasesToJson(cases).dump(2) + "\n");
+}
+
+int DeckPunch(const std::string& file, const std::string& output) {
+  std::vector<Diagnostic> warnings;
+  auto cases = sssp::input::ReadCasesFile(file, &warnings);
+  PrintWarnings(warnings);
+  return WriteOutput(output, sssp::input::WriteDeck(cases));
+}
+
+int DeckCheck(const std::string& file) {
+  std::vector<Diagnostic> warnings;
+  auto cases = sssp::input::ReadCasesFile(file, &warnings);
+  PrintWarnings(warnings);
+  std::cout << file << ": " << cases.size() << (cases.size() == 1 ? " case" : " cases") << ", "
+            << warnings.size() << (warnings.size() == 1 ? " warning" : " warnings") << '\n';
+  for (size_t i = 0; i < cases.size(); ++i) {
+    std::cout << "  case " << i + 1 << "  identity " << sssp::sweep::CaseIdentity(cases[i])
+              << "  \"" << cases[i].title << "\"\n";
+  }
+  return 0;
+}
+
+std::string FormatDefaults(const sssp::model::ParameterSpec& spec) {
+  // Compress runs the way a card would: "2. 14*5.".
+  std::string out;
+  const auto& d = spec.defaults;
+  for (size_t i = 0; i < d.size();) {
+    size_t j = i;
+    while (j < d.size() && d[j] == d[i]) ++j;
+    if (!out.empty()) out += ' ';
+    if (j - i > 1) out += std::to_string(j - i) + "*";
+    out += sssp::input::FormatCardNumber(d[i]);
+    i = j;
+  }
+  return out;
+}
+
+int ShowParameters(const std::string& block_name, const std::string& name) {
+  using sssp::model::Block;
+  const auto& registry = sssp::model::ParameterRegistry::Get();
+  std::vector<Block> blocks = {Block::kData3, Block::kData2, Block::kData1};
+  if (!block_name.empty()) {
+    std::string b = block_name;
+    for (char& c : b) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (b == "DATA3" || b == "ORBITER" || b == "BOOSTER") blocks = {Block::kData3};
+    else if (b == "DATA2" || b == "SYNTHESIS") blocks = {Block::kData2};
+    else if (b == "DATA1" || b == "TRAJECTORY") blocks = {Block::kData1};
+    else {
+      std::cerr << "error: unknown block '" << block_name
+                << "' (DATA1/trajectory, DATA2/synthesis, DATA3/orbiter/booster)\n";
+      return kExitUsage;
+    }
+  }
+  int shown = 0;
+  for (Block block : blocks) {
+    for (const auto& spec : registry.Parameters(block)) {
+      if (!name.empty() && registry.Find(block, name) != &spec) continue;
+      ++shown;
+      std::cout << '$' << sssp::model::BlockName(block) << ' ' << spec.DeclaredName();
+      if (spec.code) std::cout << "  code " << *spec.code;
+      std::cout << "  [" << spec.unit << "]  " << sssp::model::UseName(spec.use) << "\n    "
+                << spec.description << "\n    compiled: " << FormatDefaults(spec) << '\n';
+      if (!spec.aliases.empty()) {
+        std::cout << "    also spelled:";
+        for (const auto& a : spec.aliases) std::cout << ' ' << a;
+        std::cout << '\n';
+      }
+      if (!name.empty()) {
+        for (const auto& note : spec.element_notes) {
+          std::cout << "    " << spec.ElementName(note.flat_index) << " ["
+                    << note.unit << "] " << sssp::model::UseName(note.use) << ": "
+                    << note.description << '\n';
+        }
+      }
+    }
+  }
+  if (shown == 0) {
+    std::cerr << "error: no parameter named '" << name << "'";
+    for (Block block : blocks) {
+      std::cerr << (block == blocks.front() ? " (nearest: " : ", ")
+                << registry.Nearest(block, name);
+    }
+    std::cerr << ")\n";
+    return kExitBadInput;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sssp — the Space Shuttle Synthesis Program as a design-space sweep service"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "sssp 0.1.0");
+
+  std::string file, output, block, name, schema_kind;
+  CLI::App* deck = app.add_subcommand("deck", "Read, check and convert input decks and JSON cases");
+  deck->require_subcommand(1);
+  CLI::App* to_json = deck->add_subcommand("to-json", "Write a deck (or JSON case) as JSON");
+  to_json->add_option("FILE", file, "Card deck or JSON case file")->required();
+  to_json->add_option("-o,--output", output, "Output file (default: standard output)");
+  CLI::App* punch =
+      deck->add_subcommand("punch", "Write a JSON case (or deck) as a cleaned NAMELIST deck");
+  punch->add_option("FILE", file, "JSON case file or card deck")->required();
+  punch->add_option("-o,--output", output, "Output file (default: standard output)");
+  CLI::App* check = deck->add_subcommand("check", "Read a deck or JSON case and report problems");
+  check->add_option("FILE", file, "Card deck or JSON case file")->required();
+
+  CLI::App* params = app.add_subcommand("params", "Describe the manual's input parameters");
+  params->add_option("NAME", name, "Parameter name (all parameters when omitted)");
+  params->add_option("-b,--block", block, "DATA1|DATA2|DATA3 (or trajectory|synthesis|orbiter)");
+
+  CLI::App* schema = app.add_subcommand("schema", "Print a JSON Schema of the input formats");
+  schema->add_option("KIND", schema_kind, "case")->required()->check(CLI::IsMember({"case"}));
+  schema->add_option("-o,--output", output, "Output file (default: standard output)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitUsage;
+  }
+
+  try {
+    if (to_json->parsed()) return DeckToJson(file, output);
+    if (punch->parsed()) return DeckPunch(file, output);
+    if (check->parsed()) return DeckCheck(file);
+    if (params->parsed()) return ShowParameters(block, name);
+    if (schema->parsed()) {
+      return WriteOutput(output, sssp::input::CaseSchema().dump(2) + "\n");
+    }
+  } catch (const InputError& e) {
+    for (const Diagnostic& d : e.errors()) std::cerr << d.Format() << '\n';
+    return kExitBadInput;
+  }
+  return kExitUsage;
+}

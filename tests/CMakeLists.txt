@@ -1,0 +1,26 @@
+add_library(sssp_test_support STATIC support/expect_close.cpp support/test_paths.cpp)
+target_include_directories(sssp_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sssp_test_support PUBLIC GTest::gtest sssp_engine)
+target_compile_definitions(sssp_test_support PUBLIC
+  SSSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SSSP_CLI_PATH="$<TARGET_FILE:sssp>")
+add_dependencies(sssp_test_support sssp)
+
+sssp_test(model_test
+  SOURCES engine/model/parameter_registry_test.cpp engine/model/case_input_test.cpp
+          engine/model/validation_test.cpp
+  LIBS sssp_engine LABELS unit)
+sssp_test(input_test
+  SOURCES engine/input/namelist_test.cpp engine/input/deck_test.cpp
+          engine/input/json_case_test.cpp engine/input/round_trip_test.cpp
+  LIBS sssp_engine LABELS unit)
+sssp_test(sweep_test
+  SOURCES sweep/case_identity_test.cpp
+  LIBS sssp_sweep LABELS unit)
+sssp_test(cli_test
+  SOURCES cli/cli_test.cpp
+  LIBS sssp_engine LABELS cli)
+
+if(SSSP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
