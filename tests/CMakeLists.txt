@@ -18,9 +18,13 @@ sssp_test(sweep_test
   SOURCES sweep/case_identity_test.cpp
   LIBS sssp_sweep LABELS unit)
 sssp_test(cli_test
-  SOURCES cli/cli_test.cpp
+  SOURCES cli/cli_test.cpp cli/schema_agreement_test.cpp
   LIBS sssp_engine LABELS cli)
 
-if(SSSP_BUILD_FUZZERS)
-  add_subdirectory(fuzz)
-endif()
+
+# Physics subsystems register their own tests (tests/engine/<subsystem>/CMakeLists.txt).
+foreach(subsystem earth atmosphere trajectory)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/engine/${subsystem}/CMakeLists.txt)
+    add_subdirectory(engine/${subsystem})
+  endif()
+endforeach()

@@ -64,16 +64,16 @@ IosCard ReadIos(CardReader& cards, std::vector<Diagnostic>& warnings) {
     if (!free_ok) {
       throw InputError({{Severity::kError, cards.Position(line, 1), "IOS",
                          "the IOS card must hold JO, JB (0, 1 or 2) and MPRNTO, MPRNTB, MPNCHO, "
-                         "MPNCHB (0 or 1) in format 6I2, e.g. ' 1 1 1 1 0 0'; found '" + card +
-                             "'"}});
+                         "MPNCHB (0 or 1) in format 6I2, e.g. ' 1 1 1 1 0 0'; found '" +
+                             card + "'"}});
     }
     warnings.push_back({Severity::kWarning, cards.Position(line, 1), "IOS",
                         "the flags are not right-justified in 2-column fields (6I2); read "
                         "free-form as " +
                             [&] {
                               std::string s;
-                              for (int f = 0; f < 6; ++f) s += std::string(kNames[f]) + "=" +
-                                                               std::to_string(values[f]) + " ";
+                              for (int f = 0; f < 6; ++f)
+                                s += std::string(kNames[f]) + "=" + std::to_string(values[f]) + " ";
                               return s.substr(0, s.size() - 1);
                             }()});
   } else if (card.size() > 12 && !IsBlankText(std::string_view(card).substr(12))) {
@@ -93,9 +93,16 @@ std::string ReadTitle(CardReader& cards, std::string_view stage) {
   std::string card = cards.Peek();
   const size_t first = card.find_first_not_of(' ');
   if (first == 1 && card.size() > 1 && card[1] == '$') {
-    throw InputError({{Severity::kError, cards.Position(cards.PeekLine(), 2), "TITLES",
-                       "a TITLES card (or a blank card) must precede the " + std::string(stage) +
-                           " $DATA3 block (manual §4.1.3)"}});
+    const std::string block = card.substr(1, card.find_first_of(" ,", 1) - 1);
+    std::string message = block == "$DATA3"
+                              ? "a TITLES card (or a blank card) must precede the " +
+                                    std::string(stage) + " $DATA3 block (manual §4.1.3)"
+                              : "block out of order: expected the TITLES card and $DATA3 (" +
+                                    std::string(stage) + " weight/volume data), found " + block +
+                                    " (the IOS card's " + (stage == "orbiter" ? "JO" : "JB") +
+                                    " says " + std::string(stage) + " data follows; 0 omits it)";
+    throw InputError(
+        {{Severity::kError, cards.Position(cards.PeekLine(), 2), "TITLES", std::move(message)}});
   }
   cards.Advance();
   std::string title = card.size() > 1 ? card.substr(1, 59) : std::string();
@@ -115,10 +122,18 @@ void ReportValueProblems(const CaseInput& input, const std::array<ElementPositio
       at = *by_offset[slot];
     } else {
       switch (p.scope) {
-        case Scope::kOrbiter: at = blocks.orbiter; break;
-        case Scope::kBooster: at = blocks.booster; break;
-        case Scope::kSynthesis: at = blocks.synthesis; break;
-        case Scope::kTrajectory: at = blocks.trajectory; break;
+        case Scope::kOrbiter:
+          at = blocks.orbiter;
+          break;
+        case Scope::kBooster:
+          at = blocks.booster;
+          break;
+        case Scope::kSynthesis:
+          at = blocks.synthesis;
+          break;
+        case Scope::kTrajectory:
+          at = blocks.trajectory;
+          break;
       }
     }
     errors.push_back({Severity::kError, at, p.spec->ElementName(p.flat_index), p.message});
@@ -139,64 +154,70 @@ Deck ReadDeck(std::string_view text, const std::string& file) {
     throw InputError({{Severity::kError, cards.Position(1, 1), "IOS",
                        "the deck is empty: it must start with the IOS card"}});
   }
-  for (;;) {
-    if (cards.AtEnd()) {
-      errors.push_back({Severity::kError, cards.Position(cards.PeekLine() - 1, 0), "IOS",
-                        "MULT=1 asked for another case but the deck ends before its IOS card"});
-      break;
+  // A syntax error ends the reading; report it after the errors already found.
+  try {
+    for (;;) {
+      if (cards.AtEnd()) {
+        errors.push_back({Severity::kError, cards.Position(cards.PeekLine() - 1, 0), "IOS",
+                          "MULT=1 asked for another case but the deck ends before its IOS card"});
+        break;
+      }
+      CasePositions where;
+      where.ios = cards.Position(cards.PeekLine(), 1);
+      IosCard ios = ReadIos(cards, deck.warnings);
+      std::array<ElementPositions, 4> positions;
+      if (ios.JO != 0) {
+        title = ReadTitle(cards, "orbiter");
+        if (ios.JO == 1) current.orbiter.ResetToDefaults();
+        NamelistBlock block = ReadNamelist(cards, "DATA3", "orbiter weight/volume data");
+        where.orbiter = block.position;
+        ApplyNamelist(block, Scope::kOrbiter, current.orbiter, positions[0], deck.warnings, errors);
+      } else {
+        where.orbiter = where.ios;
+      }
+      if (ios.JB != 0) {
+        title = ReadTitle(cards, "booster");
+        if (ios.JB == 1) current.booster.ResetToDefaults();
+        NamelistBlock block = ReadNamelist(cards, "DATA3", "booster weight/volume data");
+        where.booster = block.position;
+        ApplyNamelist(block, Scope::kBooster, current.booster, positions[1], deck.warnings, errors);
+      } else {
+        where.booster = where.ios;
+      }
+      {
+        NamelistBlock block = ReadNamelist(cards, "DATA2", "synthesis data");
+        where.synthesis = block.position;
+        ApplyNamelist(block, Scope::kSynthesis, current.synthesis, positions[2], deck.warnings,
+                      errors);
+      }
+      {
+        NamelistBlock block = ReadNamelist(cards, "DATA1", "GTSM trajectory data");
+        where.trajectory = block.position;
+        ApplyNamelist(block, Scope::kTrajectory, current.trajectory, positions[3], deck.warnings,
+                      errors);
+      }
+      // MULT asks for one more case and is reset to zero (manual §4.2.3.1).
+      const double mult_value = current.trajectory.Get(mult, 0);
+      current.trajectory.Set(mult, 0, 0.0);
+      if (mult_value != 0.0 && mult_value != 1.0) {
+        const size_t slot = static_cast<size_t>(mult.offset);
+        errors.push_back({Severity::kError,
+                          positions[3].by_offset.size() > slot && positions[3].by_offset[slot]
+                              ? *positions[3].by_offset[slot]
+                              : where.trajectory,
+                          "MULT", "MULT must be 0 (last case) or 1 (another case follows)"});
+      }
+      current.title = title;
+      current.print = {ios.MPRNTO, ios.MPRNTB, ios.MPNCHO, ios.MPNCHB};
+      ReportValueProblems(current, positions, where, errors);
+      deck.cases.push_back(current);
+      deck.ios.push_back(ios);
+      deck.positions.push_back(where);
+      if (mult_value != 1.0) break;
     }
-    CasePositions where;
-    where.ios = cards.Position(cards.PeekLine(), 1);
-    IosCard ios = ReadIos(cards, deck.warnings);
-    std::array<ElementPositions, 4> positions;
-    if (ios.JO != 0) {
-      title = ReadTitle(cards, "orbiter");
-      if (ios.JO == 1) current.orbiter.ResetToDefaults();
-      NamelistBlock block = ReadNamelist(cards, "DATA3", "orbiter weight/volume data");
-      where.orbiter = block.position;
-      ApplyNamelist(block, Scope::kOrbiter, current.orbiter, positions[0], deck.warnings, errors);
-    } else {
-      where.orbiter = where.ios;
-    }
-    if (ios.JB != 0) {
-      title = ReadTitle(cards, "booster");
-      if (ios.JB == 1) current.booster.ResetToDefaults();
-      NamelistBlock block = ReadNamelist(cards, "DATA3", "booster weight/volume data");
-      where.booster = block.position;
-      ApplyNamelist(block, Scope::kBooster, current.booster, positions[1], deck.warnings, errors);
-    } else {
-      where.booster = where.ios;
-    }
-    {
-      NamelistBlock block = ReadNamelist(cards, "DATA2", "synthesis data");
-      where.synthesis = block.position;
-      ApplyNamelist(block, Scope::kSynthesis, current.synthesis, positions[2], deck.warnings,
-                    errors);
-    }
-    {
-      NamelistBlock block = ReadNamelist(cards, "DATA1", "GTSM trajectory data");
-      where.trajectory = block.position;
-      ApplyNamelist(block, Scope::kTrajectory, current.trajectory, positions[3], deck.warnings,
-                    errors);
-    }
-    // MULT asks for one more case and is reset to zero (manual §4.2.3.1).
-    const double mult_value = current.trajectory.Get(mult, 0);
-    current.trajectory.Set(mult, 0, 0.0);
-    if (mult_value != 0.0 && mult_value != 1.0) {
-      const size_t slot = static_cast<size_t>(mult.offset);
-      errors.push_back({Severity::kError,
-                        positions[3].by_offset.size() > slot && positions[3].by_offset[slot]
-                            ? *positions[3].by_offset[slot]
-                            : where.trajectory,
-                        "MULT", "MULT must be 0 (last case) or 1 (another case follows)"});
-    }
-    current.title = title;
-    current.print = {ios.MPRNTO, ios.MPRNTB, ios.MPNCHO, ios.MPNCHB};
-    ReportValueProblems(current, positions, where, errors);
-    deck.cases.push_back(current);
-    deck.ios.push_back(ios);
-    deck.positions.push_back(where);
-    if (mult_value != 1.0) break;
+  } catch (const InputError& syntax) {
+    errors.insert(errors.end(), syntax.errors().begin(), syntax.errors().end());
+    throw InputError(std::move(errors));
   }
   if (int rest = cards.RemainingNonBlank(); rest > 0) {
     deck.warnings.push_back({Severity::kWarning, cards.Position(cards.PeekLine(), 1), "MULT",

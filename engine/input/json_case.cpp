@@ -215,6 +215,7 @@ struct Reader {
           Error(at, "TITLES", "the title must be a string");
         } else {
           std::string title = it.value().get<std::string>();
+          while (!title.empty() && title.back() == ' ') title.pop_back();  // as a card reads
           const bool printable = std::all_of(title.begin(), title.end(),
                                              [](char c) { return c >= ' ' && c <= '~'; });
           if (title.size() > kTitleColumns || !printable || (!title.empty() && title[0] == '$')) {

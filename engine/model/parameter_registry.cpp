@@ -96,10 +96,12 @@ void FillAtmosphereDefaults(std::vector<ParameterSpec>& specs) {
   TextTable table = ParseCsv(patrick_1963_atmosphere(), "patrick-1963-atmosphere.csv");
   const std::array<std::pair<const char*, const char*>, 3> columns = {
       {{"ALT", "altitude_ft"}, {"PRS", "pressure_psia"}, {"VLS", "speed_of_sound_fps"}}};
-  for (const auto& [name, column] : columns) {
+  for (const auto& entry : columns) {
+    const std::string name = entry.first;
+    const char* column = entry.second;
     auto it = std::find_if(specs.begin(), specs.end(),
                            [&](const ParameterSpec& s) { return s.name == name; });
-    if (it == specs.end()) throw std::runtime_error(std::string("no ") + name + " row");
+    if (it == specs.end()) throw std::runtime_error("no " + name + " row");
     int col = table.Column(column);
     if (static_cast<int>(table.rows.size()) > it->element_count()) {
       throw std::runtime_error("stored atmosphere longer than its array");

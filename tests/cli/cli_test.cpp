@@ -1,1 +1,104 @@
+// The sssp command line end to end: conversions, exit codes, error positions.
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/test_paths.h"
+
+namespace sssp {
+namespace {
+
+using testing::CliPath;
+using testing::CommandResult;
+using testing::RunCommand;
+using testing::SourceDir;
+
+CommandResult Sssp(const std::string& args) { return RunCommand(CliPath().string() + " " + args); }
+
+std::string Slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Cli, UsageErrorsExitOne) {
+  EXPECT_EQ(Sssp("").exit_code, 1);
+  EXPECT_EQ(Sssp("frobnicate").exit_code, 1);
+  EXPECT_EQ(Sssp("deck").exit_code, 1);
+  EXPECT_EQ(Sssp("deck to-json").exit_code, 1);
+  EXPECT_EQ(Sssp("--version").exit_code, 0);
+  EXPECT_EQ(Sssp("--help").exit_code, 0);
+}
+
+TEST(Cli, DeckToJsonAndPunchRoundTrip) {
+  std::vector<std::filesystem::path> decks = {SourceDir() / "studies/decks/baseline-25klb.deck",
+                                              SourceDir() / "studies/decks/two-case-example.deck"};
+  if (auto ref = testing::ReferenceFile("trial-25klb/trial-25klb.deck"); !ref.empty()) {
+    decks.push_back(ref);
+  }
+  const auto dir = testing::ScratchDir();
+  for (const auto& deck : decks) {
+    SCOPED_TRACE(deck.string());
+    const auto json1 = dir / "1.json", punched = dir / "p.deck", json2 = dir / "2.json";
+    ASSERT_EQ(Sssp("deck to-json " + deck.string() + " -o " + json1.string()).exit_code, 0);
+    ASSERT_EQ(Sssp("deck punch " + json1.string() + " -o " + punched.string()).exit_code, 0);
+    ASSERT_EQ(Sssp("deck to-json " + punched.string() + " -o " + json2.string()).exit_code, 0);
+    EXPECT_EQ(Slurp(json1), Slurp(json2));
+    EXPECT_NE(Slurp(json1).find("\"IDVEL\""), std::string::npos);
+  }
+}
+
+TEST(Cli, BadInputExitsTwoWithFileLineColumnAndParameter) {
+  const auto dir = testing::ScratchDir();
+  const auto deck = dir / "bad.deck";
+  std::ofstream(deck) << " 1 1 0 0 0 0\n T\n $DATA3\n C(301)=1.,\n $\n T\n $DATA3\n $\n"
+                         " $DATA2\n IDVEL=30500.,\n $\n $DATA1\n LAT=28.5.,\n $\n";
+  CommandResult r = Sssp("deck check " + deck.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(deck.string() + ":4:4: error: C: subscript 301 outside the dimension C(300)"),
+            std::string::npos)
+      << r.output;
+  r = Sssp("deck to-json " + (dir / "missing.deck").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("cannot open"), std::string::npos);
+  const auto json = dir / "bad.json";
+  std::ofstream(json) << "{\n \"synthesis\": {\"IDVEL\": 1},\n \"trajectory\": {\"STEP(16)\": 1}\n}\n";
+  r = Sssp("deck punch " + json.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(json.string() + ":3:17: error: STEP:"), std::string::npos) << r.output;
+}
+
+TEST(Cli, WarningsGoToStandardErrorAndDoNotFail) {
+  const auto dir = testing::ScratchDir();
+  const auto deck = dir / "warn.deck";
+  std::ofstream(deck) << " 1 1 0 0 0 0\n T\n $DATA3\n $\n T\n $DATA3\n C(129)=1.,\n $\n"
+                         " $DATA2\n IDVEL=30500.,\n $\n $DATA1\n $\n";
+  CommandResult r = Sssp("deck check " + deck.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(":7:9: warning: C(129): an orbiter input in the booster"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, ParamsDescribesTheManualsInputs) {
+  CommandResult r = Sssp("params C2");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("C2(25,12,5)"), std::string::npos) << r.output;
+  r = Sssp("params LONG --block DATA1");
+  EXPECT_NE(r.output.find("LNG  code 6"), std::string::npos) << r.output;
+  r = Sssp("params C --block orbiter");
+  EXPECT_NE(r.output.find("C(103)"), std::string::npos);
+  EXPECT_EQ(Sssp("params XKPTT").exit_code, 2);
+  EXPECT_EQ(Sssp("params LAT --block DATA9").exit_code, 1);
+}
+
+TEST(Cli, SchemaIsPrinted) {
+  CommandResult r = Sssp("schema case");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.output, Slurp(SourceDir() / "schemas" / "case.schema.json"));
+}
+
+}  // namespace
+}  // namespace sssp
