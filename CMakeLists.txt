@@ -16,7 +16,6 @@ endif()
 option(SSSP_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(SSSP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SSSP_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(SSSP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SSSP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
