@@ -166,45 +166,32 @@ Deck ReadDeck(std::string_view text, const std::string& file) {
       where.ios = cards.Position(cards.PeekLine(), 1);
       IosCard ios = ReadIos(cards, deck.warnings);
       std::array<ElementPositions, 4> positions;
-      if (ios.JO != 0) {
-        title = ReadTitle(cards, "orbiter");
-        if (ios.JO == 1) current.orbiter.ResetToDefaults();
-        NamelistBlock block = ReadNamelist(cards, "DATA3", "orbiter weight/volume data");
-        where.orbiter = block.position;
-        ApplyNamelist(block, Scope::kOrbiter, current.orbiter, positions[0], deck.warnings, errors);
-      } else {
-        where.orbiter = where.ios;
-      }
-      if (ios.JB != 0) {
-        title = ReadTitle(cards, "booster");
-        if (ios.JB == 1) current.booster.ResetToDefaults();
-        NamelistBlock block = ReadNamelist(cards, "DATA3", "booster weight/volume data");
-        where.booster = block.position;
-        ApplyNamelist(block, Scope::kBooster, current.booster, positions[1], deck.warnings, errors);
-      } else {
-        where.booster = where.ios;
-      }
-      {
-        NamelistBlock block = ReadNamelist(cards, "DATA2", "synthesis data");
-        where.synthesis = block.position;
-        ApplyNamelist(block, Scope::kSynthesis, current.synthesis, positions[2], deck.warnings,
+      auto read_block = [&](Scope scope, const char* name, const char* what) {
+        NamelistBlock block = ReadNamelist(cards, name, what);
+        const size_t slot = static_cast<size_t>(scope);
+        ApplyNamelist(block, scope, model::ScopeSet(current, scope), positions[slot], deck.warnings,
                       errors);
-      }
-      {
-        NamelistBlock block = ReadNamelist(cards, "DATA1", "GTSM trajectory data");
-        where.trajectory = block.position;
-        ApplyNamelist(block, Scope::kTrajectory, current.trajectory, positions[3], deck.warnings,
-                      errors);
-      }
+        return block.position;
+      };
+      // A stage's TITLES card and $DATA3 block, present unless its flag is 0.
+      auto read_stage = [&](int flag, Scope scope, const char* stage, const char* what) {
+        if (flag == 0) return where.ios;
+        title = ReadTitle(cards, stage);
+        if (flag == 1) model::ScopeSet(current, scope).ResetToDefaults();
+        return read_block(scope, "DATA3", what);
+      };
+      where.orbiter = read_stage(ios.JO, Scope::kOrbiter, "orbiter", "orbiter weight/volume data");
+      where.booster = read_stage(ios.JB, Scope::kBooster, "booster", "booster weight/volume data");
+      where.synthesis = read_block(Scope::kSynthesis, "DATA2", "synthesis data");
+      where.trajectory = read_block(Scope::kTrajectory, "DATA1", "GTSM trajectory data");
       // MULT asks for one more case and is reset to zero (manual §4.2.3.1).
       const double mult_value = current.trajectory.Get(mult, 0);
       current.trajectory.Set(mult, 0, 0.0);
       if (mult_value != 0.0 && mult_value != 1.0) {
+        const auto& given = positions[static_cast<size_t>(Scope::kTrajectory)].by_offset;
         const size_t slot = static_cast<size_t>(mult.offset);
         errors.push_back({Severity::kError,
-                          positions[3].by_offset.size() > slot && positions[3].by_offset[slot]
-                              ? *positions[3].by_offset[slot]
-                              : where.trajectory,
+                          slot < given.size() && given[slot] ? *given[slot] : where.trajectory,
                           "MULT", "MULT must be 0 (last case) or 1 (another case follows)"});
       }
       current.title = title;
