@@ -1,2 +1,7 @@
-# Trajectory subsystem tests (registered from tests/CMakeLists.txt).
-sssp_test(kutta_merson_test SOURCES kutta_merson_test.cpp LIBS sssp_engine LABELS physics)
+# Trajectory subsystem tests (registered from tests/CMakeLists.txt): one
+# <module>_test.cpp a module of engine/trajectory.
+foreach(module IN LISTS SSSP_TRAJECTORY_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}_test.cpp)
+    sssp_test(${module}_test SOURCES ${module}_test.cpp LIBS sssp_engine LABELS physics)
+  endif()
+endforeach()
