@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
 
 #include "engine/input/deck.h"
 #include "engine/model/validation.h"
@@ -34,27 +36,91 @@ SourcePosition PositionOf(std::string_view text, size_t offset, const std::strin
   return at;
 }
 
-// Finds where a key of a JSON path sits in the source text. nlohmann::json keeps
-// no positions, so the keys are searched in order: each key is looked for after
-// the previous one, which is exact for the unique keys of a case file.
+// Where each member key and array element of a JSON document starts, by path
+// ("/trajectory/XM2(1,1)", "/cases/1/synthesis"). nlohmann::json keeps no
+// positions, so the text (already parsed, hence well formed) is scanned once
+// more, tracking the path.
 class KeyLocator {
  public:
-  KeyLocator(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {}
+  KeyLocator(std::string_view text, std::string file) : text_(text), file_(std::move(file)) {
+    size_t pos = 0;
+    std::string path;
+    ScanValue(pos, path);
+  }
 
+  /// The position of the deepest prefix of `keys` that exists.
   SourcePosition Locate(const std::vector<std::string>& keys) const {
+    std::string path;
     size_t offset = 0;
     for (const std::string& key : keys) {
-      const std::string quoted = "\"" + key + "\"";
-      size_t found = text_.find(quoted, offset);
-      if (found == std::string_view::npos) break;
-      offset = found;
+      path += "/" + key;
+      auto it = offsets_.find(path);
+      if (it == offsets_.end()) break;
+      offset = it->second;
     }
     return PositionOf(text_, offset, file_);
   }
 
  private:
+  void SkipSpace(size_t& pos) const {
+    while (pos < text_.size() && text_[pos] != '\0' && std::strchr(" \t\r\n", text_[pos])) ++pos;
+  }
+
+  // A string starting at pos (a quote); returns its decoded text for keys
+  // (escapes kept as written: our keys have none).
+  std::string ScanString(size_t& pos) const {
+    std::string out;
+    ++pos;
+    while (pos < text_.size() && text_[pos] != '"') {
+      if (text_[pos] == '\\' && pos + 1 < text_.size()) out += text_[pos++];
+      out += text_[pos++];
+    }
+    ++pos;
+    return out;
+  }
+
+  void ScanValue(size_t& pos, const std::string& path) {
+    SkipSpace(pos);
+    if (pos >= text_.size()) return;
+    const char c = text_[pos];
+    if (c == '{' || c == '[') {
+      const bool object = c == '{';
+      ++pos;
+      for (int index = 0;; ++index) {
+        SkipSpace(pos);
+        if (pos >= text_.size()) return;
+        if (text_[pos] == (object ? '}' : ']')) {
+          ++pos;
+          return;
+        }
+        if (text_[pos] == ',') {
+          ++pos;
+          SkipSpace(pos);
+        }
+        std::string child = path + "/";
+        const size_t start = pos;
+        if (object) {
+          child += ScanString(pos);
+          SkipSpace(pos);
+          ++pos;  // ':'
+        } else {
+          child += std::to_string(index);
+        }
+        offsets_.emplace(child, start);
+        ScanValue(pos, child);
+        if (pos == start) return;  // no progress: not well-formed, stop scanning
+      }
+    }
+    if (c == '"') {
+      ScanString(pos);
+      return;
+    }
+    while (pos < text_.size() && !std::strchr(",}] \t\r\n", text_[pos])) ++pos;
+  }
+
   std::string_view text_;
   std::string file_;
+  std::map<std::string, size_t> offsets_;
 };
 
 std::string Pointer(const std::vector<std::string>& keys) {
@@ -72,7 +138,8 @@ bool SplitKey(const std::string& key, std::string& name, std::vector<int>& subsc
   if (name.empty()) return false;
   // Upper-case names only, as the manual spells them (the schema says the same).
   for (char c : name) {
-    if (!std::isupper(static_cast<unsigned char>(c)) && !std::isdigit(static_cast<unsigned char>(c))) {
+    if (!std::isupper(static_cast<unsigned char>(c)) &&
+        !std::isdigit(static_cast<unsigned char>(c))) {
       return false;
     }
   }
@@ -160,8 +227,10 @@ struct Reader {
         values.push_back(value.get<double>());
       } else if (value.is_array() && !value.empty()) {
         for (const json& v : value) {
-          if (!v.is_number()) ok = false;
-          else values.push_back(v.get<double>());
+          if (!v.is_number())
+            ok = false;
+          else
+            values.push_back(v.get<double>());
         }
       } else {
         ok = false;
@@ -216,8 +285,8 @@ struct Reader {
         } else {
           std::string title = it.value().get<std::string>();
           while (!title.empty() && title.back() == ' ') title.pop_back();  // as a card reads
-          const bool printable = std::all_of(title.begin(), title.end(),
-                                             [](char c) { return c >= ' ' && c <= '~'; });
+          const bool printable =
+              std::all_of(title.begin(), title.end(), [](char c) { return c >= ' ' && c <= '~'; });
           if (title.size() > kTitleColumns || !printable || (!title.empty() && title[0] == '$')) {
             Error(at, "TITLES",
                   "the title must fit card columns 2-60: at most 59 printable ASCII characters, "
@@ -328,11 +397,11 @@ JsonCases ReadJsonCases(std::string_view text, const std::string& file) {
   JsonCases result;
   if (document.is_object() && document.contains("cases")) {
     if (document.size() != 1 || !document["cases"].is_array() || document["cases"].empty()) {
-      reader.Error({"cases"}, "", "a multi-case file is {\"cases\": [case, ...]} with no other key");
+      reader.Error({"cases"}, "",
+                   "a multi-case file is {\"cases\": [case, ...]} with no other key");
     } else {
       for (size_t i = 0; i < document["cases"].size(); ++i) {
-        result.cases.push_back(
-            reader.ReadCase(document["cases"][i], {"cases", std::to_string(i)}));
+        result.cases.push_back(reader.ReadCase(document["cases"][i], {"cases", std::to_string(i)}));
       }
     }
   } else {
@@ -422,8 +491,9 @@ json CaseSchema() {
   json flag = {{"enum", {0, 1}}};
   json case_schema = {
       {"type", "object"},
-      {"description", "One SSSP case: the TITLES card, the IOS print flags and the four NAMELIST "
-                      "blocks, each holding only values that differ from the compiled ones"},
+      {"description",
+       "One SSSP case: the TITLES card, the IOS print flags and the four NAMELIST "
+       "blocks, each holding only values that differ from the compiled ones"},
       {"properties",
        {{"title",
          {{"type", "string"},

@@ -120,3 +120,21 @@ TEST(CaseSchema, CommittedSchemaIsTheGeneratedOne) {
 
 }  // namespace
 }  // namespace sssp::input
+
+namespace sssp::input {
+namespace {
+
+TEST(JsonCase, ErrorsInALaterCaseArePositionedInThatCase) {
+  const std::string text =
+      "{\"cases\": [\n"
+      "  {\"synthesis\": {\"IDVEL\": 1}, \"trajectory\": {\"LAT\": 1}},\n"
+      "  {\"synthesis\": {\"IDVEL\": 1}, \"trajectory\": {\"STEP(99)\": 1}}\n"
+      "]}";
+  Diagnostic d = FirstJsonError(text);
+  EXPECT_EQ(d.position.line, 3);
+  EXPECT_EQ(d.position.column, 46);
+  EXPECT_NE(d.message.find("/cases/1/trajectory/STEP(99)"), std::string::npos) << d.Format();
+}
+
+}  // namespace
+}  // namespace sssp::input
