@@ -1,12 +1,12 @@
 #include "engine/input/namelist.h"
 
-#include "engine/model/validation.h"
-
 #include <cctype>
 #include <charconv>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <system_error>
+
+#include "engine/model/validation.h"
 
 namespace sssp::input {
 namespace {
@@ -65,11 +65,26 @@ class Lexer {
     token.position = cards_.Position(line_, static_cast<int>(column0_) + 1);
     const char c = (*text_)[column0_];
     switch (c) {
-      case '(': token.kind = TokenKind::kLParen; ++column0_; return token;
-      case ')': token.kind = TokenKind::kRParen; ++column0_; return token;
-      case ',': token.kind = TokenKind::kComma; ++column0_; return token;
-      case '=': token.kind = TokenKind::kEquals; ++column0_; return token;
-      case '*': token.kind = TokenKind::kStar; ++column0_; return token;
+      case '(':
+        token.kind = TokenKind::kLParen;
+        ++column0_;
+        return token;
+      case ')':
+        token.kind = TokenKind::kRParen;
+        ++column0_;
+        return token;
+      case ',':
+        token.kind = TokenKind::kComma;
+        ++column0_;
+        return token;
+      case '=':
+        token.kind = TokenKind::kEquals;
+        ++column0_;
+        return token;
+      case '*':
+        token.kind = TokenKind::kStar;
+        ++column0_;
+        return token;
       case '$':
         token.kind = TokenKind::kEnd;
         ++column0_;
@@ -77,7 +92,8 @@ class Lexer {
           column0_ += 3;
         }
         return token;
-      default: break;
+      default:
+        break;
     }
     if (std::isalpha(static_cast<unsigned char>(c))) {
       size_t end = column0_;
@@ -94,10 +110,8 @@ class Lexer {
                        std::string("unexpected character '") + c + "' in NAMELIST input"}});
   }
 
-  // The cards whose column 1 held text (rule 1 says it is ignored).
+  // The data cards whose column 1 held text (rule 1 says it is not read).
   const std::vector<SourcePosition>& column_one() const { return column_one_; }
-  // Text after the terminator on its card.
-  std::string RestOfCard() const { return text_->substr(std::min(column0_, text_->size())); }
   int line() const { return line_; }
 
  private:
@@ -177,15 +191,24 @@ class Lexer {
 
 std::string Describe(const Token& token) {
   switch (token.kind) {
-    case TokenKind::kIdent: return "name " + token.text;
-    case TokenKind::kNumber: return "number " + token.text;
-    case TokenKind::kLParen: return "'('";
-    case TokenKind::kRParen: return "')'";
-    case TokenKind::kComma: return "','";
-    case TokenKind::kEquals: return "'='";
-    case TokenKind::kStar: return "'*'";
-    case TokenKind::kEnd: return "terminator '$'";
-    case TokenKind::kEof: return "end of file";
+    case TokenKind::kIdent:
+      return "name " + token.text;
+    case TokenKind::kNumber:
+      return "number " + token.text;
+    case TokenKind::kLParen:
+      return "'('";
+    case TokenKind::kRParen:
+      return "')'";
+    case TokenKind::kComma:
+      return "','";
+    case TokenKind::kEquals:
+      return "'='";
+    case TokenKind::kStar:
+      return "'*'";
+    case TokenKind::kEnd:
+      return "terminator '$'";
+    case TokenKind::kEof:
+      return "end of file";
   }
   return "?";
 }
@@ -251,79 +274,97 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
   block.position = cards.Position(line, 2);
 
   Lexer lexer(cards, line, name_end);
-  Token token = lexer.Next();
-  for (;;) {
-    if (token.kind == TokenKind::kEnd) break;
-    if (token.kind == TokenKind::kEof) {
-      Fail(token.position, "",
-           "missing terminator ($ or $END) for $" + name + " opened at line " +
-               std::to_string(line));
-    }
-    if (token.kind != TokenKind::kIdent) {
-      Fail(token.position, "", "expected a parameter name, found " + Describe(token));
-    }
-    NamelistAssignment assignment;
-    assignment.name = token.text;
-    assignment.position = token.position;
-    token = lexer.Next();
-    if (token.kind == TokenKind::kLParen) {
-      assignment.has_subscripts = true;
-      for (;;) {
-        token = lexer.Next();
-        if (token.kind != TokenKind::kNumber || !token.integral) {
-          Fail(token.position, assignment.name,
-               "expected a whole-number subscript, found " + Describe(token));
-        }
-        assignment.subscripts.push_back(static_cast<int>(
-            std::max(-1e9, std::min(1e9, token.number))));
-        assignment.subscript_positions.push_back(token.position);
-        token = lexer.Next();
-        if (token.kind == TokenKind::kRParen) break;
-        if (token.kind != TokenKind::kComma) {
-          Fail(token.position, assignment.name, "expected ',' or ')' in the subscripts");
-        }
+  try {
+    Token token = lexer.Next();
+    for (;;) {
+      if (token.kind == TokenKind::kEnd) break;
+      if (token.kind == TokenKind::kEof) {
+        Fail(token.position, "",
+             "missing terminator ($ or $END) for $" + name + " opened at line " +
+                 std::to_string(line));
       }
+      if (token.kind != TokenKind::kIdent) {
+        Fail(token.position, "", "expected a parameter name, found " + Describe(token));
+      }
+      NamelistAssignment assignment;
+      assignment.name = token.text;
+      assignment.position = token.position;
       token = lexer.Next();
-    }
-    if (token.kind != TokenKind::kEquals) {
-      Fail(token.position, assignment.name,
-           "expected '=' after the name, found " + Describe(token));
-    }
-    token = lexer.Next();
-    // Value list: items separated by commas or blanks, up to the next name or terminator.
-    while (token.kind == TokenKind::kNumber) {
-      NamelistItem item;
-      item.position = token.position;
-      Token number = token;
-      token = lexer.Next();
-      if (token.kind == TokenKind::kStar) {
-        if (!number.integral || number.number < 1) {
-          Fail(number.position, assignment.name,
-               "a repeat count before '*' must be a positive whole number, found " + number.text);
-        }
-        item.repeat = static_cast<int>(std::min(number.number, 1e6));
-        token = lexer.Next();
-        if (token.kind == TokenKind::kNumber) {
-          item.value = token.number;
+      if (token.kind == TokenKind::kLParen) {
+        assignment.has_subscripts = true;
+        for (;;) {
           token = lexer.Next();
+          if (token.kind != TokenKind::kNumber || !token.integral) {
+            Fail(token.position, assignment.name,
+                 "expected a whole-number subscript, found " + Describe(token));
+          }
+          assignment.subscripts.push_back(
+              static_cast<int>(std::max(-1e9, std::min(1e9, token.number))));
+          assignment.subscript_positions.push_back(token.position);
+          token = lexer.Next();
+          if (token.kind == TokenKind::kRParen) break;
+          if (token.kind != TokenKind::kComma) {
+            Fail(token.position, assignment.name, "expected ',' or ')' in the subscripts");
+          }
         }
-      } else {
-        item.value = number.number;
+        token = lexer.Next();
       }
-      assignment.items.push_back(item);
-      if (token.kind == TokenKind::kComma) token = lexer.Next();
+      if (token.kind != TokenKind::kEquals) {
+        Fail(token.position, assignment.name,
+             "expected '=' after the name, found " + Describe(token));
+      }
+      token = lexer.Next();
+      // Value list: items separated by commas or blanks, up to the next name or terminator.
+      while (token.kind == TokenKind::kNumber) {
+        NamelistItem item;
+        item.position = token.position;
+        Token number = token;
+        token = lexer.Next();
+        if (token.kind == TokenKind::kStar) {
+          if (!number.integral || number.number < 1) {
+            Fail(number.position, assignment.name,
+                 "a repeat count before '*' must be a positive whole number, found " + number.text);
+          }
+          item.repeat = static_cast<int>(std::min(number.number, 1e6));
+          token = lexer.Next();
+          if (token.kind == TokenKind::kNumber) {
+            item.value = token.number;
+            token = lexer.Next();
+          }
+        } else {
+          item.value = number.number;
+        }
+        assignment.items.push_back(item);
+        if (token.kind == TokenKind::kComma) token = lexer.Next();
+      }
+      if (assignment.items.empty()) {
+        Fail(token.position, assignment.name,
+             "expected a value after '=', found " + Describe(token));
+      }
+      if (token.kind == TokenKind::kLParen || token.kind == TokenKind::kEquals ||
+          token.kind == TokenKind::kRParen || token.kind == TokenKind::kStar) {
+        Fail(token.position, assignment.name,
+             "unexpected " + Describe(token) + " after the values");
+      }
+      block.assignments.push_back(std::move(assignment));
     }
-    if (assignment.items.empty()) {
-      Fail(token.position, assignment.name, "expected a value after '=', found " + Describe(token));
+  } catch (const InputError& error) {
+    // Text in column 1 is not read (rule 1): say so where it explains the error.
+    std::vector<Diagnostic> errors = error.errors();
+    for (const SourcePosition& at : lexer.column_one()) {
+      if (at.line == errors.front().position.line) {
+        errors.front().message += " (card column 1 is not read, manual §4 rule 1: '" +
+                                  std::string(1, cards.CardAt(at.line)[0]) + "' was skipped)";
+      }
     }
-    if (token.kind == TokenKind::kLParen || token.kind == TokenKind::kEquals ||
-        token.kind == TokenKind::kRParen || token.kind == TokenKind::kStar) {
-      Fail(token.position, assignment.name, "unexpected " + Describe(token) + " after the values");
-    }
-    block.assignments.push_back(std::move(assignment));
+    throw InputError(std::move(errors));
   }
-  std::string rest = lexer.RestOfCard();
-  (void)rest;  // the original ignores anything after the terminator on its card
+  for (const SourcePosition& at : lexer.column_one()) {
+    block.warnings.push_back({Severity::kWarning, at, "",
+                              "card column 1 is not read (manual §4 rule 1): '" +
+                                  std::string(1, cards.CardAt(at.line)[0]) + "' is skipped"});
+  }
+  // The rest of the terminator's card is not read (rule 6).
   cards.Advance();
   return block;
 }
@@ -336,6 +377,7 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
   if (positions.by_offset.size() != static_cast<size_t>(registry.StorageSize(kind))) {
     positions.by_offset.assign(static_cast<size_t>(registry.StorageSize(kind)), std::nullopt);
   }
+  warnings.insert(warnings.end(), block.warnings.begin(), block.warnings.end());
   std::vector<char> set_here(static_cast<size_t>(registry.StorageSize(kind)), 0);
   for (const NamelistAssignment& a : block.assignments) {
     const ParameterSpec* spec = registry.Find(kind, a.name);
@@ -363,11 +405,10 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
         continue;
       }
       if (a.subscripts.size() != spec->extents.size()) {
-        errors.push_back({Severity::kError, a.position, spec->name,
-                          std::to_string(a.subscripts.size()) + " subscript(s) given; " +
-                              spec->DeclaredName() + " takes " +
-                              std::to_string(spec->extents.size()) + " (" + spec->subscripts +
-                              ")"});
+        errors.push_back(
+            {Severity::kError, a.position, spec->name,
+             std::to_string(a.subscripts.size()) + " subscript(s) given; " + spec->DeclaredName() +
+                 " takes " + std::to_string(spec->extents.size()) + " (" + spec->subscripts + ")"});
         continue;
       }
       bool inside = true;
@@ -435,9 +476,9 @@ std::string FormatCardNumber(double value) {
   char buffer[64];
   const double magnitude = std::fabs(value);
   const bool fixed = magnitude == 0.0 || (magnitude >= 1e-5 && magnitude < 1e15);
-  auto result = fixed ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
-                      : std::to_chars(buffer, buffer + sizeof buffer, value,
-                                      std::chars_format::scientific);
+  auto result =
+      fixed ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
+            : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
   std::string text(buffer, result.ptr);
   size_t e = text.find('e');
   std::string mantissa = e == std::string::npos ? text : text.substr(0, e);

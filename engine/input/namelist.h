@@ -28,6 +28,8 @@ class CardReader {
   bool AtEnd() const { return next_ >= cards_.size(); }
   /// The next card (whole line, column 1 included) and its one-based line number.
   const std::string& Peek() const { return cards_[next_]; }
+  /// The card on a one-based line already read or about to be read.
+  const std::string& CardAt(int line) const { return cards_[static_cast<size_t>(line - 1)]; }
   int PeekLine() const { return static_cast<int>(next_) + 1; }
   void Advance() { ++next_; }
   const std::string& file() const { return file_; }
@@ -62,6 +64,7 @@ struct NamelistBlock {
   std::string name;         ///< "DATA3" ...
   SourcePosition position;  ///< of the '$' that opens the block
   std::vector<NamelistAssignment> assignments;
+  std::vector<Diagnostic> warnings;  ///< data cards with text in column 1 (rule 1)
 };
 
 /// Reads the next block. Blank cards before it are skipped. Throws InputError

@@ -54,6 +54,13 @@ TEST(NamelistRules, Rule1CardColumnOneIsUnused) {
   // Whatever stands in column 1 of a data card is not read.
   Applied a = Apply(" $DATA1\nXLAT=28.5,\n $END\n");
   EXPECT_EQ(a.set.Get("LAT"), 28.5);
+  ASSERT_EQ(a.warnings.size(), 1u);  // ... and the reader says so
+  EXPECT_EQ(a.warnings[0].position.line, 2);
+  EXPECT_NE(a.warnings[0].message.find("'X' is skipped"), std::string::npos);
+  // A card punched from column 1 loses its first letter; the error explains why.
+  Diagnostic d = FirstError(" $DATA1\nC(103)=1.,\n $END\n");
+  EXPECT_EQ(d.position.line, 2);
+  EXPECT_NE(d.message.find("'C' was skipped"), std::string::npos) << d.Format();
 }
 
 TEST(NamelistRules, Rule2DollarInColumnTwo) {
