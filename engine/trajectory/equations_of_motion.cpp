@@ -1,0 +1,132 @@
+#include "engine/trajectory/equations_of_motion.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace sssp::trajectory {
+namespace {
+
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+// Within this many degrees of +-90, gamma or phi count as vertical or polar
+// (the original's TEST3, EQTNL line 2285).
+constexpr double kSingularity_deg = 5e-5;
+
+}  // namespace
+
+void ResolveForces(const AppliedForces& f, double* f_beta_lb, double* f_velocity_lb,
+                   double* f_gamma_lb, double* drag_lb) {
+  const double ss = std::sin(f.roll_deg * kRadPerDeg), cs = std::cos(f.roll_deg * kRadPerDeg);
+  const double sa = std::sin(f.alpha_deg * kRadPerDeg), ca = std::cos(f.alpha_deg * kRadPerDeg);
+  const double sl = std::sin(f.yaw_deg * kRadPerDeg), cl = std::cos(f.yaw_deg * kRadPerDeg);
+  const double f_eta = f.yaw_aero_lb;
+  const double f_x = f.thrust_lb + f.axial_aero_lb;  // output 28: thrust + axial aero force
+  const double f_zeta = f.normal_aero_lb;
+  *f_beta_lb = (cl * cs - sl * sa * ss) * f_eta + (cl * sa * ss + sl * cs) * f_x - ca * ss * f_zeta;
+  *f_velocity_lb = -sl * ca * f_eta + cl * ca * f_x + sa * f_zeta;
+  *f_gamma_lb =
+      (-sl * sa * cs - cl * ss) * f_eta + (-sl * ss + cl * sa * cs) * f_x - ca * cs * f_zeta;
+  // Aerodynamic force opposing the velocity (EQTNL 2585): the drag loss integrand.
+  *drag_lb = f_eta * sl * ca - f.axial_aero_lb * cl * ca - f_zeta * sa;
+}
+
+void InertialVelocity(const earth::EarthConstants& earth, const State& y, double* speed_ft_per_s,
+                      double* flight_path_angle_deg) {
+  const double gamma = y[state::kFlightPathAngle] * kRadPerDeg;
+  const double beta = y[state::kAzimuth] * kRadPerDeg;
+  const double phi = y[state::kLatitude] * kRadPerDeg;
+  const double v = y[state::kVelocity], r = y[state::kRadius];
+  const double east = v * std::cos(gamma) * std::sin(beta) +
+                      r * earth::RotationRate_rad_per_s(earth) * std::cos(phi);
+  const double north = v * std::cos(gamma) * std::cos(beta);
+  const double up = v * std::sin(gamma);
+  // The original floors the speed at 1e-7 ft/s before dividing (EQTNL 2618).
+  const double speed = std::max(std::sqrt(east * east + north * north + up * up), 1e-7);
+  *speed_ft_per_s = speed;
+  *flight_path_angle_deg = std::asin(std::clamp(up / speed, -1.0, 1.0)) * kDegPerRad;
+}
+
+void StateDerivative(const MotionConstants& c, double t_s, const State& y,
+                     const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values) {
+  const double r = y[state::kRadius];
+  const double v = y[state::kVelocity];
+  const double gamma_deg = y[state::kFlightPathAngle];
+  const double phi_deg = y[state::kLatitude];
+  const double weight = y[state::kWeight];
+  const double gamma = gamma_deg * kRadPerDeg, beta = y[state::kAzimuth] * kRadPerDeg;
+  const double phi = phi_deg * kRadPerDeg;
+  const double sg = std::sin(gamma), cg = std::cos(gamma);
+  const double sb = std::sin(beta), cb = std::cos(beta);
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  const double w = earth::RotationRate_rad_per_s(c.earth);
+  const double w2 = w * w;
+  const double g0 = c.G0_ft_per_s2;
+
+  const earth::Gravity g = earth::ZonalGravity(c.earth, r, phi);
+  const double gr = g.radial_ft_per_s2, gphi = g.meridional_ft_per_s2;
+
+  double f_beta = 0.0, f_v = 0.0, f_gamma = 0.0, drag = 0.0;
+  ResolveForces(forces, &f_beta, &f_v, &f_gamma, &drag);
+
+  // V* replaces V in the divisions while |V| < VELQ (EQTNL 2552-2555).
+  const double v_star = std::fabs(v) < c.VELQ_ft_per_s ? c.VELQ_ft_per_s : v;
+
+  State& f = *dydt;
+  f[state::kRadius] = v * sg;
+  f[state::kVelocity] =
+      gphi * cg * cb - gr * sg + f_v * g0 / weight + w2 * r * cp * (sg * cp - cg * cb * sp);
+  f[state::kFlightPathAngle] =
+      kDegPerRad *
+      (cg * v / r + (f_gamma * g0 / weight + 2.0 * w * v * sb * cp +
+                     w2 * r * cp * (cg * cp + sg * cb * sp) - gphi * sg * cb - gr * cg) /
+                        v_star);
+  const double phi_dot = kDegPerRad * v * cg * cb / r;
+  if (std::fabs(std::fabs(gamma_deg) - 90.0) < kSingularity_deg) {
+    // Vertical flight: azimuth, latitude and longitude are frozen.
+    f[state::kAzimuth] = 0.0;
+    f[state::kLatitude] = 0.0;
+    f[state::kLongitude] = 0.0;
+  } else if (std::fabs(std::fabs(phi_deg) - 90.0) < kSingularity_deg) {
+    // Over a pole: azimuth and longitude are undefined and frozen.
+    f[state::kAzimuth] = 0.0;
+    f[state::kLatitude] = phi_dot;
+    f[state::kLongitude] = 0.0;
+  } else {
+    if (std::fabs(gamma_deg) > c.AGQ_deg || t_s < c.ATQ_s) {
+      f[state::kAzimuth] = 0.0;
+    } else {
+      f[state::kAzimuth] =
+          kDegPerRad *
+          (v * v * cg * cg * sb * std::tan(phi) / r - gphi * sb + f_beta * g0 / weight +
+           2.0 * w * v * (cg * sp - sg * cb * cp) + w2 * r * sb * sp * cp) /
+          (v_star * cg);
+    }
+    f[state::kLatitude] = phi_dot;
+    f[state::kLongitude] = kDegPerRad * v * cg * sb / (r * cp);
+  }
+  f[state::kWeight] = -forces.weight_flow_lb_per_s;
+  const double thrust_to_weight = forces.thrust_lb / weight;  // output 32
+  f[state::kIdealVelocity] = g0 * thrust_to_weight;
+  f[state::kGravityLoss] = gr * sg - gphi * cg * cb;
+  f[state::kDragLoss] = g0 * drag / weight;
+  f[state::kMisalignmentLoss] = forces.propulsion_on
+                                    ? g0 * thrust_to_weight *
+                                          (1.0 - std::cos(forces.yaw_deg * kRadPerDeg) *
+                                                     std::cos(forces.alpha_deg * kRadPerDeg))
+                                    : 0.0;
+  f[state::kHeating] = v * q_psf;
+
+  if (values) {
+    values->surface_radius_ft = earth::SurfaceRadius_ft(c.earth, phi);
+    values->altitude_ft = r - values->surface_radius_ft;
+    values->gravity = g;
+    values->force_azimuth_lb = f_beta;
+    values->force_velocity_lb = f_v;
+    values->force_flight_path_lb = f_gamma;
+    values->drag_lb = drag;
+    InertialVelocity(c.earth, y, &values->inertial_velocity_ft_per_s,
+                     &values->inertial_flight_path_angle_deg);
+  }
+}
+
+}  // namespace sssp::trajectory
