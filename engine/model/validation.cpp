@@ -193,8 +193,9 @@ std::vector<ValueProblem> ValidateCase(const CaseInput& input) {
     for (int set = 1; set <= 5; ++set) {
       CheckIncreasing(input, "XM2", static_cast<int>(t.Get("XKA2", {1, set})), set - 1, problems);
       CheckIncreasing(input, "A2", static_cast<int>(t.Get("XKA2", {2, set})), set - 1, problems);
-      CheckIncreasing(input, "XM3", static_cast<int>(t.Get("XKA3", {1, set})), set - 1, problems);
-      CheckIncreasing(input, "A3", static_cast<int>(t.Get("XKA3", {2, set})), set - 1, problems);
+      // The normal-force tables are read with the axial tables' sizes (AERO3, 6194-6195).
+      CheckIncreasing(input, "XM3", static_cast<int>(t.Get("XKA2", {1, set})), set - 1, problems);
+      CheckIncreasing(input, "A3", static_cast<int>(t.Get("XKA2", {2, set})), set - 1, problems);
     }
     for (int table = 1; table <= 4; ++table) {
       CheckIncreasing(input, "PT", static_cast<int>(t.Get("XKPT", {table})), table - 1, problems);
