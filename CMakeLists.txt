@@ -16,6 +16,7 @@ endif()
 option(SSSP_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(SSSP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SSSP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SSSP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SSSP_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -48,6 +49,11 @@ add_subdirectory(sweep)
 
 if(SSSP_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
+endif()
+
+if(SSSP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
 endif()
 
 if(SSSP_BUILD_TESTS)

@@ -1,0 +1,4 @@
+# Google Benchmark programs (not tests: timings belong here, not in CTest).
+add_executable(engine_benchmarks engine_benchmarks.cpp)
+target_link_libraries(engine_benchmarks PRIVATE sssp_engine benchmark::benchmark)
+target_compile_definitions(engine_benchmarks PRIVATE SSSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
