@@ -93,7 +93,8 @@ const std::vector<ElementRule>& Rules() {
        [](double v, const std::vector<int>&) -> std::string {
          return v > 0 ? "" : "value " + Number(v) + " must be positive";
        }},
-      {Scope::kTrajectory, "SEC", WholeIn(7, 15, "7 ascent sections plus up to 8 return sections")},
+      {Scope::kTrajectory, "SEC",
+       WholeIn(1, 15, "sections flown; the synthesis flies at least the 7 ascent sections")},
       {Scope::kTrajectory, "ALTF", OneOf({0, 1}, "0 compute RAD from ALT0, 1 ALT0 from RAD")},
       {Scope::kTrajectory, "PSIF", OneOf({0, 1}, "0 compute PSI from ALP, 1 ALP from PSI")},
       {Scope::kTrajectory, "AZMF", WholeIn(0, 8, "azimuth predictor")},
@@ -153,7 +154,11 @@ std::string InputAdvice(const ParameterSpec& spec, int flat_index, Scope scope) 
     case Use::kBoosterOnly:
       if (scope == Scope::kOrbiter) advice = "a booster input in the orbiter $DATA3 block";
       break;
-    case Use::kSynthesis: advice = "set by the synthesis, which overwrites this input"; break;
+    case Use::kSynthesis:
+      // $DATA1 inputs the ascent profile sets are real inputs of a trajectory flown
+      // alone; the synthesis says so when it overwrites one.
+      if (scope != Scope::kTrajectory) advice = "set by the synthesis, which overwrites this input";
+      break;
     case Use::kUnused: advice = "not used by the program"; break;
     default: break;
   }

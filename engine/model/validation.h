@@ -20,8 +20,10 @@ struct ValueProblem {
 };
 
 /// Advice for an input of `spec` element `flat_index` given in `scope`: an
-/// orbiter-only input in the booster block and the reverse, an input the
-/// synthesis overwrites, an unused input. Empty when the input is ordinary.
+/// orbiter-only input in the booster block and the reverse, a $DATA3 or
+/// $DATA2 input the synthesis overwrites, an unused input. ($DATA1 inputs the
+/// compiled ascent profile sets are ordinary inputs of a trajectory flown
+/// alone; the synthesis reports those it overwrites when it runs.) Empty when the input is ordinary.
 std::string InputAdvice(const ParameterSpec& spec, int flat_index, Scope scope);
 
 /// Every rule the case breaks (empty when valid), in registry order.

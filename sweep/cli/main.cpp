@@ -1,18 +1,18 @@
 // sssp: the command-line front door of the SSSP sweep service.
 // Exit codes: 0 all good; 1 usage; 2 bad input (file:line:column: parameter: message);
 // 3 ran, but some case did not converge.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
 #include "engine/input/deck.h"
 #include "engine/input/json_case.h"
 #include "engine/input/namelist.h"
 #include "engine/model/parameter_registry.h"
+#include "engine/trajectory/flight.h"
 #include "sweep/identity/case_identity.h"
 
 namespace {
@@ -22,6 +22,7 @@ using sssp::input::InputError;
 
 constexpr int kExitUsage = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitNotConverged = 3;
 
 void PrintWarnings(const std::vector<Diagnostic>& warnings) {
   for (const Diagnostic& w : warnings) std::cerr << w.Format() << '\n';
@@ -69,6 +70,78 @@ int DeckCheck(const std::string& file) {
   return 0;
 }
 
+// Writes every printed point of a flight as a CSV row: the section, the kind of
+// point, then every output parameter, one column each, "code name [unit]".
+class CsvRecorder final : public sssp::trajectory::FlightRecorder {
+ public:
+  explicit CsvRecorder(std::ostream& out) : out_(out) {
+    out_ << "section,point";
+    for (const auto& p : sssp::trajectory::AllOutputParameters()) {
+      out_ << ',' << p.code << ' ' << p.name << " [" << p.unit << ']';
+    }
+    out_ << '\n';
+    out_.precision(10);
+  }
+  void Record(Point point, int section, double, const sssp::trajectory::State&,
+              const sssp::trajectory::FlightModel& model) override {
+    static constexpr const char* kPoint[] = {"start", "step", "end"};
+    out_ << section << ',' << kPoint[static_cast<int>(point)];
+    for (const auto& p : sssp::trajectory::AllOutputParameters())
+      out_ << ',' << model.Output(p.code);
+    out_ << '\n';
+  }
+
+ private:
+  std::ostream& out_;
+};
+
+// Flies the $DATA1 sections of each case as given (no synthesis).
+int FlyTrajectories(const std::string& file, const std::string& csv_path) {
+  std::vector<Diagnostic> warnings;
+  auto cases = sssp::input::ReadCasesFile(file, &warnings);
+  PrintWarnings(warnings);
+  std::ofstream csv_file;
+  if (!csv_path.empty() && csv_path != "-") {
+    csv_file.open(csv_path, std::ios::binary);
+    if (!csv_file) {
+      std::cerr << csv_path << ": error: cannot write the file\n";
+      return kExitBadInput;
+    }
+  }
+  std::ostream& csv = csv_path.empty() ? std::cout : (csv_path == "-" ? std::cout : csv_file);
+  int exit_code = 0;
+  for (size_t c = 0; c < cases.size(); ++c) {
+    std::optional<CsvRecorder> recorder;
+    if (!csv_path.empty()) recorder.emplace(csv);
+    const auto result = sssp::trajectory::FlyTrajectory(
+        cases[c].trajectory, sssp::trajectory::FlightBudget{}, recorder ? &*recorder : nullptr);
+    std::ostream& report = csv_path.empty() || csv_path == "-" ? std::cerr : std::cout;
+    report << "case " << c + 1 << " \"" << cases[c].title << "\": ";
+    if (!result.input_error.empty()) {
+      report << "error: " << result.input_error << '\n';
+      exit_code = std::max(exit_code, kExitBadInput);
+      continue;
+    }
+    if (!result.succeeded()) {
+      report << "failed (" << sssp::trajectory::FlightFailureName(result.failure)
+             << "): " << result.message << '\n';
+      exit_code = std::max(exit_code, kExitNotConverged);
+    } else {
+      report << "flew " << result.sections.size() << " sections\n";
+    }
+    namespace st = sssp::trajectory::state;
+    report << "  end: t " << result.t_end_s << " s, r " << result.y_end[st::kRadius] << " ft, V "
+           << result.y_end[st::kVelocity] << " ft/s, gamma " << result.y_end[st::kFlightPathAngle]
+           << " deg, W " << result.y_end[st::kWeight] << " lb; " << result.steps << " steps, "
+           << result.derivative_evaluations << " RHS evaluations, max q (sections 1-3) "
+           << result.max_q_psf << " psf\n";
+    for (size_t k = 0; k < result.sections.size(); ++k) {
+      if (!result.sections[k].message.empty()) report << "  " << result.sections[k].message << '\n';
+    }
+  }
+  return exit_code;
+}
+
 std::string FormatDefaults(const sssp::model::ParameterSpec& spec) {
   // Compress runs the way a card would: "2. 14*5.".
   std::string out;
@@ -91,9 +164,12 @@ int ShowParameters(const std::string& block_name, const std::string& name) {
   if (!block_name.empty()) {
     std::string b = block_name;
     for (char& c : b) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    if (b == "DATA3" || b == "ORBITER" || b == "BOOSTER") blocks = {Block::kData3};
-    else if (b == "DATA2" || b == "SYNTHESIS") blocks = {Block::kData2};
-    else if (b == "DATA1" || b == "TRAJECTORY") blocks = {Block::kData1};
+    if (b == "DATA3" || b == "ORBITER" || b == "BOOSTER")
+      blocks = {Block::kData3};
+    else if (b == "DATA2" || b == "SYNTHESIS")
+      blocks = {Block::kData2};
+    else if (b == "DATA1" || b == "TRAJECTORY")
+      blocks = {Block::kData1};
     else {
       std::cerr << "error: unknown block '" << block_name
                 << "' (DATA1/trajectory, DATA2/synthesis, DATA3/orbiter/booster)\n";
@@ -116,9 +192,8 @@ int ShowParameters(const std::string& block_name, const std::string& name) {
       }
       if (!name.empty()) {
         for (const auto& note : spec.element_notes) {
-          std::cout << "    " << spec.ElementName(note.flat_index) << " ["
-                    << note.unit << "] " << sssp::model::UseName(note.use) << ": "
-                    << note.description << '\n';
+          std::cout << "    " << spec.ElementName(note.flat_index) << " [" << note.unit << "] "
+                    << sssp::model::UseName(note.use) << ": " << note.description << '\n';
         }
       }
     }
@@ -155,6 +230,13 @@ int main(int argc, char** argv) {
   CLI::App* check = deck->add_subcommand("check", "Read a deck or JSON case and report problems");
   check->add_option("FILE", file, "Card deck or JSON case file")->required();
 
+  std::string csv_path;
+  CLI::App* trajectory = app.add_subcommand(
+      "trajectory", "Fly the $DATA1 sections of a deck or JSON case as given (GTSM alone)");
+  trajectory->add_option("FILE", file, "Card deck or JSON case file")->required();
+  trajectory->add_option("--csv", csv_path,
+                         "Write the time history as CSV ('-' for standard output)");
+
   CLI::App* params = app.add_subcommand("params", "Describe the manual's input parameters");
   params->add_option("NAME", name, "Parameter name (all parameters when omitted)");
   params->add_option("-b,--block", block, "DATA1|DATA2|DATA3 (or trajectory|synthesis|orbiter)");
@@ -181,6 +263,7 @@ int main(int argc, char** argv) {
     if (punch->parsed()) return DeckPunch(file, output);
     if (check->parsed()) return DeckCheck(file);
     if (params->parsed()) return ShowParameters(block, name);
+    if (trajectory->parsed()) return FlyTrajectories(file, csv_path);
     if (schema->parsed()) {
       return WriteOutput(output, sssp::input::CaseSchema().dump(2) + "\n");
     }

@@ -1,0 +1,344 @@
+#include "engine/trajectory/flight.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace sssp::trajectory {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+bool IsLinearCotangent(int alpc) { return alpc >= 18 && alpc <= 21; }
+
+}  // namespace
+
+std::optional<TrajectoryInputs> BuildTrajectoryInputs(const model::ParameterSet& d, int fsec,
+                                                      const SolidMotors& solids,
+                                                      std::string* error) {
+  auto fail = [&](const std::string& message) -> std::optional<TrajectoryInputs> {
+    if (error) *error = message;
+    return std::nullopt;
+  };
+  TrajectoryInputs in;
+  std::string why;
+  in.motion = MotionConstantsFrom(d);
+  if (!in.motion.earth.IsValid(&why)) return fail("Earth constants: " + why);
+  in.atmosphere = atmosphere::AtmosphereTable::FromTrajectoryInput(d, &why);
+  if (!in.atmosphere) return fail("atmosphere table: " + why);
+  auto aero = AeroTables::FromTrajectoryInput(d, &why);
+  if (!aero) return fail("aerodynamic tables: " + why);
+  in.aero = *aero;
+  in.thrust = ThrustTablesFromData1(d);
+  in.pitch = PitchTablesFromInput(d);
+  auto initial = ComputeInitialConditions(d, &why);
+  if (!initial) return fail("initial conditions: " + why);
+  in.initial = *initial;
+  in.section_count = static_cast<int>(d.Get("SEC") + 0.1);
+  if (in.section_count < 1 || in.section_count > kMaxSections) {
+    return fail("SEC must be 1 to 15 sections");
+  }
+  for (int k = 1; k <= kMaxSections; ++k) {
+    const size_t i = static_cast<size_t>(k - 1);
+    in.sections[i] = SectionSettingsFrom(d, k, fsec);
+    in.section_attitude[i] = SectionAttitudeFromInput(d, k);
+    auto aero_k = SectionAero::FromTrajectoryInput(d, k, &why);
+    SectionPropulsionBuild propulsion = MakeSectionPropulsion(d, k, in.thrust, solids);
+    if (k > in.section_count) continue;  // only the sections flown must be usable
+    const std::string where = "section " + std::to_string(k) + ": ";
+    if (!aero_k) return fail(where + why);
+    in.section_aero[i] = *aero_k;
+    if (!propulsion.ok()) return fail(where + propulsion.message);
+    in.section_propulsion[i] = propulsion.section;
+    if (!in.section_attitude[i].IsValid(&why)) return fail(where + why);
+    if (!in.sections[i].control.IsValid(&why)) return fail(where + why);
+  }
+  return in;
+}
+
+GtsmModel::GtsmModel(const TrajectoryInputs& inputs) : in_(inputs) {
+  entry_.roll_deg = inputs.initial.roll_deg;
+  entry_.alpha_deg = inputs.initial.alpha_deg;
+  entry_.yaw_deg = inputs.initial.yaw_deg;
+  entry_.psi_deg = inputs.initial.pitch_attitude_deg;
+  latest_ = entry_;
+}
+
+void GtsmModel::BeginSection(int section, double t_s, const State& y) {
+  section_ = section;
+  const size_t i = static_cast<size_t>(section - 1);
+  section_start_time_s_[i] = t_s;
+  section_start_psi_deg_[i] = latest_.psi_deg;  // PS(K) = output 43 at the section start
+  section_start_gamma_deg_ = y[state::kFlightPathAngle];
+  section_start_azimuth_deg_ = y[state::kAzimuth];
+  entry_ = latest_;
+  // A linear-cotangent segment is set up at its first section (TRAJB 2090-2104,
+  // ANGLE 4199-4224); later LCS sections continue the same law.
+  const SectionAttitude& a = in_.section_attitude[i];
+  const bool continues =
+      section > 1 && IsLinearCotangent(in_.section_attitude[i - 1].ALPC) && lcs_.ready();
+  if (IsLinearCotangent(a.ALPC) && !continues) {
+    LcsEndTimeInput end;
+    end.start_time_s = t_s;
+    end.ALPDT = a.ALPDT;
+    lcs_ = SetUpLinearCotangent(a, section, t_s, LinearCotangentEndTime(end),
+                                y[state::kFlightPathAngle], latest_.psi_deg);
+  }
+}
+
+AppliedForces GtsmModel::ForcesAt(double t_s, const State& y, const AttitudeAngles& angles) {
+  const size_t i = static_cast<size_t>(section_ - 1);
+  const SectionPropulsion& p = in_.section_propulsion[i];
+  AppliedForces f;
+  f.roll_deg = angles.roll_deg;
+  f.alpha_deg = angles.alpha_deg;
+  f.yaw_deg = angles.yaw_deg;
+  const double altitude = outputs_[8];
+  if (now_.air.in_table()) {
+    now_.aero = SectionForces(in_.aero, in_.section_aero[i], section_, in_.return_flight,
+                              now_.q_psf, now_.mach, angles.alpha_deg, altitude, &aero_hints_);
+  } else {
+    now_.aero = AeroForces{};
+  }
+  f.axial_aero_lb = now_.aero.axial_force_lb;
+  f.normal_aero_lb = now_.aero.normal_force_lb;
+  f.yaw_aero_lb = now_.aero.yaw_force_lb;
+  f.propulsion_on = p.propulsive();
+  if (f.propulsion_on) {
+    PropulsionState ps;
+    ps.time_s = t_s;
+    ps.time_since_reference_start_s =
+        t_s - section_start_time_s_[static_cast<size_t>(p.reference_section - 1)];
+    ps.ambient_pressure_psia = now_.air.pressure_psia;
+    ps.weight_lb = y[state::kWeight];
+    ps.axial_aero_force_lb = now_.aero.axial_force_lb;
+    ps.previous_thrust_lb = previous_thrust_lb_;
+    ps.table_interval_hint = &thrust_hint_;
+    now_.propulsion = trajectory::Evaluate(p, in_.thrust, ps);
+    f.thrust_lb = now_.propulsion.thrust_lb;
+    f.weight_flow_lb_per_s = now_.propulsion.weight_flow_lb_per_s;
+  } else {
+    // No propulsion: a constant weight flow TWD13(K) and no thrust (EQTNL 2438).
+    now_.propulsion = PropulsionResult{};
+    f.weight_flow_lb_per_s = p.twd13;
+  }
+  if (p.gimac_flow && now_.aero.aerodynamics) {
+    f.weight_flow_lb_per_s += GimacFlow_lb_per_s(p.gimac, now_.aero.normal_table_coefficient,
+                                                 now_.q_psf, now_.mach, y[state::kVelocity]);
+  }
+  return f;
+}
+
+bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dydt) {
+  const size_t i = static_cast<size_t>(section_ - 1);
+  const SectionAttitude& a = in_.section_attitude[i];
+  now_.out_of_range = false;
+
+  // Attitude (ANGLE runs first and reads the Mach number of the last evaluation).
+  AttitudeInputs ai;
+  ai.time_s = t_s;
+  ai.section_time_s = t_s - section_start_time_s_[i];
+  ai.section_start_time_s = section_start_time_s_;
+  ai.section_start_psi_deg = section_start_psi_deg_;
+  ai.gamma_deg = y[state::kFlightPathAngle];
+  ai.azimuth_deg = y[state::kAzimuth];
+  ai.mach = last_mach_;
+  ai.gamma_start_deg = section_start_gamma_deg_;
+  ai.azimuth_start_deg = section_start_azimuth_deg_;
+  ai.entry = entry_;
+  ai.latest = latest_;
+  now_.attitude = EvaluateAttitude(a, in_.pitch, lcs_, ai, &pitch_hints_);
+  AttitudeAngles angles = now_.attitude.angles;
+
+  // Geometry and atmosphere.
+  const double latitude_rad = y[state::kLatitude] * kRadPerDeg;
+  const double surface = earth::SurfaceRadius_ft(in_.motion.earth, latitude_rad);
+  const double altitude = y[state::kRadius] - surface;
+  outputs_[8] = altitude;
+  now_.air = atmosphere::AtmosphereSample{};
+  now_.mach = now_.q_psf = 0.0;
+  if (in_.section_aero[i].atmc >= 1) {
+    now_.air = in_.atmosphere->Sample(altitude, &atmosphere_hint_);
+    if (now_.air.out_of_range()) {
+      now_.out_of_range = true;
+      if (end_of_step) problem_ = in_.atmosphere->OutOfRangeMessage(altitude);
+    } else if (now_.air.in_table()) {
+      now_.mach = atmosphere::MachNumber(y[state::kVelocity], now_.air.speed_of_sound_ft_per_s);
+      now_.q_psf = atmosphere::DynamicPressure_psf(now_.air.pressure_psia, now_.mach);
+    }
+  }
+  // The design dynamic pressure: the largest q of the mated flight, sections 1-3 (EQTNL 2356).
+  if (section_ <= 3 && now_.q_psf > max_q_psf_) {
+    max_q_psf_ = now_.q_psf;
+    max_q_time_s_ = t_s;
+  }
+
+  // Transition flight: the roll or the angle of attack that holds gamma-dot = GDOT.
+  State trial;
+  auto gamma_dot = [&](double sigma_deg, double alpha_deg) {
+    AttitudeAngles trial_angles = angles;
+    trial_angles.roll_deg = sigma_deg;
+    trial_angles.alpha_deg = alpha_deg;
+    const AppliedForces f = ForcesAt(t_s, y, trial_angles);
+    StateDerivative(in_.motion, t_s, y, f, now_.q_psf, &trial, nullptr);
+    return trial[state::kFlightPathAngle];
+  };
+  if (UsesAlphaForGammaDot(a)) {
+    const bool first_stage = !end_of_step && have_finalized_ && t_s == finalized_t_s_;
+    const double tolerance = GammaDotToleranceFromForce(
+        a.TOL7_lb, y[state::kWeight], y[state::kVelocity], in_.motion.G0_ft_per_s2);
+    const AlphaForGammaDotResult found =
+        SolveAlphaForGammaDot(a, AlphaSearchStart(a, first_stage, latest_.alpha_deg),
+                              angles.roll_deg, tolerance, gamma_dot);
+    angles.alpha_deg = found.alpha_deg;
+    angles.psi_deg = PitchAttitudeFromAngles(y[state::kFlightPathAngle], angles.roll_deg,
+                                             angles.alpha_deg, angles.yaw_deg);
+  } else if (UsesRollForGammaDot(a)) {
+    const bool aero_on = now_.air.in_table() && altitude < in_.section_aero[i].altq_ft;
+    angles.roll_deg = SolveRollForGammaDot(a, angles.alpha_deg, aero_on, gamma_dot).roll_deg;
+    angles.psi_deg = PitchAttitudeFromAngles(y[state::kFlightPathAngle], angles.roll_deg,
+                                             angles.alpha_deg, angles.yaw_deg);
+  }
+
+  const AppliedForces forces = ForcesAt(t_s, y, angles);
+  MotionValues mv;
+  StateDerivative(in_.motion, t_s, y, forces, now_.q_psf, dydt, &mv);
+  previous_thrust_lb_ = forces.thrust_lb;
+  latest_ = angles;
+  last_mach_ = now_.mach;
+  if (!end_of_step) return true;
+
+  // Table arguments out of range end the case only here, at the end of a step.
+  if (now_.aero.out_of_range && problem_.empty()) {
+    problem_ = "aerodynamic table argument out of range in section " + std::to_string(section_);
+  }
+  if (EndsCaseAtCompletedStep(now_.attitude.status) && problem_.empty()) {
+    problem_ = std::string("attitude: ") + AttitudeStatusName(now_.attitude.status);
+  }
+  if (!now_.propulsion.ok() && problem_.empty()) {
+    problem_ = std::string("propulsion: ") + PropulsionStatusName(now_.propulsion.status);
+  }
+  const bool ok = problem_.empty();
+
+  // The output parameters (EQTNL), in the manual's units.
+  OutputVector& z = outputs_;
+  const double w = y[state::kWeight];
+  z[-1] = t_s;
+  z[0] = t_s - section_start_time_s_[i];
+  for (int s = 0; s < 7; ++s) z[s + 1] = y[s];
+  z[8] = altitude;
+  z[9] = now_.q_psf;
+  z[10] = mv.gravity.magnitude_ft_per_s2;
+  z[11] = angles.roll_deg;
+  z[12] = angles.alpha_deg;
+  z[13] = angles.yaw_deg;
+  z[14] = surface;
+  z[15] = mv.gravity.radial_ft_per_s2;
+  z[16] = mv.gravity.meridional_ft_per_s2;
+  for (int s = 0; s < 4; ++s) z[17 + s] = y[state::kIdealVelocity + s];
+  z[21] = now_.aero.yaw_coefficient;
+  z[22] = now_.aero.axial_table_coefficient;
+  z[23] = now_.aero.normal_table_coefficient;
+  z[24] = forces.yaw_aero_lb;
+  z[25] = forces.axial_aero_lb;
+  z[26] = forces.normal_aero_lb;
+  z[27] = forces.thrust_lb;
+  z[28] = forces.thrust_lb + forces.axial_aero_lb;
+  z[29] = forces.yaw_aero_lb / w;
+  z[30] = forces.axial_aero_lb / w;
+  z[31] = forces.normal_aero_lb / w;
+  z[32] = forces.thrust_lb / w;
+  z[33] = z[28] / w;
+  z[34] = std::sqrt(z[29] * z[29] + z[30] * z[30] + z[31] * z[31]);
+  z[35] = std::sqrt(z[29] * z[29] + z[33] * z[33] + z[31] * z[31]);
+  z[36] = now_.air.pressure_psia;
+  z[37] = now_.air.speed_of_sound_ft_per_s;
+  z[38] = y[state::kVelocity] * now_.q_psf;
+  z[39] = y[state::kHeating];
+  z[40] = now_.mach;
+  z[41] = mv.inertial_velocity_ft_per_s;
+  z[42] = mv.inertial_flight_path_angle_deg;
+  z[43] = angles.psi_deg;
+  z[44] = mv.force_azimuth_lb;
+  z[45] = mv.force_velocity_lb;
+  z[46] = mv.force_flight_path_lb;
+  z[47] = forces.weight_flow_lb_per_s;
+  z[48] = now_.propulsion.specific_impulse_s;
+  {
+    // Inertial azimuth (EQTNL 2619-2625), from the inertial velocity's components.
+    const double gamma = y[state::kFlightPathAngle] * kRadPerDeg;
+    const double beta = y[state::kAzimuth] * kRadPerDeg;
+    const double east = y[state::kVelocity] * std::cos(gamma) * std::sin(beta) +
+                        y[state::kRadius] * earth::RotationRate_rad_per_s(in_.motion.earth) *
+                            std::cos(latitude_rad);
+    const double north = y[state::kVelocity] * std::cos(gamma) * std::cos(beta);
+    const double horizontal = z[41] * std::cos(z[42] * kRadPerDeg);
+    if (std::fabs(horizontal) < 1e-7) {
+      z[65] = 0.0;
+    } else {
+      z[65] = std::acos(std::clamp(north / horizontal, -1.0, 1.0)) * kDegPerRad;
+      if (east < 0.0) z[65] = 360.0 - z[65];
+    }
+  }
+  z[92] = atmosphere::LogDynamicPressure(now_.q_psf, altitude, y[state::kVelocity]);
+  return ok;
+}
+
+bool GtsmModel::Derivative(double t_s, const State& y, State* dydt) {
+  return Evaluate(t_s, y, false, dydt);
+}
+
+bool GtsmModel::Finalize(double t_s, const State& y) {
+  problem_.clear();
+  State dydt;
+  const bool ok = Evaluate(t_s, y, true, &dydt);
+  // Output 78, the effective pitch rate: the law's rate, or psi's change since
+  // the last kept point (EQTNL 2588-2603).
+  if (now_.attitude.pitch_rate_source == PitchRateSource::kFiniteDifference) {
+    outputs_[78] = have_finalized_ ? FiniteDifferencePitchRate(latest_.psi_deg, t_s,
+                                                               finalized_psi_deg_, finalized_t_s_)
+                                   : 0.0;
+  } else {
+    outputs_[78] = now_.attitude.pitch_rate_deg_per_s;
+  }
+  finalized_t_s_ = t_s;
+  finalized_psi_deg_ = latest_.psi_deg;
+  have_finalized_ = true;
+  return ok && dydt.allFinite();
+}
+
+TrajectoryResult FlyTrajectory(const model::ParameterSet& data1, const FlightBudget& budget,
+                               FlightRecorder* recorder) {
+  TrajectoryResult result;
+  std::string error;
+  std::optional<TrajectoryInputs> inputs = BuildTrajectoryInputs(data1, 0, SolidMotors{}, &error);
+  if (!inputs) {
+    result.input_error = error;
+    return result;
+  }
+  GtsmModel model(*inputs);
+  TrajectoryIntegrator integrator(
+      [&model](double t, const State& y, State* dydt) { return model.Derivative(t, y, dydt); },
+      inputs->sections[0].control);
+  double t = inputs->initial.t0_s;
+  State y = inputs->initial.state;
+  for (int k = 1; k <= inputs->section_count; ++k) {
+    const SectionSettings& settings = inputs->sections[static_cast<size_t>(k - 1)];
+    SectionResult section = FlySection(settings, model, integrator, budget, &t, &y, recorder);
+    result.sections.push_back(section);
+    if (section.end == SectionEnd::kAborted) {
+      result.failure = section.failure;
+      result.message = section.message;
+      break;
+    }
+    ApplySectionEnd(settings, &y);
+  }
+  result.t_end_s = t;
+  result.y_end = y;
+  result.derivative_evaluations = integrator.statistics().derivative_evaluations;
+  result.steps = integrator.statistics().steps_taken;
+  result.max_q_psf = model.max_q_psf();
+  return result;
+}
+
+}  // namespace sssp::trajectory

@@ -1,0 +1,105 @@
+// GTSM flown alone: the shipped single-stage deck end to end, determinism,
+// and the failures a flight reports as values.
+#include "engine/trajectory/flight.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/input/deck.h"
+#include "tests/support/expect_close.h"
+#include "tests/support/test_paths.h"
+
+namespace sssp::trajectory {
+namespace {
+
+model::ParameterSet SingleStage() {
+  return input::ReadDeckFile(testing::SourceDir() / "studies" / "decks" / "gtsm-single-stage.deck")
+      .cases[0]
+      .trajectory;
+}
+
+// Records the end point of every section.
+class SectionEnds final : public FlightRecorder {
+ public:
+  void Record(Point point, int, double, const State& y, const FlightModel& model) override {
+    if (point != Point::kSectionEnd) return;
+    ends.push_back(y);
+    altitude_ft.push_back(model.Output(8));
+    q_psf.push_back(model.Output(9));
+  }
+  std::vector<State> ends;
+  std::vector<double> altitude_ft, q_psf;
+};
+
+TEST(Flight, SingleStageRocketFliesItsFourSections) {
+  SectionEnds ends;
+  const TrajectoryResult r = FlyTrajectory(SingleStage(), FlightBudget{}, &ends);
+  ASSERT_TRUE(r.succeeded()) << r.input_error << r.message;
+  ASSERT_EQ(r.sections.size(), 4u);
+  for (const SectionResult& s : r.sections) EXPECT_EQ(s.end, SectionEnd::kTerminated) << s.message;
+  ASSERT_EQ(ends.ends.size(), 4u);
+  // Section 1: vertical rise for 10 s; section 2: 20 s of pitch-over at 0.5 deg/s;
+  // section 3: burn to 30,000 lb; section 4: coast to apogee (gamma = 0).
+  SSSP_EXPECT_CLOSE(ends.ends[0][state::kWeight], 100000.0 - 10.0 * 500.0, 1e-6, 0.0);
+  SSSP_EXPECT_CLOSE(ends.ends[2][state::kWeight], 30000.0, 1.0, 0.0);
+  SSSP_EXPECT_CLOSE(r.y_end[state::kFlightPathAngle], 0.0, 0.001, 0.0);
+  SSSP_EXPECT_CLOSE(r.t_end_s, 307.8, 1.0, 0.0);
+  EXPECT_GT(ends.ends[2][state::kDragLoss], 0.0);
+  EXPECT_GT(ends.ends[2][state::kGravityLoss], 1000.0);
+  EXPECT_GT(r.max_q_psf, 300.0);
+  EXPECT_LT(r.max_q_psf, 2000.0);
+  EXPECT_GT(ends.altitude_ft.back(), 300000.0);  // above the atmosphere at apogee
+  EXPECT_EQ(ends.q_psf.back(), 0.0);
+  // The ideal velocity is the rocket equation of the burn with the varying Isp bounded
+  // by its sea-level and vacuum values.
+  const double g0 = 32.174049, ln_ratio = std::log(100000.0 / 30000.0);
+  EXPECT_GT(ends.ends[2][state::kIdealVelocity], 260.0 * g0 * ln_ratio);
+  EXPECT_LT(ends.ends[2][state::kIdealVelocity], 300.0 * g0 * ln_ratio);
+}
+
+TEST(Flight, SameInputsGiveBitIdenticalFlights) {
+  const model::ParameterSet d = SingleStage();
+  const TrajectoryResult a = FlyTrajectory(d, FlightBudget{}, nullptr);
+  const TrajectoryResult b = FlyTrajectory(d, FlightBudget{}, nullptr);
+  EXPECT_EQ(a.y_end, b.y_end);
+  EXPECT_EQ(a.t_end_s, b.t_end_s);
+  EXPECT_EQ(a.derivative_evaluations, b.derivative_evaluations);
+}
+
+TEST(Flight, InputsThatCannotFlyAreReportedNotThrown) {
+  model::ParameterSet d(model::Block::kData1);  // WGH = 0: nothing to fly
+  const TrajectoryResult r = FlyTrajectory(d, FlightBudget{}, nullptr);
+  EXPECT_FALSE(r.succeeded());
+  EXPECT_NE(r.input_error.find("WGH"), std::string::npos) << r.input_error;
+}
+
+TEST(Flight, AtmosphereOutOfRangeEndsTheCaseAtAStepEnd) {
+  model::ParameterSet d = SingleStage();
+  // A two-point atmosphere up to 20,000 ft with no ceiling below it.
+  d.Set("XKA0", {}, 2.0);
+  d.Set("ALT", {1}, 0.0);
+  d.Set("ALT", {2}, 20000.0);
+  d.Set("PRS", {1}, 14.7);
+  d.Set("PRS", {2}, 6.75);
+  d.Set("VLS", {1}, 1116.0);
+  d.Set("VLS", {2}, 1037.0);
+  const TrajectoryResult r = FlyTrajectory(d, FlightBudget{}, nullptr);
+  EXPECT_EQ(r.failure, FlightFailure::kTableOutOfRange) << r.message;
+  EXPECT_NE(r.message.find("atmosphere"), std::string::npos) << r.message;
+}
+
+TEST(Flight, BudgetStopsARunawayCase) {
+  FlightBudget budget;
+  budget.max_derivative_evaluations = 50;
+  const TrajectoryResult r = FlyTrajectory(SingleStage(), budget, nullptr);
+  EXPECT_EQ(r.failure, FlightFailure::kBudget);
+}
+
+TEST(Flight, SteppingDoesNotDependOnTheRecorder) {
+  SectionEnds ends;
+  const model::ParameterSet d = SingleStage();
+  EXPECT_EQ(FlyTrajectory(d, FlightBudget{}, &ends).y_end,
+            FlyTrajectory(d, FlightBudget{}, nullptr).y_end);
+}
+
+}  // namespace
+}  // namespace sssp::trajectory
