@@ -1,12 +1,14 @@
 // Engine benchmarks: right-hand-side evaluations per second (the equations of
-// motion alone, the baseline every other figure is a ratio to), and the input
-// layer's decks read per second.
+// motion alone, the baseline every other figure is a ratio to; then the whole
+// vehicle model), the cost of one reference ascent (steps, evaluations, time),
+// and the input layer's decks read per second. scripts/bench prints the ratios.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
 #include "engine/input/deck.h"
 #include "engine/trajectory/equations_of_motion.h"
+#include "engine/trajectory/flight.h"
 
 namespace {
 
@@ -47,6 +49,61 @@ void BM_EquationsOfMotion(benchmark::State& bench) {
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_EquationsOfMotion);
+
+sssp::model::ParameterSet SingleStageDeck() {
+  return sssp::input::ReadDeckFile(std::filesystem::path(SSSP_SOURCE_DIR) / "studies" / "decks" /
+                                   "gtsm-single-stage.deck")
+      .cases[0]
+      .trajectory;
+}
+
+// One evaluation of the whole vehicle model (attitude, atmosphere, aerodynamics,
+// propulsion, equations of motion) in the mated ascent section.
+void BM_VehicleModel(benchmark::State& bench) {
+  const auto data1 = SingleStageDeck();
+  std::string error;
+  const auto inputs = sssp::trajectory::BuildTrajectoryInputs(data1, 0, {}, &error);
+  if (!inputs) {
+    bench.SkipWithError(error.c_str());
+    return;
+  }
+  sssp::trajectory::GtsmModel model(*inputs);
+  State y = AscentState(), dydt;
+  y[state::kRadius] = 20925741.0 + 40000.0;
+  y[state::kVelocity] = 2000.0;
+  y[state::kFlightPathAngle] = 60.0;
+  y[state::kWeight] = 60000.0;
+  model.BeginSection(3, 30.0, y);
+  for (auto _ : bench) {
+    model.Derivative(60.0, y, &dydt);
+    benchmark::DoNotOptimize(dydt);
+    y[state::kVelocity] += 1e-9;
+  }
+  bench.counters["rhs_per_s"] =
+      benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_VehicleModel);
+
+// The reference ascent: the shipped single-stage deck flown from the pad to apogee.
+void BM_ReferenceAscent(benchmark::State& bench) {
+  const auto data1 = SingleStageDeck();
+  std::int64_t evaluations = 0, steps = 0;
+  for (auto _ : bench) {
+    const auto result = sssp::trajectory::FlyTrajectory(data1, {}, nullptr);
+    if (!result.succeeded()) {
+      bench.SkipWithError(result.message.c_str());
+      return;
+    }
+    evaluations = result.derivative_evaluations;
+    steps = result.steps;
+    benchmark::DoNotOptimize(result.y_end);
+  }
+  bench.counters["rhs_evaluations"] = static_cast<double>(evaluations);
+  bench.counters["steps"] = static_cast<double>(steps);
+  bench.counters["ascents_per_s"] =
+      benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ReferenceAscent);
 
 void BM_ReadBaselineDeck(benchmark::State& bench) {
   const std::string text = sssp::input::ReadTextFile(std::filesystem::path(SSSP_SOURCE_DIR) /

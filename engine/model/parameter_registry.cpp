@@ -295,6 +295,13 @@ ParameterRegistry::ParameterRegistry() {
       LoadBlock(Block::kData2, parameters_data2(), "parameters_data2.csv");
   blocks_[static_cast<size_t>(Block::kData1)] =
       LoadBlock(Block::kData1, parameters_data1(), "parameters_data1.csv");
+  // Canonical names first, so an alias never shadows a name.
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    for (const ParameterSpec& spec : blocks_[b]) by_name_[b].emplace(spec.name, &spec);
+    for (const ParameterSpec& spec : blocks_[b]) {
+      for (const std::string& alias : spec.aliases) by_name_[b].emplace(alias, &spec);
+    }
+  }
 }
 
 const ParameterRegistry& ParameterRegistry::Get() {
@@ -303,16 +310,9 @@ const ParameterRegistry& ParameterRegistry::Get() {
 }
 
 const ParameterSpec* ParameterRegistry::Find(Block block, std::string_view name) const {
-  const std::string key = Upper(name);
-  for (const ParameterSpec& spec : blocks_[static_cast<size_t>(block)]) {
-    if (spec.name == key) return &spec;
-  }
-  for (const ParameterSpec& spec : blocks_[static_cast<size_t>(block)]) {
-    for (const std::string& alias : spec.aliases) {
-      if (alias == key) return &spec;
-    }
-  }
-  return nullptr;
+  const auto& index = by_name_[static_cast<size_t>(block)];
+  auto it = index.find(Upper(name));
+  return it == index.end() ? nullptr : it->second;
 }
 
 std::optional<Block> ParameterRegistry::BlockOf(std::string_view name) const {

@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace sssp::model {
@@ -110,6 +111,8 @@ class ParameterRegistry {
 
  private:
   std::array<std::vector<ParameterSpec>, 3> blocks_;
+  /// Upper-case name or alias -> parameter, per block (built once).
+  std::array<std::unordered_map<std::string, const ParameterSpec*>, 3> by_name_;
 };
 
 }  // namespace sssp::model

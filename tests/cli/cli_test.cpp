@@ -102,3 +102,36 @@ TEST(Cli, SchemaIsPrinted) {
 
 }  // namespace
 }  // namespace sssp
+
+namespace sssp {
+namespace {
+
+TEST(Cli, TrajectoryFliesADeckAloneAndWritesItsTimeHistory) {
+  const auto dir = testing::ScratchDir();
+  const auto csv = dir / "flight.csv";
+  CommandResult r = Sssp("trajectory " + (SourceDir() / "studies/decks/gtsm-single-stage.deck").string() +
+                         " --csv " + csv.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("flew 4 sections"), std::string::npos) << r.output;
+  const std::string text = Slurp(csv);
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_EQ(header.rfind("section,point,-1 absolute_time [s],0 section_time [s],", 0), 0u) << header;
+  EXPECT_NE(header.find(",8 altitude [ft],"), std::string::npos);
+  EXPECT_NE(header.find(",103 "), std::string::npos);
+  // Every section's start and end is a row.
+  size_t starts = 0, ends = 0;
+  for (size_t pos = 0; (pos = text.find(",start,", pos)) != std::string::npos; ++pos) ++starts;
+  for (size_t pos = 0; (pos = text.find(",end,", pos)) != std::string::npos; ++pos) ++ends;
+  EXPECT_EQ(starts, 4u);
+  EXPECT_EQ(ends, 4u);
+}
+
+TEST(Cli, TrajectoryThatCannotFlyExitsTwo) {
+  // The synthesis deck leaves WGH and thrust to the synthesis: alone it cannot fly.
+  CommandResult r = Sssp("trajectory " + (SourceDir() / "studies/decks/baseline-25klb.deck").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("WGH"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace sssp
