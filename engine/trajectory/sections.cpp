@@ -43,6 +43,7 @@ SectionSettings SectionSettingsFrom(const model::ParameterSet& d, int k, int fse
   s.control.step_s = d.Get("STEP", {k});
   s.control.min_step_s = d.Get("HMIN", {k});
   s.control.growth_factor = d.Get("HCOEF", {k});
+  s.control.reduction_factor = d.Get("RCOEF", {k});
   const std::array<double, 8> tol = {d.Get("TOL1", {k}), d.Get("TOL2", {k}), d.Get("TOL3", {k}),
                                      d.Get("TOL4", {k}), d.Get("TOL5", {k}), d.Get("TOL6", {k}),
                                      d.Get("TOL7", {k}), d.Get("TOL8", {k})};

@@ -16,8 +16,9 @@ namespace {
 const ParameterRegistry& R() { return ParameterRegistry::Get(); }
 
 TEST(ParameterRegistry, HoldsEveryNamelistNameOfTheOriginal) {
-  // NAMELIST/DATA1/, /DATA2/ and /DATA3/ of the original program (TRAJA, VEHDF, READY).
-  EXPECT_EQ(R().Parameters(Block::kData1).size(), 175u);
+  // NAMELIST/DATA1/, /DATA2/ and /DATA3/ of the original program (TRAJA, VEHDF, READY),
+  // plus RCOEF(K), which the manual describes and the original's NAMELIST lacks.
+  EXPECT_EQ(R().Parameters(Block::kData1).size(), 176u);
   EXPECT_EQ(R().Parameters(Block::kData2).size(), 57u);
   EXPECT_EQ(R().Parameters(Block::kData3).size(), 45u);
   for (const char* name : {"HANM", "RAD", "C2", "XKA2", "PT", "PDT", "TWD7", "ALT", "WOUT"}) {

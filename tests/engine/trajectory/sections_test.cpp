@@ -234,6 +234,9 @@ TEST(Sections, SettingsFromTheTrajectoryInput) {
   EXPECT_FALSE(s.control.fixed_step);
   EXPECT_TRUE(SectionSettingsFrom(d, 1, 1).control.fixed_step);
   EXPECT_EQ(SectionSettingsFrom(d, 1, 1).control.step_s, 2.0);
+  EXPECT_EQ(s.control.reduction_factor, 0.5);  // RCOEF: the original's halving
+  d.Set("RCOEF", {3}, 0.25);
+  EXPECT_EQ(SectionSettingsFrom(d, 3, 0).control.reduction_factor, 0.25);
 }
 
 }  // namespace
