@@ -6,8 +6,7 @@
 
 namespace sssp::testing {
 
-::testing::AssertionResult IsClose(double actual, double expected, double abs_tol,
-                                   double rel_tol) {
+::testing::AssertionResult IsClose(double actual, double expected, double abs_tol, double rel_tol) {
   if (std::isnan(actual) && std::isnan(expected)) return ::testing::AssertionSuccess();
   const double diff = std::fabs(actual - expected);
   const double allowed = abs_tol + rel_tol * std::fabs(expected);

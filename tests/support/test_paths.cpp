@@ -12,8 +12,8 @@ namespace sssp::testing {
 std::filesystem::path SourceDir() { return SSSP_SOURCE_DIR; }
 
 std::filesystem::path ReferenceFile(const std::string& relative) {
-  for (auto base : {SourceDir() / ".." / "shared" / "reference",
-                    SourceDir() / "shared" / "reference"}) {
+  for (auto base :
+       {SourceDir() / ".." / "shared" / "reference", SourceDir() / "shared" / "reference"}) {
     if (std::filesystem::exists(base / relative)) return base / relative;
   }
   return {};
@@ -28,8 +28,8 @@ std::filesystem::path ScratchDir() {
     if (c == '/') c = '_';
   }
   std::random_device seed;
-  auto dir = std::filesystem::temp_directory_path() /
-             ("sssp-" + name + "-" + std::to_string(seed()));
+  auto dir =
+      std::filesystem::temp_directory_path() / ("sssp-" + name + "-" + std::to_string(seed()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -41,7 +41,8 @@ CommandResult RunCommand(const std::string& command) {
   if (!pipe) return result;
   std::array<char, 4096> buffer;
   size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;

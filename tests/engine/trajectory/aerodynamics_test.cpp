@@ -19,29 +19,9 @@
 
 #include "engine/input/deck.h"
 #include "engine/model/parameter_registry.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/expect_close.h"
 #include "tests/support/test_paths.h"
-
-// Counts heap allocations so a test can assert that look-ups make none. Kept
-// out of line so that GCC does not pair an inlined free() with a
-// new-expression (-Wmismatched-new-delete).
-namespace {
-std::atomic<long> g_allocations{0};
-
-[[gnu::noinline]] void* CountedAllocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void Release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-[[gnu::noinline]] void* operator new(std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void* operator new[](std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { Release(p); }
 
 namespace sssp::trajectory {
 namespace {
@@ -693,7 +673,7 @@ TEST(SectionForcesTest, LookupsAndForcesDoNotAllocate) {
   AeroLookupHints hints;
   AeroLookupHint hint;
   double sink = 0.0;
-  const long before = g_allocations.load();
+  const long before = ::sssp::testing::AllocationCount();
   for (int n = 0; n < 1000; ++n) {
     const double m = 0.005 * n, a = -20.0 + 0.04 * n;
     sink += tables.LookupAxial(1 + n % 5, m, a, &hint).value;
@@ -701,7 +681,7 @@ TEST(SectionForcesTest, LookupsAndForcesDoNotAllocate) {
     sink += SectionForces(tables, section, 1 + n % 15, n % 2 == 0, 100.0, m, a, 1e4, &hints)
                 .axial_force_lb;
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(::sssp::testing::AllocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

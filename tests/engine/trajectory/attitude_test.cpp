@@ -18,29 +18,9 @@
 #include <vector>
 
 #include "engine/input/deck.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/expect_close.h"
 #include "tests/support/test_paths.h"
-
-// Counts heap allocations so a test can assert that evaluation makes none.
-// Kept out of line so that GCC does not pair an inlined free() with a
-// new-expression (-Wmismatched-new-delete).
-namespace {
-std::atomic<long> g_allocations{0};
-
-[[gnu::noinline]] void* CountedAllocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void Release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-[[gnu::noinline]] void* operator new(std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void* operator new[](std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { Release(p); }
 
 namespace sssp::trajectory {
 namespace {
@@ -1127,7 +1107,7 @@ TEST(AllocationTest, EvaluationAndSolversDoNotAllocate) {
     return 0.01 * alpha * Cos(sigma) - 0.02;
   };
   const SectionAttitude search = AlphaSearchSection();
-  const long before = g_allocations.load();
+  const long before = ::sssp::testing::AllocationCount();
   double sum = 0.0;
   for (int code = 1; code <= 31; ++code) {
     s.ALPC = code;
@@ -1138,7 +1118,7 @@ TEST(AllocationTest, EvaluationAndSolversDoNotAllocate) {
   }
   sum += SolveRollForGammaDot(s, 3.0, true, gamma_dot).roll_deg;
   sum += SolveAlphaForGammaDot(search, 0.0, 0.0, 1e-9, gamma_dot).alpha_deg;
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(::sssp::testing::AllocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sum));
 }
 

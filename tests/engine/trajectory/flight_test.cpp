@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "engine/input/deck.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/expect_close.h"
 #include "tests/support/test_paths.h"
 
@@ -32,7 +35,7 @@ class SectionEnds final : public FlightRecorder {
 
 TEST(Flight, SingleStageRocketFliesItsFourSections) {
   SectionEnds ends;
-  const TrajectoryResult r = FlyTrajectory(SingleStage(), FlightBudget{}, &ends);
+  const TrajectoryResult r = FlyTrajectory(SingleStage(), 0, FlightBudget{}, &ends);
   ASSERT_TRUE(r.succeeded()) << r.input_error << r.message;
   ASSERT_EQ(r.sections.size(), 4u);
   for (const SectionResult& s : r.sections) EXPECT_EQ(s.end, SectionEnd::kTerminated) << s.message;
@@ -58,8 +61,8 @@ TEST(Flight, SingleStageRocketFliesItsFourSections) {
 
 TEST(Flight, SameInputsGiveBitIdenticalFlights) {
   const model::ParameterSet d = SingleStage();
-  const TrajectoryResult a = FlyTrajectory(d, FlightBudget{}, nullptr);
-  const TrajectoryResult b = FlyTrajectory(d, FlightBudget{}, nullptr);
+  const TrajectoryResult a = FlyTrajectory(d, 0, FlightBudget{}, nullptr);
+  const TrajectoryResult b = FlyTrajectory(d, 0, FlightBudget{}, nullptr);
   EXPECT_EQ(a.y_end, b.y_end);
   EXPECT_EQ(a.t_end_s, b.t_end_s);
   EXPECT_EQ(a.derivative_evaluations, b.derivative_evaluations);
@@ -67,7 +70,7 @@ TEST(Flight, SameInputsGiveBitIdenticalFlights) {
 
 TEST(Flight, InputsThatCannotFlyAreReportedNotThrown) {
   model::ParameterSet d(model::Block::kData1);  // WGH = 0: nothing to fly
-  const TrajectoryResult r = FlyTrajectory(d, FlightBudget{}, nullptr);
+  const TrajectoryResult r = FlyTrajectory(d, 0, FlightBudget{}, nullptr);
   EXPECT_FALSE(r.succeeded());
   EXPECT_NE(r.input_error.find("WGH"), std::string::npos) << r.input_error;
 }
@@ -82,7 +85,7 @@ TEST(Flight, AtmosphereOutOfRangeEndsTheCaseAtAStepEnd) {
   d.Set("PRS", {2}, 6.75);
   d.Set("VLS", {1}, 1116.0);
   d.Set("VLS", {2}, 1037.0);
-  const TrajectoryResult r = FlyTrajectory(d, FlightBudget{}, nullptr);
+  const TrajectoryResult r = FlyTrajectory(d, 0, FlightBudget{}, nullptr);
   EXPECT_EQ(r.failure, FlightFailure::kTableOutOfRange) << r.message;
   EXPECT_NE(r.message.find("atmosphere"), std::string::npos) << r.message;
 }
@@ -90,15 +93,41 @@ TEST(Flight, AtmosphereOutOfRangeEndsTheCaseAtAStepEnd) {
 TEST(Flight, BudgetStopsARunawayCase) {
   FlightBudget budget;
   budget.max_derivative_evaluations = 50;
-  const TrajectoryResult r = FlyTrajectory(SingleStage(), budget, nullptr);
+  const TrajectoryResult r = FlyTrajectory(SingleStage(), 0, budget, nullptr);
   EXPECT_EQ(r.failure, FlightFailure::kBudget);
+}
+
+TEST(Flight, TheVehicleModelDoesNotAllocateInAStep) {
+  std::string error;
+  const auto inputs = BuildTrajectoryInputs(SingleStage(), 0, SolidMotors{}, &error);
+  ASSERT_TRUE(inputs) << error;
+  GtsmModel model(*inputs);
+  State y = inputs->initial.state;
+  State dydt;
+  {  // the counter sees allocations at all
+    const long before = ::sssp::testing::AllocationCount();
+    auto probe = std::make_unique<int>(1);
+    EXPECT_GT(::sssp::testing::AllocationCount(), before);
+  }
+  for (int k = 1; k <= 4; ++k) {
+    model.BeginSection(k, 10.0 * k, y);
+    ASSERT_TRUE(model.Finalize(10.0 * k, y));
+    const long before = ::sssp::testing::AllocationCount();
+    for (int i = 0; i < 100; ++i) {
+      y[state::kVelocity] += 10.0;
+      y[state::kRadius] += 100.0;
+      model.Derivative(10.0 * k + 0.1 * i, y, &dydt);
+      model.Finalize(10.0 * k + 0.1 * i, y);
+    }
+    EXPECT_EQ(::sssp::testing::AllocationCount() - before, 0) << "section " << k;
+  }
 }
 
 TEST(Flight, SteppingDoesNotDependOnTheRecorder) {
   SectionEnds ends;
   const model::ParameterSet d = SingleStage();
-  EXPECT_EQ(FlyTrajectory(d, FlightBudget{}, &ends).y_end,
-            FlyTrajectory(d, FlightBudget{}, nullptr).y_end);
+  EXPECT_EQ(FlyTrajectory(d, 0, FlightBudget{}, &ends).y_end,
+            FlyTrajectory(d, 0, FlightBudget{}, nullptr).y_end);
 }
 
 }  // namespace

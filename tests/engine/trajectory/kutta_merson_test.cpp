@@ -12,28 +12,8 @@
 #include <new>
 #include <numbers>
 
+#include "tests/support/allocation_counter.h"
 #include "tests/support/expect_close.h"
-
-// Counts heap allocations so a test can assert that stepping makes none.
-// The replacements are kept out of line so that GCC does not pair an inlined
-// free() with a new-expression (-Wmismatched-new-delete).
-namespace {
-std::atomic<long> g_allocations{0};
-
-[[gnu::noinline]] void* CountedAllocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void Release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-[[gnu::noinline]] void* operator new(std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void* operator new[](std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { Release(p); }
 
 namespace sssp::trajectory {
 namespace {
@@ -704,7 +684,7 @@ TEST(KuttaMersonIntegrator, SteppingDoesNotAllocate) {
   KuttaMersonIntegrator<4> integrator(kepler, Control<4>(1e-8, 1e-10));
   Vec<4> state(1.0, 0.0, 0.0, 1.2);
   double t = 0.0, h = 0.1;
-  const long before = g_allocations.load();
+  const long before = ::sssp::testing::AllocationCount();
   for (int i = 0; i < 1000; ++i) {
     const StepResult<4> r = integrator.Step(t, &state, h);
     if (!r.succeeded()) break;
@@ -712,7 +692,7 @@ TEST(KuttaMersonIntegrator, SteppingDoesNotAllocate) {
     h = r.next_step_s;
   }
   integrator.StepOfSize(t, &state, 0.01);
-  const long after = g_allocations.load();
+  const long after = ::sssp::testing::AllocationCount();
   EXPECT_EQ(after - before, 0);
   EXPECT_GT(integrator.statistics().steps_taken, 1000);
 }

@@ -16,27 +16,8 @@
 #include <numbers>
 
 #include "engine/model/case_input.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/expect_close.h"
-
-// Counts heap allocations so a test can assert that evaluating makes none.
-// Out of line so that GCC does not pair an inlined free() with a new-expression.
-namespace {
-std::atomic<long> g_allocations{0};
-
-[[gnu::noinline]] void* CountedAllocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void Release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-[[gnu::noinline]] void* operator new(std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void* operator new[](std::size_t size) { return CountedAllocate(size); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { Release(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { Release(p); }
 
 namespace sssp::trajectory {
 namespace {
@@ -715,7 +696,7 @@ TEST(PropulsionTest, EvaluateDoesNotAllocate) {
                                         Simpo(8, 1.0e6, 450.0, 380.0, 3.0), TableSection(101)};
   int hint = 0;
   double sum = 0.0;
-  const long before = g_allocations.load();
+  const long before = ::sssp::testing::AllocationCount();
   for (const SectionPropulsion& s : sections) {
     for (double t = 0.0; t < 40.0; t += 0.5) {
       PropulsionState state = TableState(t, kMidPressure_psia);
@@ -725,7 +706,7 @@ TEST(PropulsionTest, EvaluateDoesNotAllocate) {
       sum += Evaluate(s, tables, state).thrust_lb;
     }
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(::sssp::testing::AllocationCount(), before);
   EXPECT_GT(sum, 0.0);
 }
 
