@@ -89,7 +89,7 @@ void BM_ReferenceAscent(benchmark::State& bench) {
   const auto data1 = SingleStageDeck();
   std::int64_t evaluations = 0, steps = 0;
   for (auto _ : bench) {
-    const auto result = sssp::trajectory::FlyTrajectory(data1, {}, nullptr);
+    const auto result = sssp::trajectory::FlyTrajectory(data1, 0, {}, nullptr);
     if (!result.succeeded()) {
       bench.SkipWithError(result.message.c_str());
       return;

@@ -307,11 +307,12 @@ bool GtsmModel::Finalize(double t_s, const State& y) {
   return ok && dydt.allFinite();
 }
 
-TrajectoryResult FlyTrajectory(const model::ParameterSet& data1, const FlightBudget& budget,
-                               FlightRecorder* recorder) {
+TrajectoryResult FlyTrajectory(const model::ParameterSet& data1, int fsec,
+                               const FlightBudget& budget, FlightRecorder* recorder) {
   TrajectoryResult result;
   std::string error;
-  std::optional<TrajectoryInputs> inputs = BuildTrajectoryInputs(data1, 0, SolidMotors{}, &error);
+  std::optional<TrajectoryInputs> inputs =
+      BuildTrajectoryInputs(data1, fsec, SolidMotors{}, &error);
   if (!inputs) {
     result.input_error = error;
     return result;

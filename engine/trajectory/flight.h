@@ -120,9 +120,10 @@ struct TrajectoryResult {
   double max_q_psf = 0.0;
 };
 
-/// Flies sections 1..SEC of $DATA1 as given; `recorder` (may be null) sees
-/// every printed point.
-TrajectoryResult FlyTrajectory(const model::ParameterSet& data1, const FlightBudget& budget,
-                               FlightRecorder* recorder);
+/// Flies sections 1..SEC of $DATA1 as given, with fixed steps through section
+/// `fsec` ($DATA2 FSEC; 0 for none); `recorder` (may be null) sees every
+/// printed point.
+TrajectoryResult FlyTrajectory(const model::ParameterSet& data1, int fsec,
+                               const FlightBudget& budget, FlightRecorder* recorder);
 
 }  // namespace sssp::trajectory

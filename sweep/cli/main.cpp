@@ -95,7 +95,8 @@ class CsvRecorder final : public sssp::trajectory::FlightRecorder {
   std::ostream& out_;
 };
 
-// Flies the $DATA1 sections of each case as given (no synthesis).
+// Flies the $DATA1 sections of each case as given (no synthesis; $DATA2 FSEC
+// still fixes the step through its section).
 int FlyTrajectories(const std::string& file, const std::string& csv_path) {
   std::vector<Diagnostic> warnings;
   auto cases = sssp::input::ReadCasesFile(file, &warnings);
@@ -113,8 +114,10 @@ int FlyTrajectories(const std::string& file, const std::string& csv_path) {
   for (size_t c = 0; c < cases.size(); ++c) {
     std::optional<CsvRecorder> recorder;
     if (!csv_path.empty()) recorder.emplace(csv);
-    const auto result = sssp::trajectory::FlyTrajectory(
-        cases[c].trajectory, sssp::trajectory::FlightBudget{}, recorder ? &*recorder : nullptr);
+    const int fsec = static_cast<int>(cases[c].synthesis.Get("FSEC") + 0.1);
+    const auto result =
+        sssp::trajectory::FlyTrajectory(cases[c].trajectory, fsec, sssp::trajectory::FlightBudget{},
+                                        recorder ? &*recorder : nullptr);
     std::ostream& report = csv_path.empty() || csv_path == "-" ? std::cerr : std::cout;
     report << "case " << c + 1 << " \"" << cases[c].title << "\": ";
     if (!result.input_error.empty()) {
