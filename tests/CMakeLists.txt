@@ -23,8 +23,8 @@ sssp_test(cli_test
   LIBS sssp_engine LABELS cli)
 
 
-# Physics subsystems register their own tests (tests/engine/<subsystem>/CMakeLists.txt).
-foreach(subsystem earth atmosphere trajectory)
+# Engine subsystems register their own tests (tests/engine/<subsystem>/CMakeLists.txt).
+foreach(subsystem math earth atmosphere trajectory)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/engine/${subsystem}/CMakeLists.txt)
     add_subdirectory(engine/${subsystem})
   endif()

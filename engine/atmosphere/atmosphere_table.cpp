@@ -7,15 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/math/interval_search.h"
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::atmosphere {
 namespace {
-
-// Steps the hinted search walks before it falls back to bisection: a
-// trajectory step moves at most an interval or two, and the walk must stay
-// bounded whatever the hint.
-constexpr int kMaxHintWalk = 4;
 
 std::string Number(double value) {
   std::ostringstream out;
@@ -141,25 +137,6 @@ AtmosphereTable::AtmosphereTable(std::span<const double> altitude_ft,
   *this = std::move(*table);
 }
 
-int AtmosphereTable::FindInterval(double altitude_ft, int start) const {
-  const int last = point_count() - 2;  // index of the last interval
-  int i = std::clamp(start, 0, last);
-  for (int step = 0; step <= kMaxHintWalk; ++step) {
-    // The caller has checked ALT(1) <= h <= ALT(n), so i > 0 when h < ALT(i).
-    if (altitude_ft < altitude_ft_[static_cast<size_t>(i)]) {
-      --i;
-    } else if (i < last && altitude_ft >= altitude_ft_[static_cast<size_t>(i) + 1]) {
-      ++i;
-    } else {
-      return i;
-    }
-  }
-  // Far from the hint: bisection for the last point not above h.
-  const auto above = std::upper_bound(altitude_ft_.begin(), altitude_ft_.end(), altitude_ft);
-  const int index = static_cast<int>(above - altitude_ft_.begin()) - 1;
-  return std::clamp(index, 0, last);
-}
-
 AtmosphereSample AtmosphereTable::Sample(double altitude_ft, int* bracket_hint) const {
   AtmosphereSample sample;
   if (!std::isfinite(altitude_ft)) {
@@ -174,7 +151,8 @@ AtmosphereSample AtmosphereTable::Sample(double altitude_ft, int* bracket_hint) 
     sample.status = AtmosphereStatus::kOutOfRange;
     return sample;
   }
-  const int i = FindInterval(altitude_ft, bracket_hint != nullptr ? *bracket_hint : 0);
+  const int i =
+      math::FindInterval(altitude_ft_, altitude_ft, bracket_hint != nullptr ? *bracket_hint : 0);
   if (bracket_hint != nullptr) *bracket_hint = i;
   const auto k = static_cast<size_t>(i);
   const double h0 = altitude_ft_[k];

@@ -131,9 +131,6 @@ class AtmosphereTable {
 
  private:
   AtmosphereTable() = default;
-  /// The interval index i (0-based, 0 <= i <= n-2) containing h, which must be
-  /// within [ALT(1), ALT(XKA0)]; `start` is a guess.
-  int FindInterval(double altitude_ft, int start) const;
 
   std::vector<double> altitude_ft_;
   std::vector<double> pressure_psia_;

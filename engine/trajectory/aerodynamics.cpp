@@ -10,15 +10,11 @@
 #include <string_view>
 #include <utility>
 
+#include "engine/math/interval_search.h"
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::trajectory {
 namespace {
-
-// Intervals the hinted search walks before it falls back to bisection: one
-// trajectory step moves an interval or two, and the walk must stay bounded
-// whatever the hint.
-constexpr int kMaxHintWalk = 4;
 
 std::string Number(double value) {
   std::ostringstream out;
@@ -176,26 +172,6 @@ bool BuildTable(const RawTable& raw, std::span<const double> sizes, AeroAxis axi
   return true;
 }
 
-// The zero-based interval k, 0 <= k <= count-2, with x[k] <= v < x[k+1], or
-// the last interval for v == x[count-1]; v must lie within [x[0], x[count-1]].
-// Unique, so the hint `start` changes only the cost of the search.
-int FindInterval(std::span<const double> x, int count, double v, int start) {
-  const int last = count - 2;
-  int k = std::clamp(start, 0, last);
-  for (int step = 0; step <= kMaxHintWalk; ++step) {
-    if (v < x[static_cast<size_t>(k)]) {
-      --k;  // k > 0 here since v >= x[0]
-    } else if (k < last && v >= x[static_cast<size_t>(k) + 1]) {
-      ++k;
-    } else {
-      return k;
-    }
-  }
-  const auto end = x.begin() + count;
-  const int above = static_cast<int>(std::upper_bound(x.begin(), end, v) - x.begin());
-  return std::clamp(above - 1, 0, last);
-}
-
 void CheckSetNumber(int set) {
   if (set < 1 || set > kAeroTableSets) {
     throw std::out_of_range("aerodynamic table set " + std::to_string(set) + " is outside 1.." +
@@ -276,9 +252,12 @@ AeroCoefficient AeroTables::Lookup(AeroAxis axis, int set, double mach, double a
     result.out_of_range = true;
     return result;
   }
-  const int i = FindInterval(table.mach, nm, mach, hint != nullptr ? hint->mach_interval : 0);
+  const int i =
+      math::FindInterval(std::span<const double>(table.mach).first(static_cast<size_t>(nm)), mach,
+                         hint != nullptr ? hint->mach_interval : 0);
   const int j =
-      FindInterval(table.alpha_deg, na, alpha_deg, hint != nullptr ? hint->alpha_interval : 0);
+      math::FindInterval(std::span<const double>(table.alpha_deg).first(static_cast<size_t>(na)),
+                         alpha_deg, hint != nullptr ? hint->alpha_interval : 0);
   if (hint != nullptr) {
     hint->mach_interval = i;
     hint->alpha_interval = j;

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include "engine/math/interval_search.h"
+
 namespace sssp::trajectory {
 namespace {
 
@@ -55,16 +57,12 @@ bool LimitsAxialLoad(SimpoOption option) {
          option == SimpoOption::kSeaLevelThrustAxialLoadLimit;
 }
 
-// Interval of a strictly increasing table containing t, time[0] <= t <=
-// time[n-1]: the i (1 <= i <= n-1) with time[i-1] <= t < time[i], or n-1 at
-// t = time[n-1]. The hint is a starting guess only, so the answer does not
-// depend on it.
+// Interval of the table containing t, time[0] <= t <= time[n-1], one-based as
+// the original: the i (1 <= i <= n-1) with time[i-1] <= t < time[i], or n-1 at
+// t = time[n-1]. The hint is a starting guess only.
 int FindInterval(const ThrustTable& table, double t_s, int hint) {
-  const int n = table.points;
-  int i = (hint >= 1 && hint <= n - 1) ? hint : 1;
-  while (i > 1 && t_s < table.time_s[static_cast<size_t>(i - 1)]) --i;
-  while (i < n - 1 && t_s >= table.time_s[static_cast<size_t>(i)]) ++i;
-  return i;
+  const std::span<const double> time(table.time_s.data(), static_cast<size_t>(table.points));
+  return math::FindInterval(time, t_s, hint - 1) + 1;
 }
 
 double Interpolate(const std::array<double, kThrustTableMaxPoints>& values, int i, double f) {
