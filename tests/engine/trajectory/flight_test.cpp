@@ -132,3 +132,71 @@ TEST(Flight, SteppingDoesNotDependOnTheRecorder) {
 
 }  // namespace
 }  // namespace sssp::trajectory
+
+namespace sssp::trajectory {
+namespace {
+
+// The reference run's ascent through staging, flown alone: the deck
+// ../shared/reference/trial-25klb/trial-25klb.deck with the values the
+// original's synthesis supplied on its converged pass, as its listing
+// (original-listing.txt, lines 1116-1276) prints them: liftoff weight
+// 2,519,442 lb, weight flow 8,398.1214 lb/s at Isp 450 s vacuum / 390 s sea
+// level, booster and orbiter wing areas 4,687.70 and 2,451.49 ft^2, the
+// converged pitch-rate factor PITX = 1.0683794, the booster burnout weight
+// 839,818.02 lb and the orbiter gross weight 468,606.82 lb.
+TEST(Flight, ReproducesTheReferenceAscentThroughStaging) {
+  const auto deck = testing::ReferenceFile("trial-25klb/trial-25klb.deck");
+  if (deck.empty()) GTEST_SKIP() << "no ../shared/reference beside the checkout";
+  model::ParameterSet d = input::ReadDeckFile(deck).cases[0].trajectory;
+  d.Set("SEC", {}, 3.0);
+  d.Set("WGH", {}, 2519442.0);
+  for (int k : {1, 2}) {
+    d.Set("TWC", {k}, 6.0);
+    d.Set("TWD11", {k}, 8398.1214 * 450.0);
+    d.Set("TWD12", {k}, 450.0);
+    d.Set("TWD13", {k}, 390.0);
+    d.Set("ALPC", {k}, 8.0);
+    d.Set("PITX", {k}, 1.0683794);
+  }
+  for (int k = 1; k <= 3; ++k) {
+    d.Set("AREF2", {k}, 4687.70);
+    d.Set("AREF3", {k}, 4687.70);
+    d.Set("AREF2", {k + 3}, 2451.49);
+    d.Set("AREF3", {k + 3}, 2451.49);
+  }
+  d.Set("STGC", {2}, 7.0);
+  d.Set("STGD", {2}, -1.0);
+  d.Set("STGT", {2}, 1.0);
+  d.Set("STGV", {2}, 839818.02);
+  d.Set("JETW", {3}, -468606.82);
+  // The 32-bit and 64-bit runs of the original differ by about 3 ppm: below that,
+  // agreement means nothing (shared/reference/README.md). We agree to 1.3 ppm or
+  // better; the inputs above carry 6 to 8 printed digits.
+  constexpr double kFloor = 3e-6;
+  SectionEnds ends;
+  const TrajectoryResult r = FlyTrajectory(d, /*fsec=*/1, FlightBudget{}, &ends);
+  ASSERT_TRUE(r.succeeded()) << r.input_error << r.message;
+  ASSERT_EQ(ends.ends.size(), 3u);
+  // End of section 1 (t = 20 s, fixed 2 s steps): listing line 1146.
+  const State& s1 = ends.ends[0];
+  SSSP_EXPECT_CLOSE(ends.altitude_ft[0], 2134.2042, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(s1[state::kVelocity], 226.13943, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(s1[state::kFlightPathAngle], 79.358128, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(s1[state::kWeight], 2351479.6, 0.0, 1e-7);
+  // End of section 2 (booster burnout on weight): listing line 1218.
+  const State& s2 = ends.ends[1];
+  SSSP_EXPECT_CLOSE(ends.altitude_ft[1], 229248.41, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(s2[state::kVelocity], 11255.523, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(s2[state::kFlightPathAngle], 6.8141812, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(s2[state::kIdealVelocity], 15476.246, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.q_psf[1], 11.168820, 0.0, kFloor);
+  // Staging, the end of section 3 (2 s coast): listing line 1262.
+  SSSP_EXPECT_CLOSE(ends.altitude_ft[2], 231866.77, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.ends[2][state::kVelocity], 11247.960, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.q_psf[2], 9.9933016, 0.0, kFloor);
+  // The staging jettison leaves the orbiter.
+  SSSP_EXPECT_CLOSE(r.y_end[state::kWeight], 468606.82, 1e-6, 0.0);
+}
+
+}  // namespace
+}  // namespace sssp::trajectory
