@@ -43,7 +43,11 @@ void InertialVelocity(const earth::EarthConstants& earth, const State& y, double
   // The original floors the speed at 1e-7 ft/s before dividing (EQTNL 2618).
   const double speed = std::max(std::sqrt(east * east + north * north + up * up), 1e-7);
   *speed_ft_per_s = speed;
-  *flight_path_angle_deg = std::asin(std::clamp(up / speed, -1.0, 1.0)) * kDegPerRad;
+  // The original's guarded arcsine snaps to +-90 deg at |sin| >= 0.9999999 (QARG).
+  const double s = up / speed;
+  *flight_path_angle_deg = s >= 0.9999999    ? 90.0
+                           : s <= -0.9999999 ? -90.0
+                                             : std::asin(s) * kDegPerRad;
 }
 
 void StateDerivative(const MotionConstants& c, double t_s, const State& y,

@@ -34,6 +34,8 @@ std::optional<TrajectoryInputs> BuildTrajectoryInputs(const model::ParameterSet&
   auto initial = ComputeInitialConditions(d, &why);
   if (!initial) return fail("initial conditions: " + why);
   in.initial = *initial;
+  in.geometry = BuildGeometrySetUp(d, in.initial.state, &why);
+  if (!in.geometry) return fail("targeting and radar geometry: " + why);
   in.section_count = static_cast<int>(d.Get("SEC") + 0.1);
   if (in.section_count < 1 || in.section_count > kMaxSections) {
     return fail("SEC must be 1 to 15 sections");
@@ -42,6 +44,8 @@ std::optional<TrajectoryInputs> BuildTrajectoryInputs(const model::ParameterSet&
     const size_t i = static_cast<size_t>(k - 1);
     in.sections[i] = SectionSettingsFrom(d, k, fsec);
     in.section_attitude[i] = SectionAttitudeFromInput(d, k);
+    in.section_geometry[i] = GeometrySectionSettingsFrom(d, k);
+    in.section_orbit[i] = OrbitOutputSettingsFrom(d, k, in.initial.state[state::kRadius]);
     auto aero_k = SectionAero::FromTrajectoryInput(d, k, &why);
     SectionPropulsionBuild propulsion = MakeSectionPropulsion(d, k, in.thrust, solids);
     if (k > in.section_count) continue;  // only the sections flown must be usable
@@ -52,6 +56,7 @@ std::optional<TrajectoryInputs> BuildTrajectoryInputs(const model::ParameterSet&
     in.section_propulsion[i] = propulsion.section;
     if (!in.section_attitude[i].IsValid(&why)) return fail(where + why);
     if (!in.sections[i].control.IsValid(&why)) return fail(where + why);
+    if (!in.section_orbit[i].IsValid(&why)) return fail(where + why);
   }
   return in;
 }
@@ -276,11 +281,19 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
     if (std::fabs(horizontal) < 1e-7) {
       z[65] = 0.0;
     } else {
-      z[65] = std::acos(std::clamp(north / horizontal, -1.0, 1.0)) * kDegPerRad;
+      // The original's guarded arccosine snaps at |cos| >= 0.9999999 (QARG).
+      const double c = north / horizontal;
+      z[65] = c >= 0.9999999 ? 0.0 : c <= -0.9999999 ? 180.0 : std::acos(c) * kDegPerRad;
       if (east < 0.0) z[65] = 360.0 - z[65];
     }
   }
   z[92] = atmosphere::LogDynamicPressure(now_.q_psf, altitude, y[state::kVelocity]);
+  // The optional groups: orbital elements, impact point, orbit targeting (ORB,
+  // HANM); downrange, cross range, radar, vectors, target site (CRGF, WOUT, ZOUT).
+  ComputeOrbitOutputs(in_.motion, in_.section_orbit[i], t_s, y, &z);
+  GeometryInputs geometry_inputs;
+  geometry_inputs.azimuth_rate_deg_per_s = (*dydt)[state::kAzimuth];
+  ComputeGeometryOutputs(*in_.geometry, in_.section_geometry[i], t_s, y, geometry_inputs, &z);
   return ok;
 }
 

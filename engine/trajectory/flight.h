@@ -16,7 +16,9 @@
 #include "engine/trajectory/aerodynamics.h"
 #include "engine/trajectory/attitude.h"
 #include "engine/trajectory/equations_of_motion.h"
+#include "engine/trajectory/geometry_outputs.h"
 #include "engine/trajectory/initial_conditions.h"
+#include "engine/trajectory/orbit_outputs.h"
 #include "engine/trajectory/output_parameters.h"
 #include "engine/trajectory/propulsion.h"
 #include "engine/trajectory/sections.h"
@@ -39,6 +41,9 @@ struct TrajectoryInputs {
   std::array<SectionAero, kMaxSections> section_aero;
   std::array<SectionPropulsion, kMaxSections> section_propulsion;
   std::array<SectionAttitude, kMaxSections> section_attitude;
+  std::optional<GeometrySetUp> geometry;  ///< launch point, targets, J frame; always set
+  std::array<GeometrySectionSettings, kMaxSections> section_geometry;  ///< WOUT, target block
+  std::array<OrbitOutputSettings, kMaxSections> section_orbit;         ///< ORB, HANM ...
 };
 
 /// Builds the inputs from a $DATA1 set. `fsec` is $DATA2 FSEC (0 when the

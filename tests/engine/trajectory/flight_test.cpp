@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
 
 #include "engine/input/deck.h"
@@ -196,6 +197,36 @@ TEST(Flight, ReproducesTheReferenceAscentThroughStaging) {
   SSSP_EXPECT_CLOSE(ends.q_psf[2], 9.9933016, 0.0, kFloor);
   // The staging jettison leaves the orbiter.
   SSSP_EXPECT_CLOSE(r.y_end[state::kWeight], 468606.82, 1e-6, 0.0);
+}
+
+}  // namespace
+}  // namespace sssp::trajectory
+
+namespace sssp::trajectory {
+namespace {
+
+TEST(Flight, OrbitOutputsOnRequestAndTheImpactPointOfTheCoast) {
+  model::ParameterSet d = SingleStage();
+  d.Set("ORB", {4}, 3.0);  // conic elements and the spherical impact point in the coast
+  class LastOutputs final : public FlightRecorder {
+   public:
+    void Record(Point, int section, double, const State&, const FlightModel& model) override {
+      if (section != 4) return;
+      for (int code : {73, 84, 87, 100}) last[code] = model.Output(code);
+    }
+    std::map<int, double> last;
+  } recorder;
+  const TrajectoryResult r = FlyTrajectory(d, 0, FlightBudget{}, &recorder);
+  ASSERT_TRUE(r.succeeded()) << r.message;
+  EXPECT_GT(recorder.last[73], 0.0);  // eccentricity of the suborbital ellipse
+  EXPECT_LT(recorder.last[73], 1.0);
+  EXPECT_GT(recorder.last[100], 600000.0);  // apogee altitude, ft: about where the coast ends
+  EXPECT_NE(recorder.last[84], 0.0);        // impact latitude
+  EXPECT_GT(recorder.last[87], 100.0);      // time to impact, s, from apogee
+  // Without ORB nothing of the group is computed.
+  const TrajectoryResult plain = FlyTrajectory(SingleStage(), 0, FlightBudget{}, &recorder);
+  ASSERT_TRUE(plain.succeeded());
+  EXPECT_EQ(plain.y_end, r.y_end);  // outputs do not change the flight
 }
 
 }  // namespace
