@@ -145,9 +145,11 @@ namespace {
 // level, booster and orbiter wing areas 4,687.70 and 2,451.49 ft^2, the
 // converged pitch-rate factor PITX = 1.0683794, the booster burnout weight
 // 839,818.02 lb and the orbiter gross weight 468,606.82 lb.
-TEST(Flight, ReproducesTheReferenceAscentThroughStaging) {
+// The trial deck's $DATA1 with what the original's synthesis supplied for the
+// booster sections 1-3 (see below), or nullopt without ../shared/reference.
+std::optional<model::ParameterSet> ReferenceAscentToStaging() {
   const auto deck = testing::ReferenceFile("trial-25klb/trial-25klb.deck");
-  if (deck.empty()) GTEST_SKIP() << "no ../shared/reference beside the checkout";
+  if (deck.empty()) return std::nullopt;
   model::ParameterSet d = input::ReadDeckFile(deck).cases[0].trajectory;
   d.Set("SEC", {}, 3.0);
   d.Set("WGH", {}, 2519442.0);
@@ -170,6 +172,13 @@ TEST(Flight, ReproducesTheReferenceAscentThroughStaging) {
   d.Set("STGT", {2}, 1.0);
   d.Set("STGV", {2}, 839818.02);
   d.Set("JETW", {3}, -468606.82);
+  return d;
+}
+
+TEST(Flight, ReproducesTheReferenceAscentThroughStaging) {
+  auto reference = ReferenceAscentToStaging();
+  if (!reference) GTEST_SKIP() << "no ../shared/reference beside the checkout";
+  model::ParameterSet& d = *reference;
   // The 32-bit and 64-bit runs of the original differ by about 3 ppm: below that,
   // agreement means nothing (shared/reference/README.md). We agree to 1.3 ppm or
   // better; the inputs above carry 6 to 8 printed digits.
@@ -227,6 +236,65 @@ TEST(Flight, OrbitOutputsOnRequestAndTheImpactPointOfTheCoast) {
   const TrajectoryResult plain = FlyTrajectory(SingleStage(), 0, FlightBudget{}, &recorder);
   ASSERT_TRUE(plain.succeeded());
   EXPECT_EQ(plain.y_end, r.y_end);  // outputs do not change the flight
+}
+
+}  // namespace
+}  // namespace sssp::trajectory
+
+namespace sssp::trajectory {
+namespace {
+
+// The orbiter's half of the reference ascent (listing lines 1336-1460): the
+// 2 s coast of section 4, then linear-cotangent steering (ALPC 19) from
+// psi_1 = 90 - gamma_0 + SALP(5) to PSIDT(5) at t_f, with the converged GIS
+// block 2 controls PSIDT(5) = 125.71707 deg and SALP(5) = -45.05784 deg and
+// the LCS duration ALPDT(5) = 226.50742 s (recovered from the listing's pitch
+// angles: cot psi is linear in time, and its printed values fix K1, K2 to 7
+// digits); the orbiter flow 1,457.8819 lb/s at Isp 450 s (SIMPO 6 with the
+// 10/10/3 g limits of TWD14), section 5 for 100 s, 6 to 3 g axial load (33),
+// 7 to 25,568 ft/s inertial velocity (41, as TRAJC sets STGC(7)).
+TEST(Flight, ReproducesTheReferenceAscentToInjection) {
+  auto reference = ReferenceAscentToStaging();
+  if (!reference) GTEST_SKIP() << "no ../shared/reference beside the checkout";
+  model::ParameterSet& d = *reference;
+  d.Set("SEC", {}, 7.0);
+  for (int k = 4; k <= 7; ++k) {
+    d.Set("AREF2", {k}, 2451.49);
+    d.Set("AREF3", {k}, 2451.49);
+  }
+  for (int k : {5, 6, 7}) {
+    d.Set("TWC", {k}, 6.0);
+    d.Set("TWD11", {k}, 1457.8819 * 450.0);
+    d.Set("TWD12", {k}, 450.0);
+    d.Set("TWD13", {k}, 390.0);
+  }
+  d.Set("PSIDT", {5}, 125.71707);
+  d.Set("SALP", {5}, -45.05784);
+  d.Set("ALPDT", {5}, 226.50742);
+  // The compiled ascent profile ends section 7 on inertial velocity (TRAJC).
+  d.Set("STGC", {7}, 41.0);
+  d.Set("STGT", {7}, 1.0);
+  constexpr double kFloor = 3e-6;  // as in the staging test
+  SectionEnds ends;
+  const TrajectoryResult r = FlyTrajectory(d, /*fsec=*/1, FlightBudget{}, &ends);
+  ASSERT_TRUE(r.succeeded()) << r.input_error << r.message;
+  ASSERT_EQ(ends.ends.size(), 7u);
+  for (const SectionResult& s : r.sections) EXPECT_EQ(s.end, SectionEnd::kTerminated) << s.message;
+  // End of section 5 (t = 314.53779 s): listing line 1366.
+  SSSP_EXPECT_CLOSE(ends.altitude_ft[4], 416721.96, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.ends[4][state::kVelocity], 15436.164, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.ends[4][state::kWeight], 322818.63, 0.0, kFloor);
+  // End of section 6 on 3 g axial load (t = 385.97423 s): line 1410.
+  SSSP_EXPECT_CLOSE(r.sections.size() >= 6 ? ends.ends[5][state::kWeight] : 0.0, 218672.73, 0.0,
+                    kFloor);
+  SSSP_EXPECT_CLOSE(ends.altitude_ft[5], 572749.53, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.ends[5][state::kVelocity], 20722.995, 0.0, kFloor);
+  // Injection, the end of section 7 at 25,568 ft/s inertial (t = 426.15032 s): line 1454.
+  SSSP_EXPECT_CLOSE(ends.altitude_ft[6], 607628.16, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.ends[6][state::kVelocity], 24192.351, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.ends[6][state::kWeight], 167291.15, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(r.t_end_s, 426.15032, 0.0, kFloor);
+  SSSP_EXPECT_CLOSE(ends.ends[6][state::kIdealVelocity], 30389.326, 0.0, kFloor);
 }
 
 }  // namespace
