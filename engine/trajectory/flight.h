@@ -73,7 +73,9 @@ class GtsmModel final : public FlightModel {
   double max_q_time_s() const { return max_q_time_s_; }
 
  private:
-  // One evaluation of the model at (t, y); fills outputs_ when `record`.
+  // One evaluation of the model at (t, y). At the end of a step (`end_of_step`) it
+  // also fills every output parameter and returns false when a table argument is
+  // out of range there.
   bool Evaluate(double t_s, const State& y, bool end_of_step, State* dydt);
   AppliedForces ForcesAt(double t_s, const State& y, const AttitudeAngles& angles);
 
