@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/math/guarded_trig.h"
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::trajectory {
@@ -23,7 +24,6 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr double kAngleTest = 1.0e-7;
 // QARG's TEST2: arcsine/arccosine arguments at or beyond it in magnitude give
 // +-90 deg or 0/180 deg exactly.
-constexpr double kArgumentSnap = 0.9999999;
 // The original's cotangent stand-in for a zero angle: CNV1 * 0.5 = pi/2
 // (ANGLE 4213, 4218).
 constexpr double kZeroAngleCotangent = std::numbers::pi / 2.0;
@@ -32,24 +32,6 @@ double SinDeg(double x) { return std::sin(x * kRadPerDeg); }
 double CosDeg(double x) { return std::cos(x * kRadPerDeg); }
 double TanDeg(double x) { return std::tan(x * kRadPerDeg); }
 double AtanDeg(double y) { return std::atan(y) * kDegPerRad; }
-
-// QARG mode 2 (arccosine, degrees) with its snap to 0 and 180.
-double AcosSnappedDeg(double y) {
-  if (std::isnan(y)) return y;
-  if (std::abs(y) < kArgumentSnap) return std::acos(y) * kDegPerRad;
-  return y < 0.0 ? 180.0 : 0.0;
-}
-
-// QARG mode 1 (arcsine, degrees) with its snap to +-90.
-double AsinSnappedDeg(double y) {
-  if (std::isnan(y)) return y;
-  if (std::abs(y) < kArgumentSnap) return std::asin(y) * kDegPerRad;
-  return y < 0.0 ? -90.0 : 90.0;
-}
-
-// A plain ACOS of the original, kept inside its domain (the original could
-// pass 1 + rounding and fail).
-double AcosClampedDeg(double y) { return std::acos(std::clamp(y, -1.0, 1.0)) * kDegPerRad; }
 
 // QUAD mode 2: the angle in [-180, 180).
 double Reduce180(double x) {
@@ -125,7 +107,7 @@ double YawAfterPitch(double offset_deg, double psi_deg) {
     return offset_deg;
   }
   if (std::abs(90.0 - std::abs(offset_deg)) < kAngleTest) return offset_deg;
-  double yaw = AsinSnappedDeg(SinDeg(offset_deg) * SinDeg(psi_deg));
+  double yaw = math::AsinSnapped_deg(SinDeg(offset_deg) * SinDeg(psi_deg));
   if (std::abs(offset_deg) > 90.0) yaw = Reduce180(180.0 - yaw);
   return yaw;
 }
@@ -140,7 +122,7 @@ double AlphaFromPitchAttitude(double gamma_deg, double psi_deg, double yaw_deg,
   const double cos_psi = CosDeg(psi_deg);
   const double cos_yaw = CosDeg(yaw_deg);
   if (std::abs(cos_psi) <= std::abs(cos_yaw) - kAngleTest) {
-    return 90.0 - gamma_deg - AcosClampedDeg(cos_psi / cos_yaw);
+    return 90.0 - gamma_deg - math::AcosClamped_deg(cos_psi / cos_yaw);
   }
   if (std::abs(cos_psi) > std::abs(cos_yaw) + kAngleTest) {
     *unreachable = true;
@@ -335,7 +317,7 @@ double PitchAttitudeFromAngles(double gamma_deg, double roll_deg, double alpha_d
                                double yaw_deg) {
   if (std::abs(roll_deg) < kAngleTest) {
     if (std::abs(yaw_deg) < kAngleTest) return 90.0 - gamma_deg - alpha_deg;
-    return AcosSnappedDeg(CosDeg(90.0 - gamma_deg - alpha_deg) * CosDeg(yaw_deg));
+    return math::AcosSnapped_deg(CosDeg(90.0 - gamma_deg - alpha_deg) * CosDeg(yaw_deg));
   }
   // Velocity at theta = 90 - gamma from the vertical; the body axis pitched
   // by alpha in the plane rolled by sigma about the velocity, then yawed.
@@ -344,11 +326,11 @@ double PitchAttitudeFromAngles(double gamma_deg, double roll_deg, double alpha_d
   const double sin_r = SinDeg(roll_deg), cos_r = CosDeg(roll_deg);
   const double sin_y = SinDeg(yaw_deg), cos_y = CosDeg(yaw_deg);
   if (std::abs(alpha_deg) < kAngleTest) {
-    return AcosClampedDeg(cos_t * cos_y - sin_t * sin_y * sin_r);
+    return math::AcosClamped_deg(cos_t * cos_y - sin_t * sin_y * sin_r);
   }
   const double sin_a = SinDeg(alpha_deg), cos_a = CosDeg(alpha_deg);
   const double cos_pitched = cos_t * cos_a + sin_t * sin_a * cos_r;
-  const double pitched_deg = AcosSnappedDeg(cos_pitched);
+  const double pitched_deg = math::AcosSnapped_deg(cos_pitched);
   if (std::abs(yaw_deg) < kAngleTest) return pitched_deg;
   const double sin_pitched = SinDeg(pitched_deg);
   const double denominator = sin_pitched * sin_a;
@@ -359,7 +341,7 @@ double PitchAttitudeFromAngles(double gamma_deg, double roll_deg, double alpha_d
     const double sin_side = std::sqrt(1.0 - cos_side * cos_side);
     argument -= sin_pitched * sin_y * sin_side;
   }
-  return AcosSnappedDeg(argument);
+  return math::AcosSnapped_deg(argument);
 }
 
 AttitudeResult EvaluateAttitude(const SectionAttitude& s, const PitchTables& tables,
@@ -591,8 +573,8 @@ RollForGammaDotResult SolveRollForGammaDot(const SectionAttitude& section, doubl
     return result;
   }
   const double cosine = (section.GDOT_deg_per_s - a) / b;
-  const bool saturated = !(std::abs(cosine) < kArgumentSnap);
-  const double roll = section.SIGDT * AcosSnappedDeg(cosine);
+  const bool saturated = !(std::abs(cosine) < math::kArgumentSnap);
+  const double roll = section.SIGDT * math::AcosSnapped_deg(cosine);
   const RollForGammaDotStatus met =
       saturated ? RollForGammaDotStatus::kSaturated : RollForGammaDotStatus::kTracking;
   if (std::abs(roll) > 180.0 - kAngleTest) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/math/guarded_trig.h"
+
 namespace sssp::trajectory {
 namespace {
 
@@ -43,11 +45,7 @@ void InertialVelocity(const earth::EarthConstants& earth, const State& y, double
   // The original floors the speed at 1e-7 ft/s before dividing (EQTNL 2618).
   const double speed = std::max(std::sqrt(east * east + north * north + up * up), 1e-7);
   *speed_ft_per_s = speed;
-  // The original's guarded arcsine snaps to +-90 deg at |sin| >= 0.9999999 (QARG).
-  const double s = up / speed;
-  *flight_path_angle_deg = s >= 0.9999999    ? 90.0
-                           : s <= -0.9999999 ? -90.0
-                                             : std::asin(s) * kDegPerRad;
+  *flight_path_angle_deg = math::AsinSnapped_deg(up / speed);  // QARG's snap at +-90 deg
 }
 
 void StateDerivative(const MotionConstants& c, double t_s, const State& y,

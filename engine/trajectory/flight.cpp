@@ -3,11 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/math/guarded_trig.h"
+
 namespace sssp::trajectory {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 bool IsLinearCotangent(int alpc) { return alpc >= 18 && alpc <= 21; }
 
@@ -281,9 +282,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
     if (std::fabs(horizontal) < 1e-7) {
       z[65] = 0.0;
     } else {
-      // The original's guarded arccosine snaps at |cos| >= 0.9999999 (QARG).
-      const double c = north / horizontal;
-      z[65] = c >= 0.9999999 ? 0.0 : c <= -0.9999999 ? 180.0 : std::acos(c) * kDegPerRad;
+      z[65] = math::AcosSnapped_deg(north / horizontal);
       if (east < 0.0) z[65] = 360.0 - z[65];
     }
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/math/guarded_trig.h"
 #include "engine/trajectory/initial_conditions.h"
 
 namespace sssp::trajectory {
@@ -18,7 +19,6 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kZeroTest = 1.0e-7;
 // QARG's TEST2: arcsine/arccosine arguments at or beyond it in magnitude give
 // exactly +-90 deg, or 0 / 180 deg.
-constexpr double kArgumentSnap = 0.9999999;
 // Above this |cos| the target miss angle comes from the arcsine of the cross
 // product (EQTNL 2990).
 constexpr double kMissAngleCosineSwitch = 0.95;
@@ -29,24 +29,6 @@ constexpr double kPolarLaunchLatitude_deg = 89.995;
 // = WOUT(K) + .1, VQ(32,M) = CRGF(M) + .1, ...; TRAJA 1278, 1362-1384) and the
 // tests compare that with .5, 1.5, 2.5.
 double StoredFlag(double input) { return input + 0.1; }
-
-// QARG mode 2: arccosine in degrees, snapped to 0 / 180 at |y| >= TEST2.
-double AcosSnappedDeg(double y) {
-  if (std::isnan(y)) return y;
-  if (std::abs(y) < kArgumentSnap) return std::acos(y) * kDegPerRad;
-  return y < 0.0 ? 180.0 : 0.0;
-}
-
-// QARG mode 1: arcsine in degrees, snapped to +-90 at |y| >= TEST2.
-double AsinSnappedDeg(double y) {
-  if (std::isnan(y)) return y;
-  if (std::abs(y) < kArgumentSnap) return std::asin(y) * kDegPerRad;
-  return y < 0.0 ? -90.0 : 90.0;
-}
-
-// The original's plain ACOS, kept inside its domain (rounding can carry a
-// normalised dot product past +-1, where the original would fail).
-double AcosClampedDeg(double y) { return std::acos(std::clamp(y, -1.0, 1.0)) * kDegPerRad; }
 
 // TRAN1: components along (beta, V, gamma) of the velocity frame -> local east,
 // north, up. beta the azimuth clockwise from north, gamma the elevation.
@@ -89,12 +71,12 @@ double EffectivePolarRadius_ft(const earth::EarthConstants& e) {
 // Table 4-1 from the dot product L.T and (L x T)_z (TRAJA 1537-1550). Sets
 // *degenerate when |L.T| > TEST2: then TRAJA takes (L x T)_z as 0 afterwards.
 double RangeAngleFrom(double cos_range, double cross_z, double azimuth_deg, bool* degenerate) {
-  if (std::abs(cos_range) > kArgumentSnap) {
+  if (std::abs(cos_range) > math::kArgumentSnap) {
     *degenerate = true;
     return cos_range > 0.0 ? 0.0 : 180.0;
   }
   *degenerate = false;
-  double range = AcosClampedDeg(cos_range);
+  double range = math::AcosClamped_deg(cos_range);
   if ((azimuth_deg - 180.0) * cross_z > 0.0) range = 360.0 - range;
   return range;
 }
@@ -225,12 +207,12 @@ std::optional<GeometrySetUp> BuildGeometrySetUp(const GeometryDefinition& def, s
       continue;
     }
     const double c = toward_south_west / norm;
-    if (c > kArgumentSnap) {
+    if (c > math::kArgumentSnap) {
       t.azimuth_from_launch_deg = toward_south_west < 0.0 ? 180.0 : 0.0;
       t.azimuth_from_launch_360_deg = t.azimuth_from_launch_deg;
       continue;
     }
-    t.azimuth_from_launch_deg = AcosClampedDeg(c);
+    t.azimuth_from_launch_deg = math::AcosClamped_deg(c);
     t.azimuth_from_launch_360_deg =
         n.z() < 0.0 ? 360.0 - t.azimuth_from_launch_deg : t.azimuth_from_launch_deg;
   }
@@ -407,7 +389,7 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
 
   // Downrange angle (EQTNL 2946-2955): counted eastward when AZM < 180 deg.
   const Eigen::Vector3d launch_normal = l.cross(p);  // normal of the launch-vehicle plane
-  double downrange = AcosSnappedDeg(l.dot(p));
+  double downrange = math::AcosSnapped_deg(l.dot(p));
   if ((def.launch_azimuth_deg - 180.0) * launch_normal.z() > 0.0) downrange = 360.0 - downrange;
   out[49] = downrange;
 
@@ -429,7 +411,7 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
     } else {
       const double toward_south_west = launch_normal.x() * setup.sin_launch_longitude -
                                        launch_normal.y() * setup.cos_launch_longitude;
-      folded_azimuth_deg = AcosClampedDeg(toward_south_west / norm);
+      folded_azimuth_deg = math::AcosClamped_deg(toward_south_west / norm);
       out[52] = launch_normal.z() < 0.0 ? 360.0 - folded_azimuth_deg : folded_azimuth_deg;
     }
   }
@@ -439,7 +421,7 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
     const Eigen::Vector3d line = r * p - def.launch_radius_ft * l;
     const double range = line.norm();
     out[79] = range;
-    out[80] = range < kZeroTest ? 0.0 : 90.0 - AcosSnappedDeg(l.dot(line) / range);
+    out[80] = range < kZeroTest ? 0.0 : 90.0 - math::AcosSnapped_deg(l.dot(line) / range);
   }
   if (target == nullptr) return;
 
@@ -448,9 +430,9 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
   const Eigen::Vector3d& tu = target->unit;
   const double cos_miss = p.dot(tu);
   if (std::abs(cos_miss) <= kMissAngleCosineSwitch) {
-    out[51] = AcosClampedDeg(cos_miss);
+    out[51] = math::AcosClamped_deg(cos_miss);
   } else {
-    const double miss = AsinSnappedDeg(p.cross(tu).norm());
+    const double miss = math::AsinSnapped_deg(p.cross(tu).norm());
     out[51] = cos_miss < 0.0 ? 180.0 - miss : miss;
   }
   if (wout < 1.5) return;
@@ -460,7 +442,7 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
   const double normal_norm = target_normal.norm();
   double from_target = 0.0;
   if (normal_norm >= kZeroTest) {
-    from_target = AcosClampedDeg(
+    from_target = math::AcosClamped_deg(
         (target_normal.x() * target->sin_longitude - target_normal.y() * target->cos_longitude) /
         normal_norm);
   }
@@ -469,7 +451,7 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
   const Eigen::Vector3d line = r * p - target->site_radius_ft * tu;
   const double range = line.norm();
   out[82] = range;
-  out[83] = range < kZeroTest ? 0.0 : 90.0 - AcosSnappedDeg(tu.dot(line) / range);
+  out[83] = range < kZeroTest ? 0.0 : 90.0 - math::AcosSnapped_deg(tu.dot(line) / range);
   if (wout < 2.5) return;
 
   // The landing site (EQTNL 3022-3046): surface range, the target's azimuth from
@@ -477,7 +459,7 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
   out[95] = out[51] * kRadPerDeg * target->surface_radius_ft / def.CNV3_ft_per_nmi;
   double toward = 0.0;
   if (normal_norm >= kZeroTest) {
-    toward = AcosClampedDeg((target_normal.y() * cl - target_normal.x() * sl) / normal_norm);
+    toward = math::AcosClamped_deg((target_normal.y() * cl - target_normal.x() * sl) / normal_norm);
   }
   if (target_normal.z() > 0.0) toward = 360.0 - toward;
   if (settings.keep_angle_cycles) {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "engine/earth/earth_model.h"
+#include "engine/math/guarded_trig.h"
 
 namespace sssp::trajectory {
 namespace {
@@ -28,19 +29,6 @@ constexpr int kMaxImpactCycles = 10;
 constexpr double kMinCorrectionChange_deg = kTest1;
 constexpr double kImpactLatitudeLimit_deg = 100.0;
 constexpr double kStartImpactLatitude_deg = 30.0;
-
-// QARG mode 1, degrees: the arcsine, +-90 at and beyond +-0.9999999.
-double Asin_deg(double x) {
-  if (std::fabs(x) < kTest2) return std::asin(x) * kDegPerRad;
-  return x < 0.0 ? -90.0 : 90.0;
-}
-
-// QARG mode 2, degrees: the arccosine, 0 or 180 at and beyond +-0.9999999. An
-// argument that compares false both ways (NaN) gives 0, as QARG's branches do.
-double Acos_deg(double x) {
-  if (std::fabs(x) < kTest2) return std::acos(x) * kDegPerRad;
-  return x < 0.0 ? 180.0 : 0.0;
-}
 
 // QUAD mode 1: adds or subtracts 360 until 0 <= angle < 360, at most 11 times (the
 // original then prints a message and returns the angle as it stands).
@@ -95,7 +83,7 @@ ImpactGeometry ImpactAt(const ImpactFrame& f, double radius_ft) {
   ImpactGeometry g;
   g.radius_ft = radius_ft;
   g.true_anomaly_deg =
-      360.0 - Acos_deg((f.semi_latus_rectum_ft / radius_ft - 1.0) / f.eccentricity);
+      360.0 - math::AcosSnapped_deg((f.semi_latus_rectum_ft / radius_ft - 1.0) / f.eccentricity);
   g.central_angle_deg = g.true_anomaly_deg - f.true_anomaly_deg;
   if (!f.polar) {
     // The node ahead of the vehicle: descending in the north, ascending in the south.
@@ -111,7 +99,7 @@ ImpactGeometry ImpactAt(const ImpactFrame& f, double radius_ft) {
     dlon = Reduce360_deg(dlon);
     // Arc from the vehicle to that node: the hypotenuse of the right spherical
     // triangle with legs phi and the longitude difference.
-    const double to_node = Acos_deg(f.cos_latitude * std::cos(dlon * kRadPerDeg));
+    const double to_node = math::AcosSnapped_deg(f.cos_latitude * std::cos(dlon * kRadPerDeg));
     const double remaining = to_node - g.central_angle_deg;
     double sense = 1.0;
     if (remaining >= 0.0) {
@@ -125,7 +113,8 @@ ImpactGeometry ImpactAt(const ImpactFrame& f, double radius_ft) {
       g.side = 1;
       sense = -1.0;
     }
-    g.latitude_deg = Asin_deg(sense * hemisphere * std::sin(f.inclination_deg * kRadPerDeg) *
+    g.latitude_deg =
+        math::AsinSnapped_deg(sense * hemisphere * std::sin(f.inclination_deg * kRadPerDeg) *
                               std::sin(g.arc_to_node_deg * kRadPerDeg));
   } else {
     // Along the meridian, north (azimuth 0/360) or south (180).
@@ -153,8 +142,8 @@ double ImpactLongitude_deg(const ImpactFrame& f, const ImpactGeometry& g, double
     if (g.meridian_arc_deg < 90.0 || g.meridian_arc_deg >= 270.0) return f.longitude_deg;
     return Reduce360_deg(f.longitude_deg + 180.0);
   }
-  double dlon =
-      Acos_deg(std::cos(g.arc_to_node_deg * kRadPerDeg) / std::cos(latitude_deg * kRadPerDeg));
+  double dlon = math::AcosSnapped_deg(std::cos(g.arc_to_node_deg * kRadPerDeg) /
+                                      std::cos(latitude_deg * kRadPerDeg));
   if (g.side == 0) {
     dlon = -dlon;
   } else if (g.side == 2) {
@@ -277,7 +266,7 @@ OrbitOutputOutcome ComputeOrbitOutputs(const MotionConstants& constants,
   if (radicand > 0.0) {
     e = std::sqrt(radicand);
     circular_speed = std::sqrt(mu / r);
-    nu_deg = Acos_deg((p / r - 1.0) / e);
+    nu_deg = math::AcosSnapped_deg((p / r - 1.0) / e);
     if (inertial_gamma_deg < 0.0) nu_deg = 360.0 - nu_deg;
   } else {
     circular_speed = inertial_speed;
@@ -315,7 +304,8 @@ OrbitOutputOutcome ComputeOrbitOutputs(const MotionConstants& constants,
       reduce_node = false;
     } else {
       inclination_deg = std::acos(cos_i) * kDegPerRad;
-      const double to_node = Acos_deg(cos_beta_i / std::sin(inclination_deg * kRadPerDeg));
+      const double to_node =
+          math::AcosSnapped_deg(cos_beta_i / std::sin(inclination_deg * kRadPerDeg));
       const bool west = (inclination_deg > 90.0) == (phi_deg < 0.0);
       node_deg = west ? lambda_deg - to_node : lambda_deg + to_node;
     }
@@ -332,7 +322,7 @@ OrbitOutputOutcome ComputeOrbitOutputs(const MotionConstants& constants,
     perigee_argument_deg = cos_beta_i < 0.0 ? 180.0 - phi_deg - nu_deg : phi_deg - nu_deg;
   } else {
     const double dlon = Reduce360_deg(node_deg - lambda_deg) * kRadPerDeg;
-    double u = Acos_deg(cos_phi * std::cos(dlon));
+    double u = math::AcosSnapped_deg(cos_phi * std::cos(dlon));
     if (phi_deg >= 0.0) u = 360.0 - u;
     perigee_argument_deg = 360.0 - u - nu_deg;
   }
@@ -342,7 +332,7 @@ OrbitOutputOutcome ComputeOrbitOutputs(const MotionConstants& constants,
   const double perigee_radius = p / (1.0 + e);
   const double sin_perigee_latitude =
       std::sin(inclination_deg * kRadPerDeg) * std::sin(perigee_argument_deg * kRadPerDeg);
-  const double perigee_latitude_deg = Asin_deg(sin_perigee_latitude);
+  const double perigee_latitude_deg = math::AsinSnapped_deg(sin_perigee_latitude);
   const double sin2_perigee_latitude = sin_perigee_latitude * sin_perigee_latitude;
   const double perigee_surface_radius =
       EllipsoidRadius_ft(a_ft, b_ft, 1.0 - sin2_perigee_latitude, sin2_perigee_latitude);
