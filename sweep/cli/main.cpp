@@ -12,7 +12,7 @@
 #include "engine/input/json_case.h"
 #include "engine/input/namelist.h"
 #include "engine/model/parameter_registry.h"
-#include "engine/trajectory/flight.h"
+#include "engine/trajectory/gis_flight.h"
 #include "sweep/identity/case_identity.h"
 
 namespace {
@@ -115,20 +115,35 @@ int FlyTrajectories(const std::string& file, const std::string& csv_path) {
     std::optional<CsvRecorder> recorder;
     if (!csv_path.empty()) recorder.emplace(csv);
     const int fsec = static_cast<int>(cases[c].synthesis.Get("FSEC") + 0.1);
-    const auto result =
-        sssp::trajectory::FlyTrajectory(cases[c].trajectory, fsec, sssp::trajectory::FlightBudget{},
-                                        recorder ? &*recorder : nullptr);
+    // Alone, the 1x1 iteration starts from the original's fallback slope, 100.
+    const auto iterated = sssp::trajectory::FlyWithIteration(
+        cases[c].trajectory, fsec, sssp::trajectory::FlightBudget{}, 100.0,
+        recorder ? &*recorder : nullptr);
+    const auto& result = iterated.flight;
     std::ostream& report = csv_path.empty() || csv_path == "-" ? std::cerr : std::cout;
     report << "case " << c + 1 << " \"" << cases[c].title << "\": ";
-    if (!result.input_error.empty()) {
-      report << "error: " << result.input_error << '\n';
+    const std::string input_error =
+        !iterated.input_error.empty() ? iterated.input_error : result.input_error;
+    if (!input_error.empty()) {
+      report << "error: " << input_error << '\n';
       exit_code = std::max(exit_code, kExitBadInput);
       continue;
     }
-    if (!result.succeeded()) {
-      report << "failed (" << sssp::trajectory::FlightFailureName(result.failure)
-             << "): " << result.message << '\n';
+    for (const auto& block : iterated.blocks) {
+      report << "GIS block " << block.block << ": " << sssp::trajectory::ToString(block.result)
+             << " after " << block.trajectories << " trajectories";
+      if (!block.message.empty()) report << " (" << block.message << ")";
+      report << "; ";
+    }
+    if (!iterated.succeeded()) {
+      report << "failed";
+      if (!result.succeeded() && !result.sections.empty()) {
+        report << " (" << sssp::trajectory::FlightFailureName(result.failure)
+               << "): " << result.message;
+      }
+      report << '\n';
       exit_code = std::max(exit_code, kExitNotConverged);
+      if (result.sections.empty()) continue;
     } else {
       report << "flew " << result.sections.size() << " sections\n";
     }

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "engine/input/deck.h"
+#include "tests/engine/trajectory/reference_ascent.h"
 #include "tests/support/allocation_counter.h"
 #include "tests/support/expect_close.h"
 #include "tests/support/test_paths.h"
@@ -145,36 +146,6 @@ namespace {
 // level, booster and orbiter wing areas 4,687.70 and 2,451.49 ft^2, the
 // converged pitch-rate factor PITX = 1.0683794, the booster burnout weight
 // 839,818.02 lb and the orbiter gross weight 468,606.82 lb.
-// The trial deck's $DATA1 with what the original's synthesis supplied for the
-// booster sections 1-3 (see below), or nullopt without ../shared/reference.
-std::optional<model::ParameterSet> ReferenceAscentToStaging() {
-  const auto deck = testing::ReferenceFile("trial-25klb/trial-25klb.deck");
-  if (deck.empty()) return std::nullopt;
-  model::ParameterSet d = input::ReadDeckFile(deck).cases[0].trajectory;
-  d.Set("SEC", {}, 3.0);
-  d.Set("WGH", {}, 2519442.0);
-  for (int k : {1, 2}) {
-    d.Set("TWC", {k}, 6.0);
-    d.Set("TWD11", {k}, 8398.1214 * 450.0);
-    d.Set("TWD12", {k}, 450.0);
-    d.Set("TWD13", {k}, 390.0);
-    d.Set("ALPC", {k}, 8.0);
-    d.Set("PITX", {k}, 1.0683794);
-  }
-  for (int k = 1; k <= 3; ++k) {
-    d.Set("AREF2", {k}, 4687.70);
-    d.Set("AREF3", {k}, 4687.70);
-    d.Set("AREF2", {k + 3}, 2451.49);
-    d.Set("AREF3", {k + 3}, 2451.49);
-  }
-  d.Set("STGC", {2}, 7.0);
-  d.Set("STGD", {2}, -1.0);
-  d.Set("STGT", {2}, 1.0);
-  d.Set("STGV", {2}, 839818.02);
-  d.Set("JETW", {3}, -468606.82);
-  return d;
-}
-
 TEST(Flight, ReproducesTheReferenceAscentThroughStaging) {
   auto reference = ReferenceAscentToStaging();
   if (!reference) GTEST_SKIP() << "no ../shared/reference beside the checkout";
@@ -254,26 +225,9 @@ namespace {
 // 10/10/3 g limits of TWD14), section 5 for 100 s, 6 to 3 g axial load (33),
 // 7 to 25,568 ft/s inertial velocity (41, as TRAJC sets STGC(7)).
 TEST(Flight, ReproducesTheReferenceAscentToInjection) {
-  auto reference = ReferenceAscentToStaging();
+  auto reference = ReferenceAscentToInjection();
   if (!reference) GTEST_SKIP() << "no ../shared/reference beside the checkout";
-  model::ParameterSet& d = *reference;
-  d.Set("SEC", {}, 7.0);
-  for (int k = 4; k <= 7; ++k) {
-    d.Set("AREF2", {k}, 2451.49);
-    d.Set("AREF3", {k}, 2451.49);
-  }
-  for (int k : {5, 6, 7}) {
-    d.Set("TWC", {k}, 6.0);
-    d.Set("TWD11", {k}, 1457.8819 * 450.0);
-    d.Set("TWD12", {k}, 450.0);
-    d.Set("TWD13", {k}, 390.0);
-  }
-  d.Set("PSIDT", {5}, 125.71707);
-  d.Set("SALP", {5}, -45.05784);
-  d.Set("ALPDT", {5}, 226.50742);
-  // The compiled ascent profile ends section 7 on inertial velocity (TRAJC).
-  d.Set("STGC", {7}, 41.0);
-  d.Set("STGT", {7}, 1.0);
+  const model::ParameterSet& d = *reference;
   constexpr double kFloor = 3e-6;  // as in the staging test
   SectionEnds ends;
   const TrajectoryResult r = FlyTrajectory(d, /*fsec=*/1, FlightBudget{}, &ends);

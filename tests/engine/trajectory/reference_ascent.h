@@ -1,0 +1,71 @@
+// The reference run's ascent (shared/reference/trial-25klb): its $DATA1 with
+// the values the original's synthesis supplied on the converged pass, as the
+// listing (original-listing.txt, lines 1116-1460) prints them. Shared by the
+// flight and GIS tests.
+#pragma once
+
+#include <optional>
+
+#include "engine/input/deck.h"
+#include "engine/model/case_input.h"
+#include "tests/support/test_paths.h"
+
+namespace sssp::trajectory {
+
+// The trial deck's $DATA1 with what the original's synthesis supplied for the
+// booster sections 1-3 (see below), or nullopt without ../shared/reference.
+inline std::optional<model::ParameterSet> ReferenceAscentToStaging() {
+  const auto deck = testing::ReferenceFile("trial-25klb/trial-25klb.deck");
+  if (deck.empty()) return std::nullopt;
+  model::ParameterSet d = input::ReadDeckFile(deck).cases[0].trajectory;
+  d.Set("SEC", {}, 3.0);
+  d.Set("WGH", {}, 2519442.0);
+  for (int k : {1, 2}) {
+    d.Set("TWC", {k}, 6.0);
+    d.Set("TWD11", {k}, 8398.1214 * 450.0);
+    d.Set("TWD12", {k}, 450.0);
+    d.Set("TWD13", {k}, 390.0);
+    d.Set("ALPC", {k}, 8.0);
+    d.Set("PITX", {k}, 1.0683794);
+  }
+  for (int k = 1; k <= 3; ++k) {
+    d.Set("AREF2", {k}, 4687.70);
+    d.Set("AREF3", {k}, 4687.70);
+    d.Set("AREF2", {k + 3}, 2451.49);
+    d.Set("AREF3", {k + 3}, 2451.49);
+  }
+  d.Set("STGC", {2}, 7.0);
+  d.Set("STGD", {2}, -1.0);
+  d.Set("STGT", {2}, 1.0);
+  d.Set("STGV", {2}, 839818.02);
+  d.Set("JETW", {3}, -468606.82);
+  return d;
+}
+
+// The whole ascent, sections 1-7, with the converged GIS block 2 controls
+// and the linear-cotangent duration (see flight_test.cpp).
+inline std::optional<model::ParameterSet> ReferenceAscentToInjection() {
+  auto reference = ReferenceAscentToStaging();
+  if (!reference) return std::nullopt;
+  model::ParameterSet& d = *reference;
+  d.Set("SEC", {}, 7.0);
+  for (int k = 4; k <= 7; ++k) {
+    d.Set("AREF2", {k}, 2451.49);
+    d.Set("AREF3", {k}, 2451.49);
+  }
+  for (int k : {5, 6, 7}) {
+    d.Set("TWC", {k}, 6.0);
+    d.Set("TWD11", {k}, 1457.8819 * 450.0);
+    d.Set("TWD12", {k}, 450.0);
+    d.Set("TWD13", {k}, 390.0);
+  }
+  d.Set("PSIDT", {5}, 125.71707);
+  d.Set("SALP", {5}, -45.05784);
+  d.Set("ALPDT", {5}, 226.50742);
+  // The compiled ascent profile ends section 7 on inertial velocity (TRAJC).
+  d.Set("STGC", {7}, 41.0);
+  d.Set("STGT", {7}, 1.0);
+  return reference;
+}
+
+}  // namespace sssp::trajectory
