@@ -108,10 +108,28 @@ IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec
                                       FlightRecorder* recorder) {
   IteratedFlightResult result;
   result.data1 = data1;
+  // CRGF(M) = 1 or 2: EC1(M) or EC2(M) is the range angle from the launch point
+  // to the target TLAT(M), TLNG(M), by Table 4-1 (TRAJA 1510-1553).
+  {
+    std::string error;
+    const std::optional<InitialConditions> initial = ComputeInitialConditions(data1, &error);
+    std::optional<GeometrySetUp> geometry;
+    if (initial) geometry = BuildGeometrySetUp(data1, initial->state, &error);
+    if (!geometry) {
+      result.input_error = error;
+      return result;
+    }
+    for (int m = 1; m <= kGisBlockCount; ++m) {
+      const TargetGeometry& target = geometry->target(m);
+      if (!target.defined || (target.end_condition != 1 && target.end_condition != 2)) continue;
+      result.data1.Set(target.end_condition == 1 ? "EC1" : "EC2", {m}, target.range_angle_deg);
+    }
+  }
+  const model::ParameterSet& d = result.data1;
   std::vector<GisBlockDefinition> blocks;
   for (int m = 1; m <= kGisBlockCount; ++m) {
     std::string error;
-    std::optional<GisBlockDefinition> def = GisBlockFrom(data1, m, &error);
+    std::optional<GisBlockDefinition> def = GisBlockFrom(d, m, &error);
     if (!def) {
       result.input_error = error;
       return result;
@@ -126,7 +144,7 @@ IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec
   std::erase_if(blocks, [](const GisBlockDefinition& b) { return !b.active(); });
   std::sort(blocks.begin(), blocks.end(),
             [](const auto& a, const auto& b) { return a.first_section < b.first_section; });
-  const int sections = static_cast<int>(data1.Get("SEC") + 0.1);
+  const int sections = static_cast<int>(d.Get("SEC") + 0.1);
   for (const GisBlockDefinition& def : blocks) {
     if (def.last_section > sections) continue;  // the original skips a block beyond SEC
     result.blocks.push_back(IterateBlock(def, &result.data1, fsec, budget, initial_slope));

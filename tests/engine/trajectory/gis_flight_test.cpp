@@ -87,6 +87,27 @@ TEST(GisFlight, TwoByTwoConvergesTheAscentToInjection) {
   EXPECT_LT(last_ratio, first_ratio);
 }
 
+TEST(GisFlight, CrgfSetsTheEndConditionToTheRangeAngle) {
+  model::ParameterSet d(model::Block::kData1);
+  d.Set("WGH", {}, 1e5);
+  d.Set("LAT", {}, 0.0);
+  d.Set("LNG", {}, 0.0);
+  d.Set("AZM", {}, 90.0);  // eastward: the short way round to an eastern target
+  d.Set("CRGF", {3}, 1.0);
+  d.Set("TLAT", {3}, 0.0);
+  d.Set("TLNG", {3}, 25.0);
+  d.Set("CRGF", {4}, 2.0);
+  d.Set("TLAT", {4}, 30.0);
+  d.Set("TLNG", {4}, 0.0);
+  d.Set("SEC", {}, 1.0);
+  d.Set("STGV", {1}, 1.0);
+  const IteratedFlightResult r = FlyWithIteration(d, 0, FlightBudget{}, 100.0, nullptr);
+  EXPECT_TRUE(r.input_error.empty()) << r.input_error;
+  SSSP_EXPECT_CLOSE(r.data1.Get("EC1", {3}), 25.0, 1e-9, 0.0);  // along the equator
+  SSSP_EXPECT_CLOSE(r.data1.Get("EC2", {4}), 30.0, 1e-9, 0.0);  // along the meridian
+  EXPECT_EQ(r.data1.Get("EC1", {4}), 0.0);
+}
+
 TEST(GisFlight, AnInconsistentBlockIsAnInputError) {
   model::ParameterSet d(model::Block::kData1);
   d.Set("WGH", {}, 1e5);
