@@ -35,7 +35,7 @@ std::optional<TrajectoryInputs> BuildTrajectoryInputs(const model::ParameterSet&
   auto initial = ComputeInitialConditions(d, &why);
   if (!initial) return fail("initial conditions: " + why);
   in.initial = *initial;
-  in.geometry = BuildGeometrySetUp(d, in.initial.state, &why);
+  in.geometry = BuildGeometrySetUp(d, in.initial.state, &why, in.initial.input_azimuth_deg);
   if (!in.geometry) return fail("targeting and radar geometry: " + why);
   in.section_count = static_cast<int>(d.Get("SEC") + 0.1);
   if (in.section_count < 1 || in.section_count > kMaxSections) {

@@ -112,7 +112,8 @@ bool GeometryDefinition::IsValid(std::string* error) const {
   return true;
 }
 
-GeometryDefinition GeometryDefinitionFrom(const model::ParameterSet& d, const State& y0) {
+GeometryDefinition GeometryDefinitionFrom(const model::ParameterSet& d, const State& y0,
+                                          std::optional<double> input_azimuth_deg) {
   GeometryDefinition g;
   const MotionConstants motion = MotionConstantsFrom(d);
   g.earth = motion.earth;
@@ -121,7 +122,7 @@ GeometryDefinition GeometryDefinitionFrom(const model::ParameterSet& d, const St
   g.launch_longitude_deg = y0[state::kLongitude];
   g.launch_radius_ft = y0[state::kRadius];
   g.launch_azimuth_deg = y0[state::kAzimuth];
-  g.input_azimuth_deg = y0[state::kAzimuth];
+  g.input_azimuth_deg = input_azimuth_deg.value_or(y0[state::kAzimuth]);
   for (int m = 1; m <= kTargetBlockCount; ++m) {
     TargetDefinition& t = g.targets[static_cast<std::size_t>(m - 1)];
     t.CRGF = d.Get("CRGF", {m});
@@ -246,8 +247,9 @@ std::optional<GeometrySetUp> BuildGeometrySetUp(const GeometryDefinition& def, s
 }
 
 std::optional<GeometrySetUp> BuildGeometrySetUp(const model::ParameterSet& data1,
-                                                const State& initial_state, std::string* error) {
-  return BuildGeometrySetUp(GeometryDefinitionFrom(data1, initial_state), error);
+                                                const State& initial_state, std::string* error,
+                                                std::optional<double> input_azimuth_deg) {
+  return BuildGeometrySetUp(GeometryDefinitionFrom(data1, initial_state, input_azimuth_deg), error);
 }
 
 std::array<int, kGeometrySectionCount> TargetBlocksBySection(

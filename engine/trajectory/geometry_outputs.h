@@ -81,12 +81,14 @@ struct GeometryDefinition {
 };
 
 /// The definition from a $DATA1 set and the initial state of the trajectory
-/// (initial_conditions.h): latitude, longitude, radius and azimuth from the
-/// state (our initial conditions do not run the AZMF prediction, so both
-/// azimuths are the state's), the rest from $DATA1 (A, B, WE, G0, CRGF, TLAT,
+/// (initial_conditions.h): latitude, longitude, radius and azimuth (as flown,
+/// after AZMF) from the state, the rest from $DATA1 (A, B, WE, G0, CRGF, TLAT,
 /// TLNG, RDALT, ZOUT, AZMI, GTIP, CNV3).
+/// `input_azimuth_deg` is the azimuth before the AZMF predictor (Table 4-1's
+/// choice); without it the initial state's azimuth serves for both.
 GeometryDefinition GeometryDefinitionFrom(const model::ParameterSet& data1,
-                                          const State& initial_state);
+                                          const State& initial_state,
+                                          std::optional<double> input_azimuth_deg = std::nullopt);
 
 /// One target vector set up by TRAJA (1522-1572) for a block with CRGF(M) >= 0.5.
 struct TargetGeometry {
@@ -144,8 +146,9 @@ struct GeometrySetUp {
 std::optional<GeometrySetUp> BuildGeometrySetUp(const GeometryDefinition& definition,
                                                 std::string* error);
 /// The same from $DATA1 and the initial state (GeometryDefinitionFrom).
-std::optional<GeometrySetUp> BuildGeometrySetUp(const model::ParameterSet& data1,
-                                                const State& initial_state, std::string* error);
+std::optional<GeometrySetUp> BuildGeometrySetUp(
+    const model::ParameterSet& data1, const State& initial_state, std::string* error,
+    std::optional<double> input_azimuth_deg = std::nullopt);
 
 /// The per-section settings the geometry outputs read.
 struct GeometrySectionSettings {

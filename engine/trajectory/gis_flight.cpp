@@ -114,7 +114,9 @@ IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec
     std::string error;
     const std::optional<InitialConditions> initial = ComputeInitialConditions(data1, &error);
     std::optional<GeometrySetUp> geometry;
-    if (initial) geometry = BuildGeometrySetUp(data1, initial->state, &error);
+    if (initial) {
+      geometry = BuildGeometrySetUp(data1, initial->state, &error, initial->input_azimuth_deg);
+    }
     if (!geometry) {
       result.input_error = error;
       return result;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/math/guarded_trig.h"
+
 namespace sssp::trajectory {
 namespace {
 
@@ -140,6 +142,30 @@ std::optional<InitialConditions> ComputeInitialConditions(const model::Parameter
   ic.state[state::kRadius] = radius_ft;
   ic.state[state::kVelocity] = velocity;
   ic.state[state::kFlightPathAngle] = gamma_deg;
+  ic.input_azimuth_deg = azimuth_deg;
+  // AZMF 1-4 (5-8): the azimuth of the great circle to target TLAT, TLNG of
+  // block AZMF (AZMF - 4), the target moved east by the Earth's turn in the
+  // estimated flight time TWE, the short (long) way (TRAJA 1573-1594). The
+  // original's long way mirrors the short azimuth (360 - beta) rather than
+  // reversing it; kept.
+  if (const double azmf = d.Get("AZMF"); azmf >= 0.5) {
+    const int code = static_cast<int>(azmf + 0.1);
+    const int block = code > 4 ? code - 4 : code;
+    const double target_lat = d.Get("TLAT", {block}) * kRadPerDeg;
+    const double target_lng = (d.Get("TLNG", {block}) + d.Get("WE") * d.Get("TWE")) * kRadPerDeg;
+    const double lat = latitude_deg * kRadPerDeg, lng = longitude_deg * kRadPerDeg;
+    const double lx = std::cos(lat) * std::cos(lng), ly = std::cos(lat) * std::sin(lng);
+    const double lz = std::sin(lat);
+    const double tx = std::cos(target_lat) * std::cos(target_lng);
+    const double ty = std::cos(target_lat) * std::sin(target_lng), tz = std::sin(target_lat);
+    const double nx = ly * tz - ty * lz, ny = tx * lz - lx * tz, nz = lx * ty - tx * ly;
+    const double norm = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if (norm > 1e-12) {  // a target at the launch point defines no direction
+      azimuth_deg = math::AcosClamped_deg((nx * std::sin(lng) - ny * std::cos(lng)) / norm);
+      const double side = code > 4 ? -1.0 : 1.0;
+      if (side * nz < 0.0) azimuth_deg = 360.0 - azimuth_deg;
+    }
+  }
   ic.state[state::kAzimuth] = azimuth_deg;
   ic.state[state::kLatitude] = latitude_deg;
   ic.state[state::kLongitude] = longitude_deg;

@@ -2,7 +2,9 @@
 // (manual §4.2.3.1; the original TRAJA, MSC-13914 lines 1420-1505): RAD or
 // ALT0 by ALTF, relative or inertial velocity by VGAI (with the azimuth given
 // as an inclination for VGAI = 2, 3), the pitch attitude or angle of attack by
-// PSIF, the azimuth and longitude cycle check unless a section sets PRIF.
+// PSIF, the azimuth and longitude cycle check unless a section sets PRIF, and
+// the automatic initial azimuth AZMF toward a GIS block's target (TRAJA
+// 1573-1594).
 #pragma once
 
 #include <optional>
@@ -16,6 +18,9 @@ namespace sssp::trajectory {
 struct InitialConditions {
   State state = State::Zero();      ///< r, V, gamma, beta, phi, lam, W = WGH + PLD, the rest 0
   double t0_s = 0.0;                ///< T0: time at the start of section 1
+  /// The relative azimuth before the AZMF predictor (after the VGAI conversion
+  /// and the cycle check), deg: Table 4-1 chooses the range angles from it.
+  double input_azimuth_deg = 0.0;
   double altitude_ft = 0.0;         ///< ALT0 as used (computed when ALTF = 1)
   double pitch_attitude_deg = 0.0;  ///< PSI (output 43) as used
   double alpha_deg = 0.0;           ///< ALP (12) as used

@@ -126,3 +126,43 @@ TEST(InitialConditions, CycleAngle) {
 
 }  // namespace
 }  // namespace sssp::trajectory
+
+namespace sssp::trajectory {
+namespace {
+
+// Great-circle initial bearing from (lat1, lng1) to (lat2, lng2), deg in [0, 360).
+double Bearing(double lat1, double lng1, double lat2, double lng2) {
+  const double p1 = lat1 * kRad, p2 = lat2 * kRad, dl = (lng2 - lng1) * kRad;
+  const double b =
+      std::atan2(std::sin(dl) * std::cos(p2),
+                 std::cos(p1) * std::sin(p2) - std::sin(p1) * std::cos(p2) * std::cos(dl));
+  return std::fmod(b / kRad + 360.0, 360.0);
+}
+
+TEST(InitialConditions, AzimuthPredictorAimsAtTheTarget) {
+  model::ParameterSet d = Data1();
+  d.Set("LAT", {}, 10.0);
+  d.Set("LNG", {}, 20.0);
+  d.Set("AZM", {}, 0.0);
+  d.Set("TLAT", {2}, 40.0);
+  d.Set("TLNG", {2}, 60.0);
+  d.Set("TWE", {}, 0.0);   // no Earth turn while flying
+  d.Set("AZMF", {}, 2.0);  // block 2's target, the short way
+  auto ic = ComputeInitialConditions(d, nullptr);
+  ASSERT_TRUE(ic);
+  SSSP_EXPECT_CLOSE(ic->state[state::kAzimuth], Bearing(10, 20, 40, 60), 1e-9, 0.0);
+  EXPECT_EQ(ic->input_azimuth_deg, 0.0);  // Table 4-1 still reads the input AZM
+  // The target moves east by WE * TWE in the time of flight.
+  d.Set("TWE", {}, 1800.0);
+  ic = ComputeInitialConditions(d, nullptr);
+  SSSP_EXPECT_CLOSE(ic->state[state::kAzimuth], Bearing(10, 20, 40, 60 + d.Get("WE") * 1800.0),
+                    1e-9, 0.0);
+  // AZMF 5-8: the long way, as the original computes it (the short azimuth mirrored).
+  d.Set("TWE", {}, 0.0);
+  d.Set("AZMF", {}, 6.0);
+  ic = ComputeInitialConditions(d, nullptr);
+  SSSP_EXPECT_CLOSE(ic->state[state::kAzimuth], 360.0 - Bearing(10, 20, 40, 60), 1e-9, 0.0);
+}
+
+}  // namespace
+}  // namespace sssp::trajectory
