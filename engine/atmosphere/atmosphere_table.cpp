@@ -8,17 +8,11 @@
 #include <stdexcept>
 
 #include "engine/math/interval_search.h"
+#include "engine/model/format.h"
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::atmosphere {
 namespace {
-
-std::string Number(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
 
 std::string Element(const char* name, int zero_based) {
   return std::string(name) + "(" + std::to_string(zero_based + 1) + ")";
@@ -51,23 +45,23 @@ bool CheckTable(std::span<const double> alt, std::span<const double> prs,
         {"ALT", alt[k]}, {"PRS", prs[k]}, {"VLS", vls[k]}};
     for (const auto& [name, value] : values) {
       if (!std::isfinite(value)) {
-        return SetError(error, "atmosphere table: " + Element(name, i) + " = " + Number(value) +
-                                   " is not a finite number");
+        return SetError(error, "atmosphere table: " + Element(name, i) + " = " +
+                                   model::FormatNumber(value) + " is not a finite number");
       }
     }
     if (i > 0 && !(alt[k] > alt[k - 1])) {
       return SetError(error, "atmosphere table: altitude " + Element("ALT", i) + " = " +
-                                 Number(alt[k]) + " ft does not increase from " +
-                                 Element("ALT", i - 1) + " = " + Number(alt[k - 1]) +
+                                 model::FormatNumber(alt[k]) + " ft does not increase from " +
+                                 Element("ALT", i - 1) + " = " + model::FormatNumber(alt[k - 1]) +
                                  " ft (altitudes must be strictly increasing)");
     }
     if (prs[k] < 0.0) {
       return SetError(error, "atmosphere table: pressure " + Element("PRS", i) + " = " +
-                                 Number(prs[k]) + " psia is negative");
+                                 model::FormatNumber(prs[k]) + " psia is negative");
     }
     if (!(vls[k] > 0.0)) {
       return SetError(error, "atmosphere table: speed of sound " + Element("VLS", i) + " = " +
-                                 Number(vls[k]) + " ft/s must be positive");
+                                 model::FormatNumber(vls[k]) + " ft/s must be positive");
     }
   }
   if (std::isnan(ceiling_ft)) {
@@ -105,8 +99,9 @@ std::optional<AtmosphereTable> AtmosphereTable::FromTrajectoryInput(
   }
   const double xka0 = data1.Get("XKA0");
   if (!(xka0 >= kMinTablePoints && xka0 <= kMaxTablePoints && xka0 == std::floor(xka0))) {
-    SetError(error, "atmosphere table: XKA0 = " + Number(xka0) + " must be a whole number from " +
-                        std::to_string(kMinTablePoints) + " to " + std::to_string(kMaxTablePoints));
+    SetError(error, "atmosphere table: XKA0 = " + model::FormatNumber(xka0) +
+                        " must be a whole number from " + std::to_string(kMinTablePoints) + " to " +
+                        std::to_string(kMaxTablePoints));
     return std::nullopt;
   }
   const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
@@ -171,9 +166,9 @@ AtmosphereSample AtmosphereTable::Sample(double altitude_ft, int* bracket_hint) 
 }
 
 std::string AtmosphereTable::OutOfRangeMessage(double altitude_ft) const {
-  return "atmosphere table argument out of range: altitude " + Number(altitude_ft) +
-         " ft is outside ALT(1) = " + Number(min_altitude_ft()) + " ft .. " +
-         Element("ALT", point_count() - 1) + " = " + Number(max_altitude_ft()) + " ft";
+  return "atmosphere table argument out of range: altitude " + model::FormatNumber(altitude_ft) +
+         " ft is outside ALT(1) = " + model::FormatNumber(min_altitude_ft()) + " ft .. " +
+         Element("ALT", point_count() - 1) + " = " + model::FormatNumber(max_altitude_ft()) + " ft";
 }
 
 double MachNumber(double velocity_ft_per_s, double speed_of_sound_ft_per_s) {

@@ -2,18 +2,13 @@
 
 #include <cmath>
 #include <functional>
-#include <sstream>
+
+#include "engine/model/format.h"
 
 namespace sssp::model {
 namespace {
 
 bool IsWhole(double v) { return std::isfinite(v) && v == std::floor(v); }
-
-std::string Number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // A rule on every element of one parameter; returns "" when the value is fine.
 struct ElementRule {
@@ -23,14 +18,15 @@ struct ElementRule {
 };
 
 std::function<std::string(double, const std::vector<int>&)> OneOf(std::vector<int> allowed,
-                                                                   std::string meaning) {
+                                                                  std::string meaning) {
   return [allowed, meaning](double v, const std::vector<int>&) -> std::string {
     if (IsWhole(v)) {
       for (int a : allowed) {
         if (v == a) return "";
       }
     }
-    return "value " + Number(v) + " is not one of the allowed values (" + meaning + ")";
+    return "value " + model::FormatNumber(v) + " is not one of the allowed values (" + meaning +
+           ")";
   };
 }
 
@@ -38,14 +34,15 @@ std::function<std::string(double, const std::vector<int>&)> WholeIn(int lo, int 
                                                                     std::string meaning) {
   return [lo, hi, meaning](double v, const std::vector<int>&) -> std::string {
     if (IsWhole(v) && v >= lo && v <= hi) return "";
-    return "value " + Number(v) + " must be a whole number from " + std::to_string(lo) + " to " +
-           std::to_string(hi) + " (" + meaning + ")";
+    return "value " + model::FormatNumber(v) + " must be a whole number from " +
+           std::to_string(lo) + " to " + std::to_string(hi) + " (" + meaning + ")";
   };
 }
 
 std::string CheckAlpc(double v, const std::vector<int>&) {
   if (!IsWhole(v) || v < 1 || v > 31) {
-    return "value " + Number(v) + " must be a whole number from 1 to 31 (manual Table 4-6)";
+    return "value " + model::FormatNumber(v) +
+           " must be a whole number from 1 to 31 (manual Table 4-6)";
   }
   const int code = static_cast<int>(v);
   if (code == 16 || code == 22 || code == 30) {
@@ -60,19 +57,20 @@ std::string CheckAlpc(double v, const std::vector<int>&) {
 std::string CheckTwc(double v, const std::vector<int>&) {
   // TWC = 10A + B (manual §4.2.3.6, Tables 4-8 and 4-9).
   if (!IsWhole(v) || v < 0 || v > 102) {
-    return "value " + Number(v) + " is not a propulsion option 10A+B (Tables 4-8, 4-9)";
+    return "value " + model::FormatNumber(v) +
+           " is not a propulsion option 10A+B (Tables 4-8, 4-9)";
   }
   const int a = static_cast<int>(v) / 10, b = static_cast<int>(v) % 10;
-  if (a == 0) return "";  // SIMPO option B alone, 0..9
+  if (a == 0) return "";            // SIMPO option B alone, 0..9
   if (b == 1 || b == 2) return "";  // SIMPO option A with thrust-time table B
-  return "TWC=" + Number(v) + ": with a thrust-time table (A=" + std::to_string(a) +
+  return "TWC=" + model::FormatNumber(v) + ": with a thrust-time table (A=" + std::to_string(a) +
          ") B must name table 1 or 2 (Table 4-9)";
 }
 
 std::string CheckCrgf(double v, const std::vector<int>&) {
   if (v == 3) return "CRGF=3 is not available to user (manual §4.2.3.3: do not attempt to input)";
   if (IsWhole(v) && (v == 0 || v == 1 || v == 2 || v == 4)) return "";
-  return "value " + Number(v) + " is not a targeting option (0, 1, 2 or 4)";
+  return "value " + model::FormatNumber(v) + " is not a targeting option (0, 1, 2 or 4)";
 }
 
 const std::vector<ElementRule>& Rules() {
@@ -91,7 +89,7 @@ const std::vector<ElementRule>& Rules() {
        }},
       {Scope::kSynthesis, "TOLMU",
        [](double v, const std::vector<int>&) -> std::string {
-         return v > 0 ? "" : "value " + Number(v) + " must be positive";
+         return v > 0 ? "" : "value " + model::FormatNumber(v) + " must be positive";
        }},
       {Scope::kTrajectory, "SEC",
        WholeIn(1, 15, "sections flown; the synthesis flies at least the 7 ascent sections")},
@@ -135,9 +133,9 @@ void CheckIncreasing(const CaseInput& input, const char* name, int points, int c
     if (!(values[static_cast<size_t>(flat)] > values[static_cast<size_t>(flat - 1)])) {
       out.push_back({Scope::kTrajectory, spec, flat,
                      "table argument " + spec->ElementName(flat) + " = " +
-                         Number(values[static_cast<size_t>(flat)]) +
+                         model::FormatNumber(values[static_cast<size_t>(flat)]) +
                          " does not increase from the point before it (" +
-                         Number(values[static_cast<size_t>(flat - 1)]) + ")"});
+                         model::FormatNumber(values[static_cast<size_t>(flat - 1)]) + ")"});
       return;
     }
   }
@@ -159,8 +157,11 @@ std::string InputAdvice(const ParameterSpec& spec, int flat_index, Scope scope) 
       // alone; the synthesis says so when it overwrites one.
       if (scope != Scope::kTrajectory) advice = "set by the synthesis, which overwrites this input";
       break;
-    case Use::kUnused: advice = "not used by the program"; break;
-    default: break;
+    case Use::kUnused:
+      advice = "not used by the program";
+      break;
+    default:
+      break;
   }
   if (advice.empty()) return advice;
   const ElementNote* note = spec.Note(flat_index);
@@ -206,8 +207,7 @@ std::vector<ValueProblem> ValidateCase(const CaseInput& input) {
       CheckIncreasing(input, "PT", static_cast<int>(t.Get("XKPT", {table})), table - 1, problems);
     }
     for (int table = 1; table <= 2; ++table) {
-      CheckIncreasing(input, "TWD7", static_cast<int>(t.Get("TWD5", {table})), table - 1,
-                      problems);
+      CheckIncreasing(input, "TWD7", static_cast<int>(t.Get("TWD5", {table})), table - 1, problems);
     }
   }
   return problems;

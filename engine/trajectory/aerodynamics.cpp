@@ -11,17 +11,11 @@
 #include <utility>
 
 #include "engine/math/interval_search.h"
+#include "engine/model/format.h"
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::trajectory {
 namespace {
-
-std::string Number(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
 
 bool SetError(std::string* error, std::string message) {
   if (error != nullptr) *error = std::move(message);
@@ -98,9 +92,10 @@ std::string Element3(const char* name, int i, int j, int l) {
 bool CheckCount(double value, int n, int set, int max_points, const char* what,
                 const std::string& context, std::string* error) {
   if (IsWhole(value) && value >= kAeroMinPoints && value <= max_points) return true;
-  return SetError(error, context + ": " + Element2("XKA2", n, set) + " = " + Number(value) +
-                             " must be a whole number of " + what + " points from " +
-                             std::to_string(kAeroMinPoints) + " to " + std::to_string(max_points));
+  return SetError(error, context + ": " + Element2("XKA2", n, set) + " = " +
+                             model::FormatNumber(value) + " must be a whole number of " + what +
+                             " points from " + std::to_string(kAeroMinPoints) + " to " +
+                             std::to_string(max_points));
 }
 
 // Arguments finite and strictly increasing over `count` points.
@@ -109,14 +104,14 @@ bool CheckArguments(std::span<const double> values, int count, const char* name,
   for (int i = 0; i < count; ++i) {
     const double v = values[static_cast<size_t>(i)];
     if (!std::isfinite(v)) {
-      return SetError(error, context + ": " + Element2(name, i + 1, set) + " = " + Number(v) +
-                                 " is not a finite number");
+      return SetError(error, context + ": " + Element2(name, i + 1, set) + " = " +
+                                 model::FormatNumber(v) + " is not a finite number");
     }
     if (i > 0 && !(v > values[static_cast<size_t>(i) - 1])) {
       return SetError(error, context + ": " + what + " argument " + Element2(name, i + 1, set) +
-                                 " = " + Number(v) + " does not increase from " +
+                                 " = " + model::FormatNumber(v) + " does not increase from " +
                                  Element2(name, i, set) + " = " +
-                                 Number(values[static_cast<size_t>(i) - 1]) +
+                                 model::FormatNumber(values[static_cast<size_t>(i) - 1]) +
                                  " (arguments must be strictly increasing over the " +
                                  std::to_string(count) + " points in use)");
     }
@@ -163,7 +158,7 @@ bool BuildTable(const RawTable& raw, std::span<const double> sizes, AeroAxis axi
       const double c = raw.coefficient[static_cast<size_t>(j * raw.mach_rows + i)];
       if (!std::isfinite(c)) {
         return SetError(error, context + ": " + Element3(names.coefficient, i + 1, j + 1, set) +
-                                   " = " + Number(c) + " is not a finite number");
+                                   " = " + model::FormatNumber(c) + " is not a finite number");
       }
       table.coefficients[static_cast<size_t>(i * kAeroMaxAlphaPoints + j)] = c;
     }
@@ -218,9 +213,10 @@ std::vector<std::string> AeroTables::Warnings(const model::ParameterSet& data1) 
       const double xka2 = data1.Get("XKA2", {n, set});
       const double xka3 = data1.Get("XKA3", {n, set});
       if (xka3 != 0.0 && xka3 != xka2) {
-        warnings.push_back(Element2("XKA3", n, set) + " = " + Number(xka3) + " differs from " +
-                           Element2("XKA2", n, set) + " = " + Number(xka2) +
-                           ": normal-force table " + std::to_string(set) +
+        warnings.push_back(Element2("XKA3", n, set) + " = " + model::FormatNumber(xka3) +
+                           " differs from " + Element2("XKA2", n, set) + " = " +
+                           model::FormatNumber(xka2) + ": normal-force table " +
+                           std::to_string(set) +
                            " is read with the axial table's sizes XKA2 (original AERO3, "
                            "MSC-13914 lines 6194-6195), so XKA3 has no effect");
       }
@@ -302,15 +298,15 @@ std::string AeroTables::OutOfRangeMessage(AeroAxis axis, int set, double mach, d
   const int na = table.alpha_count;
   const bool mach_in = mach >= table.mach[0] && mach <= table.mach[static_cast<size_t>(nm - 1)];
   if (!mach_in) {
-    message += "Mach " + Number(mach) + " is outside the " + which + " (" +
-               Element2(names.mach, 1, set) + " = " + Number(table.mach[0]) + " .. " +
+    message += "Mach " + model::FormatNumber(mach) + " is outside the " + which + " (" +
+               Element2(names.mach, 1, set) + " = " + model::FormatNumber(table.mach[0]) + " .. " +
                Element2(names.mach, nm, set) + " = " +
-               Number(table.mach[static_cast<size_t>(nm - 1)]) + ")";
+               model::FormatNumber(table.mach[static_cast<size_t>(nm - 1)]) + ")";
   } else {
-    message += "angle of attack " + Number(alpha_deg) + " deg is outside the " + which + " (" +
-               Element2(names.alpha, 1, set) + " = " + Number(table.alpha_deg[0]) + " .. " +
-               Element2(names.alpha, na, set) + " = " +
-               Number(table.alpha_deg[static_cast<size_t>(na - 1)]) + " deg)";
+    message += "angle of attack " + model::FormatNumber(alpha_deg) + " deg is outside the " +
+               which + " (" + Element2(names.alpha, 1, set) + " = " +
+               model::FormatNumber(table.alpha_deg[0]) + " .. " + Element2(names.alpha, na, set) +
+               " = " + model::FormatNumber(table.alpha_deg[static_cast<size_t>(na - 1)]) + " deg)";
   }
   return message;
 }
@@ -323,7 +319,8 @@ bool SectionAero::IsValid(std::string* error) const {
   for (const auto& [name, area] : areas) {
     if (!(std::isfinite(area) && area >= 0.0)) {
       return SetError(error, std::string("section aerodynamics: reference area ") + name + " = " +
-                                 Number(area) + " ft^2 must be finite and not negative");
+                                 model::FormatNumber(area) +
+                                 " ft^2 must be finite and not negative");
     }
   }
   const std::pair<const char*, int> selectors[] = {{"AC1", ac1}, {"AC2", ac2}, {"AC3", ac3}};
@@ -368,7 +365,7 @@ std::optional<SectionAero> SectionAero::FromTrajectoryInput(const model::Paramet
     const double value = data1.Get(name, {k});
     if (!IsWhole(value) || std::abs(value) > 1000.0) {
       SetError(error, "section aerodynamics: " + std::string(name) + "(" + std::to_string(k) +
-                          ") = " + Number(value) + " must be a whole number");
+                          ") = " + model::FormatNumber(value) + " must be a whole number");
       return std::nullopt;
     }
     *target = static_cast<int>(value);

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "engine/model/format.h"
+
 namespace sssp::trajectory {
 namespace {
 
@@ -27,16 +29,6 @@ std::optional<std::int64_t> Whole(double value) {
   return static_cast<std::int64_t>(rounded);
 }
 
-std::string Number(double value) {
-  std::string text = std::to_string(value);
-  // std::to_string prints six decimals; drop trailing zeros for messages.
-  if (text.find('.') != std::string::npos) {
-    while (!text.empty() && text.back() == '0') text.pop_back();
-    if (!text.empty() && text.back() == '.') text.pop_back();
-  }
-  return text;
-}
-
 bool IsBlockParameter(const model::ParameterSpec& spec) { return spec.subscripts == "M"; }
 
 const model::ParameterSpec& Data1(std::string_view name) {
@@ -56,8 +48,8 @@ std::optional<int> BlockWhole(const model::ParameterSet& data1, std::string_view
   const double value = BlockValue(data1, name, block);
   const auto whole = Whole(value);
   if (!whole || *whole > 2000000000 || *whole < -2000000000) {
-    Fail(error, std::string(name) + "(" + std::to_string(block) + ") = " + Number(value) +
-                    " is not a whole number");
+    Fail(error, std::string(name) + "(" + std::to_string(block) +
+                    ") = " + model::FormatNumber(value) + " is not a whole number");
     return std::nullopt;
   }
   return static_cast<int>(*whole);
@@ -81,20 +73,21 @@ std::string ControlVariable::PrimaryName() const {
 std::optional<ControlVariable> DecodeControlVariable(double cvc, double cvn, std::string* error) {
   const auto code = Whole(cvc);
   if (!code) {
-    Fail(error, "control variable code CVC = " + Number(cvc) + " is not a whole number");
+    Fail(error,
+         "control variable code CVC = " + model::FormatNumber(cvc) + " is not a whole number");
     return std::nullopt;
   }
   const auto packed = Whole(cvn);
   if (!packed) {
-    Fail(error, "CVN = " + Number(cvn) + " is not a whole number");
+    Fail(error, "CVN = " + model::FormatNumber(cvn) + " is not a whole number");
     return std::nullopt;
   }
   if (*packed < 0 || cvn > kMaxCvn) {
-    Fail(error, "CVN = " + Number(cvn) + " is outside 0..1515151515");
+    Fail(error, "CVN = " + model::FormatNumber(cvn) + " is outside 0..1515151515");
     return std::nullopt;
   }
   if (*code < 1 || *code > 1000) {
-    Fail(error, "control variable code " + Number(cvc) + " names no input parameter");
+    Fail(error, "control variable code " + model::FormatNumber(cvc) + " names no input parameter");
     return std::nullopt;
   }
 
@@ -116,7 +109,7 @@ std::optional<ControlVariable> DecodeControlVariable(double cvc, double cvn, std
   const auto& registry = model::ParameterRegistry::Get();
   const model::ParameterSpec* scalar = registry.FindByCode(control.code, false);
   const model::ParameterSpec* section = registry.FindByCode(control.code, true);
-  const std::string cvn_text = "CVN = " + Number(cvn);
+  const std::string cvn_text = "CVN = " + model::FormatNumber(cvn);
   const std::string code_text = "code " + std::to_string(control.code);
 
   if (control.primary_section == 0) {
@@ -263,8 +256,8 @@ std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1,
       return std::nullopt;
     }
     if (group.minimum > group.maximum) {
-      Fail(error, "CVL" + n + m + " = " + Number(group.minimum) + " exceeds CVM" + n + m + " = " +
-                      Number(group.maximum));
+      Fail(error, "CVL" + n + m + " = " + model::FormatNumber(group.minimum) + " exceeds CVM" + n +
+                      m + " = " + model::FormatNumber(group.maximum));
       return std::nullopt;
     }
     if (groups == 2 && group.increment == 0.0) {

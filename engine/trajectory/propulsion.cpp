@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/math/interval_search.h"
+#include "engine/model/format.h"
 
 namespace sssp::trajectory {
 namespace {
@@ -16,16 +17,6 @@ bool IsZero(double value) { return std::abs(value) < kPropulsionZeroTolerance; }
 // a / b, or 0 where the original treats b as zero (PRPSN labels 10, 16, 22).
 double QuotientOrZero(double numerator, double denominator) {
   return IsZero(denominator) ? 0.0 : numerator / denominator;
-}
-
-std::string Number(double value) {
-  std::string text = std::to_string(value);
-  // Trim the fixed six decimals of to_string for readable messages.
-  if (text.find('.') != std::string::npos) {
-    while (!text.empty() && text.back() == '0') text.pop_back();
-    if (!text.empty() && text.back() == '.') text.pop_back();
-  }
-  return text;
 }
 
 bool Fail(std::string* error, std::string message) {
@@ -260,7 +251,7 @@ PropulsionStatus SimpoPart(const SectionPropulsion& s, const PropulsionState& st
 PropulsionControl DecodeTwc(double twc) {
   PropulsionControl control;
   if (!std::isfinite(twc) || twc != std::floor(twc) || twc < 0.0 || twc > 102.0) {
-    control.message = "TWC = " + Number(twc) +
+    control.message = "TWC = " + model::FormatNumber(twc) +
                       " is not a propulsion option 10A+B (a whole number 0..9, 11..92 with "
                       "B = 1 or 2, 101 or 102; manual Tables 4-8, 4-9)";
     return control;
@@ -273,7 +264,7 @@ PropulsionControl DecodeTwc(double twc) {
   const int a = value / 10;
   const int b = value % 10;
   if (b != 1 && b != 2) {
-    control.message = "TWC = " + Number(twc) +
+    control.message = "TWC = " + model::FormatNumber(twc) +
                       ": with a thrust-time table (A = " + std::to_string(a) +
                       ") B must name table 1 or 2 (manual Table 4-9)";
     return control;
@@ -296,8 +287,8 @@ bool ThrustTable::IsValid(bool need_weight_flow, std::string* error) const {
     }
     if (i > 0 && !(time_s[k] > time_s[k - 1])) {
       return Fail(error, "thrust-time table times (TWD7) must increase: point " +
-                             std::to_string(i + 1) + " = " + Number(time_s[k]) + " s after " +
-                             Number(time_s[k - 1]) + " s");
+                             std::to_string(i + 1) + " = " + model::FormatNumber(time_s[k]) +
+                             " s after " + model::FormatNumber(time_s[k - 1]) + " s");
     }
   }
   if (need_weight_flow && !weight_flow_given) {
@@ -341,7 +332,7 @@ bool SectionPropulsion::IsValid(const ThrustTables& tables, std::string* error) 
   const PropulsionControl control = DecodeTwc(twc);
   if (!control.ok()) return Fail(error, where + control.message);
   if (control.simpo != simpo || control.table_index != table_index) {
-    return Fail(error, where + "simpo/table_index do not match TWC = " + Number(twc));
+    return Fail(error, where + "simpo/table_index do not match TWC = " + model::FormatNumber(twc));
   }
   const double constants[] = {twd11,
                               twd12,
@@ -360,7 +351,8 @@ bool SectionPropulsion::IsValid(const ThrustTables& tables, std::string* error) 
     if (!std::isfinite(value)) return Fail(error, where + "a propulsion constant is not finite");
   }
   if (!(std::isfinite(reference_pressure_psia) && reference_pressure_psia > 0.0)) {
-    return Fail(error, where + "P0 must be positive, got " + Number(reference_pressure_psia));
+    return Fail(error,
+                where + "P0 must be positive, got " + model::FormatNumber(reference_pressure_psia));
   }
   if (IsLoadLimitOption(simpo)) {
     if (IsVacuumReferenced(simpo) && IsZero(twd12)) {
@@ -379,8 +371,8 @@ bool SectionPropulsion::IsValid(const ThrustTables& tables, std::string* error) 
         if (!std::isfinite(value)) return Fail(error, where + "a solid-motor input is not finite");
       }
       if (!(solids.vacuum_isp_s > 0.0)) {
-        return Fail(error,
-                    where + "solid motors need SISP > 0, got " + Number(solids.vacuum_isp_s));
+        return Fail(error, where + "solid motors need SISP > 0, got " +
+                               model::FormatNumber(solids.vacuum_isp_s));
       }
     }
   }
