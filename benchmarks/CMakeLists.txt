@@ -6,3 +6,8 @@ target_compile_definitions(engine_benchmarks PRIVATE SSSP_SOURCE_DIR="${PROJECT_
 add_executable(sweep_benchmarks sweep_benchmarks.cpp)
 target_link_libraries(sweep_benchmarks PRIVATE sssp_sweep benchmark::benchmark)
 target_compile_definitions(sweep_benchmarks PRIVATE SSSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The results store at scale (a plain program: it builds one large database).
+add_executable(store_benchmark store_benchmark.cpp)
+target_link_libraries(store_benchmark PRIVATE sssp_sweep)
+target_compile_definitions(store_benchmark PRIVATE SSSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,52 +1,79 @@
--- The SSSP results database (docs/sweep.md). Applied by `sssp study run` to a
--- new or existing file; every statement is idempotent.
+-- The SSSP results database, schema version 2 (PRAGMA user_version; docs/sweep.md).
+-- Applied by every command that writes a database; every statement is idempotent.
+-- A database of schema 1 (user_version 0 with a `cases` table) is converted
+-- in place on first open, after a backup copy beside it.
 --
--- One row per study, one per case of a study (written first as 'pending',
--- then once with its outcome), and the case's metrics in long format, because
--- which metrics exist depends on the evaluation mode. Per study, a view
--- study_<name> has one row per case and one column per variable and metric.
-
-PRAGMA foreign_keys = ON;
+-- A study stores its base case once (studies.base_input). Each case is one
+-- row of the study's own table study_<canonical name>, created when the
+-- study is registered:
+--
+--   case_index INTEGER PRIMARY KEY  -- position in the study's expansion
+--   identity   TEXT UNIQUE          -- CaseIdentity: FNV-1a of the canonical inputs
+--   role, role_variable TEXT        -- one-at-a-time: 'base'/'minus'/'plus' and the variable moved
+--   "<variable>" REAL ...           -- one column per study variable, in its unit
+--   status TEXT                     -- pending, converged, failed
+--   failure_code, failure_message TEXT
+--   iterations, rhs_evaluations, integration_steps INTEGER, wall_s REAL  -- counters
+--   inputs TEXT                     -- JSON object: element -> value where the case
+--                                   -- differs from the base ("orbiter.C(103)": 30000); NULL: none
+--   claim INTEGER                   -- writers.writer_id holding the pending case
+--   "<metric>" REAL ...             -- one column per metric, added as the engine first reports it
+--
+-- Non-finite metrics are NULL. A metric named like a variable is stored as
+-- metric_<name>; metric_columns maps every metric to its column, in the
+-- engine's order.
 
 CREATE TABLE IF NOT EXISTS studies (
   study_id        INTEGER PRIMARY KEY,
-  name            TEXT NOT NULL UNIQUE,
+  name            TEXT NOT NULL UNIQUE,  -- as the study file gives it
+  canonical_name  TEXT NOT NULL UNIQUE,  -- lower case, [^a-z0-9] as '_': the table's name
+  table_name      TEXT NOT NULL UNIQUE,  -- study_<canonical_name>
   definition      TEXT NOT NULL,  -- the study document as read (JSON)
   definition_hash TEXT NOT NULL,  -- digest of mode, budget, variables and case identities
+  definition_key  TEXT NOT NULL DEFAULT '',  -- StudyKey: what places the cases (resume without expanding)
   mode            TEXT NOT NULL,  -- 'synthesis' or 'trajectory'
-  variables       TEXT NOT NULL,  -- JSON array of the variable names, in study order
+  variables       TEXT NOT NULL,  -- JSON array of the variable names (= columns), in study order
+  base_input      TEXT NOT NULL,  -- the base case as a JSON case
+  base_identity   TEXT NOT NULL,  -- CaseIdentity of the base case
+  engine_version  TEXT NOT NULL,  -- the sssp version whose engine evaluated every stored case
+  -- Provenance of the latest run.
+  sssp_version    TEXT,
+  sssp_commit     TEXT,
+  build_type      TEXT,
+  compiler        TEXT,
+  host            TEXT,
+  threads         INTEGER,
+  ranks           INTEGER,
+  started         TEXT,
+  finished        TEXT,
   created         TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   updated         TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   status          TEXT NOT NULL DEFAULT 'pending'  -- pending, running, complete, interrupted
 );
 
-CREATE TABLE IF NOT EXISTS cases (
-  study_id          INTEGER NOT NULL REFERENCES studies (study_id),
-  identity          TEXT NOT NULL,     -- CaseIdentity: FNV-1a of the canonical inputs
-  case_index        INTEGER NOT NULL,  -- position in the study's expansion
-  role              TEXT,              -- one-at-a-time: 'base', 'minus', 'plus'; saltelli: 'sample_a', 'sample_b', 'sample_ab'
-  role_variable     TEXT,              -- the variable a 'minus'/'plus' case moves, or the i of a 'sample_ab' case
-  inputs            TEXT NOT NULL,     -- the resolved case as a JSON case
-  variables         TEXT NOT NULL,     -- JSON object: variable name -> value
-  status            TEXT NOT NULL DEFAULT 'pending',  -- pending, converged, failed
-  failure_code      TEXT,
-  failure_message   TEXT,
-  iterations        INTEGER,
-  rhs_evaluations   INTEGER,
-  integration_steps INTEGER,
-  wall_s            REAL,
-  finished          TEXT,
-  PRIMARY KEY (study_id, identity)
+CREATE TABLE IF NOT EXISTS metric_columns (
+  study_id    INTEGER NOT NULL REFERENCES studies (study_id),
+  position    INTEGER NOT NULL,  -- order of first appearance: the engine's metric order
+  metric      TEXT NOT NULL,     -- carries its unit: glow_lb, final_altitude_ft
+  column_name TEXT NOT NULL,     -- the metric, or metric_<metric> where a variable has its name
+  PRIMARY KEY (study_id, metric)
 ) WITHOUT ROWID;
 
-CREATE INDEX IF NOT EXISTS cases_by_status ON cases (study_id, status);
+-- Every process that wrote a study: its lease on the cases it claimed lives
+-- while its heartbeat is fresh (and, on its own host, while its pid lives).
+CREATE TABLE IF NOT EXISTS writers (
+  writer_id   INTEGER PRIMARY KEY,
+  study_id    INTEGER NOT NULL REFERENCES studies (study_id),
+  host        TEXT NOT NULL,
+  pid         INTEGER NOT NULL,
+  started     TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  heartbeat_s REAL NOT NULL,  -- unix time of the last commit
+  finished    TEXT            -- NULL while it runs (or after it died)
+);
 
-CREATE TABLE IF NOT EXISTS metrics (
-  study_id INTEGER NOT NULL,
-  identity TEXT NOT NULL,
-  name     TEXT NOT NULL,     -- carries its unit: glow_lb, final_altitude_ft
-  ordinal  INTEGER NOT NULL,  -- position in the engine's metric list
-  value    REAL,              -- NULL where the engine gave a non-finite number
-  PRIMARY KEY (study_id, identity, name),
-  FOREIGN KEY (study_id, identity) REFERENCES cases (study_id, identity)
+-- What wrote this file: 'written_by' is the sssp version that last opened it
+-- for writing (named when a newer schema is refused).
+CREATE TABLE IF NOT EXISTS database_info (
+  key   TEXT PRIMARY KEY,
+  value TEXT NOT NULL
 ) WITHOUT ROWID;

@@ -15,6 +15,8 @@ add_library(sssp_sweep
   study/study.cpp
   study/sampling.cpp
   study/expansion.cpp
+  store/sqlite.cpp
+  store/schema_migration.cpp
   store/results_store.cpp
   runner/study_runner.cpp
   runner/progress_line.cpp
@@ -26,7 +28,8 @@ add_library(sssp_sweep
   analysis/expectations.cpp
   report/charts.cpp
   report/case_history.cpp
-  report/html_report.cpp)
+  report/html_report.cpp
+  analysis/export.cpp)
 target_include_directories(sssp_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sssp>)
 set_target_properties(sssp_sweep PROPERTIES EXPORT_NAME sweep)
@@ -34,7 +37,7 @@ add_library(sssp::sweep ALIAS sssp_sweep)
 target_link_libraries(sssp_sweep PUBLIC sssp_engine TBB::tbb SQLite::SQLite3)
 
 add_executable(sssp cli/main.cpp cli/study_command.cpp cli/run_command.cpp
-  cli/analysis_command.cpp cli/stop_signals.cpp
+  cli/analysis_command.cpp cli/stop_signals.cpp cli/export_command.cpp
   cli/report_command.cpp)
 target_link_libraries(sssp PRIVATE sssp_sweep CLI11::CLI11)
 # The CLI is built where the README says: build/sssp.

@@ -19,6 +19,7 @@ sssp_test(input_test
 sssp_test(sweep_test
   SOURCES sweep/case_identity_test.cpp sweep/study_test.cpp sweep/store_test.cpp
           sweep/outcome_wire_test.cpp
+          sweep/store_schema_test.cpp
   LIBS sssp_sweep LABELS unit)
 sssp_test(sweep_cli_test
   SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp
@@ -30,6 +31,14 @@ sssp_test(analysis_test
 sssp_test(analysis_cli_test
   SOURCES sweep/analysis_check_test.cpp sweep/analysis_schema_test.cpp
   LIBS sssp_sweep LABELS cli)
+# A real 2,000-case synthesis study killed with SIGKILL and resumed; its export
+# against sqlite3 (scripts/bench runs the same on 100,000 cases).
+add_test(NAME StoreSoak.TwoThousandCasesKilledResumedAndExported
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/store-soak 2000 2 ${CMAKE_CURRENT_BINARY_DIR}/store-soak
+          $<TARGET_FILE:sssp>)
+set_tests_properties(StoreSoak.TwoThousandCasesKilledResumedAndExported PROPERTIES
+  LABELS cli TIMEOUT 600)
+
 sssp_test(cli_test
   SOURCES cli/cli_test.cpp cli/schema_agreement_test.cpp cli/hostile_input_test.cpp
   LIBS sssp_engine LABELS cli)

@@ -1,49 +1,12 @@
 #include "sweep/analysis/results_reader.h"
 
-#include <sqlite3.h>
-
+#include <algorithm>
 #include <nlohmann/json.hpp>
-
-#include "sweep/store/sql_statement.h"
 
 namespace sssp::sweep {
 
-Database::Database(const std::filesystem::path& path, bool writable) {
-  if (!std::filesystem::exists(path)) {
-    error_ = path.string() + ": no such database";
-    return;
-  }
-  const int flags = writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
-  if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-    error_ = path.string() + ": " + (db_ ? sqlite3_errmsg(db_) : "cannot open");
-    sqlite3_close(db_);
-    db_ = nullptr;
-    return;
-  }
-  sqlite3_busy_timeout(db_, 10000);
-}
-
-Database::~Database() { sqlite3_close(db_); }
-
-bool Database::Exec(const std::string& sql) {
-  char* message = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message) == SQLITE_OK) return true;
-  error_ = message ? message : sqlite3_errmsg(db_);
-  sqlite3_free(message);
-  return false;
-}
-
-std::vector<std::string> StoredStudyNames(Database& db, std::string* error) {
-  std::vector<std::string> names;
-  SqlStatement select(db.handle(), "SELECT name FROM studies ORDER BY study_id");
-  while (select.Step()) names.push_back(select.Text(0));
-  if (!select.error().empty()) *error = select.error();
-  return names;
-}
-
-std::string ResolveStudyName(Database& db, const std::string& name, std::string* error) {
-  const std::vector<std::string> names = StoredStudyNames(db, error);
-  if (!error->empty()) return "";
+std::string ResolveStudyName(ResultsStore& store, const std::string& name, std::string* error) {
+  const std::vector<std::string> names = store.StudyNames();
   if (!name.empty()) {
     for (const std::string& n : names) {
       if (n == name) return n;
@@ -66,85 +29,65 @@ std::string ResolveStudyName(Database& db, const std::string& name, std::string*
   return "";
 }
 
-std::optional<StoredStudy> LoadStudy(Database& db, const std::string& name, std::string* error) {
+std::optional<StoredStudy> LoadStudy(ResultsStore& store, const std::string& name,
+                                     std::string* error, const StudySelection& selection) {
   using json = nlohmann::json;
+  const std::optional<StudyInfo> info = store.Info(name);
+  if (!info) {
+    *error = "no study named '" + name + "'";
+    return std::nullopt;
+  }
   StoredStudy study;
-  {
-    SqlStatement find(db.handle(),
-                      "SELECT study_id, name, mode, status, variables, definition FROM studies"
-                      " WHERE name = ?1");
-    find.Bind(1, name);
-    if (!find.Step()) {
-      *error = find.error().empty() ? "no study named '" + name + "'" : find.error();
-      return std::nullopt;
-    }
-    study.study_id = find.Int(0);
-    study.name = find.Text(1);
-    study.mode = find.Text(2);
-    study.status = find.Text(3);
-    const json variables = json::parse(find.Text(4), nullptr, false);
-    if (variables.is_array()) {
-      for (const json& v : variables) {
-        if (v.is_string()) study.variables.push_back(v.get<std::string>());
-      }
-    }
-    const json definition = json::parse(find.Text(5), nullptr, false);
-    if (definition.is_object() && definition.contains("design") &&
-        definition["design"].is_object() && definition["design"].contains("type") &&
-        definition["design"]["type"].is_string()) {
-      study.design_type = definition["design"]["type"].get<std::string>();
-    }
+  study.study_id = info->study_id;
+  study.name = info->name;
+  study.mode = info->mode;
+  study.status = info->status;
+  study.variables = info->variables;
+  for (const auto& [metric, column] : info->metric_columns) study.metrics.push_back(metric);
+  const json definition = json::parse(info->definition, nullptr, false);
+  if (definition.is_object() && definition.contains("design") &&
+      definition["design"].is_object() && definition["design"].contains("type") &&
+      definition["design"]["type"].is_string()) {
+    study.design_type = definition["design"]["type"].get<std::string>();
   }
-  std::map<std::string, size_t> by_identity;
-  {
-    SqlStatement select(db.handle(),
-                        "SELECT identity, case_index, COALESCE(role, ''),"
-                        " COALESCE(role_variable, ''), status, COALESCE(failure_code, ''),"
-                        " variables FROM cases WHERE study_id = ?1 ORDER BY case_index");
-    select.Bind(1, study.study_id);
-    while (select.Step()) {
-      StoredCase c;
-      c.identity = select.Text(0);
-      c.case_index = static_cast<int>(select.Int(1));
-      c.role = select.Text(2);
-      c.role_variable = select.Text(3);
-      c.status = select.Text(4);
-      c.failure_code = select.Text(5);
-      const json values = json::parse(select.Text(6), nullptr, false);
-      if (values.is_object()) {
-        for (const auto& [key, value] : values.items()) {
-          if (value.is_number()) c.variables[key] = value.get<double>();
-        }
-      }
-      by_identity.emplace(c.identity, study.cases.size());
-      study.cases.push_back(std::move(c));
-    }
-    if (!select.error().empty()) {
-      *error = select.error();
-      return std::nullopt;
-    }
+  auto wanted = [](const std::vector<std::string>& only, const std::string& name) {
+    return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
+  };
+  std::vector<std::string> variables;
+  for (const std::string& v : info->variables) {
+    if (wanted(selection.variables, v)) variables.push_back(v);
   }
-  {
-    SqlStatement select(db.handle(),
-                        "SELECT identity, name, value FROM metrics WHERE study_id = ?1"
-                        " ORDER BY ordinal, name");
-    select.Bind(1, study.study_id);
-    std::map<std::string, bool> seen;
-    while (select.Step()) {
-      auto it = by_identity.find(select.Text(0));
-      if (it == by_identity.end()) continue;
-      const std::string metric = select.Text(1);
-      if (!seen[metric]) {
-        seen[metric] = true;
-        study.metrics.push_back(metric);
-      }
-      study.cases[it->second].metrics[metric] =
-          select.IsNull(2) ? std::nullopt : std::optional<double>(select.Double(2));
+  std::vector<std::pair<std::string, std::string>> metrics;
+  for (const auto& mc : info->metric_columns) {
+    if (wanted(selection.metrics, mc.first)) metrics.push_back(mc);
+  }
+  std::string sql =
+      "SELECT identity, case_index, COALESCE(role, ''), COALESCE(role_variable, ''), status,"
+      " COALESCE(failure_code, '')";
+  for (const std::string& v : variables) sql += ", " + QuotedIdentifier(v);
+  for (const auto& [metric, column] : metrics) sql += ", " + QuotedIdentifier(column);
+  sql += " FROM " + QuotedIdentifier(info->table);
+  if (selection.roles_only) sql += " WHERE role IS NOT NULL";
+  sql += " ORDER BY case_index";
+  Statement select(store.connection(), sql);
+  while (select.Step()) {
+    StoredCase c;
+    c.identity = select.Text(0);
+    c.case_index = select.Int(1);
+    c.role = select.Text(2);
+    c.role_variable = select.Text(3);
+    c.status = select.Text(4);
+    c.failure_code = select.Text(5);
+    int column = 6;
+    for (const std::string& v : variables) {
+      if (!select.IsNull(column)) c.variables[v] = select.Double(column);
+      ++column;
     }
-    if (!select.error().empty()) {
-      *error = select.error();
-      return std::nullopt;
+    for (const auto& mc : metrics) {
+      if (c.status != "pending") c.metrics[mc.first] = select.OptionalDouble(column);
+      ++column;
     }
+    study.cases.push_back(std::move(c));
   }
   return study;
 }

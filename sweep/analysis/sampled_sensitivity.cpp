@@ -9,7 +9,7 @@
 
 #include "sweep/analysis/sensitivity.h"
 #include "sweep/analysis/text_table.h"
-#include "sweep/store/sql_statement.h"
+#include "sweep/store/sqlite.h"
 #include "sweep/study/sampling.h"
 
 namespace sssp::sweep {
@@ -358,8 +358,7 @@ std::optional<SampledSensitivityTable> ComputeSampledSensitivities(const StoredS
   return table;
 }
 
-bool StoreSampledSensitivities(Database& db, const SampledSensitivityTable& table,
-                               std::string* error) {
+void StoreSampledSensitivities(ResultsStore& store, const SampledSensitivityTable& table) {
   static constexpr const char* kSchema =
       "CREATE TABLE IF NOT EXISTS sample_sensitivities ("
       " study_id INTEGER NOT NULL REFERENCES studies (study_id),"
@@ -375,71 +374,61 @@ bool StoreSampledSensitivities(Database& db, const SampledSensitivityTable& tabl
       " bootstrap INTEGER NOT NULL, bootstrap_seed INTEGER NOT NULL,"
       " computed TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),"
       " PRIMARY KEY (study_id, metric, variable)) WITHOUT ROWID;";
-  if (!db.Exec(kSchema) || !db.Exec("BEGIN IMMEDIATE")) {
-    *error = db.error();
-    return false;
-  }
-  bool ok = true;
+  Connection& db = store.connection();
+  db.Exec(kSchema);
+  Transaction transaction(db);
   {
-    SqlStatement clear_c(db.handle(), "DELETE FROM sample_sensitivities WHERE study_id = ?1");
-    clear_c.Bind(1, table.study_id);
-    SqlStatement clear_s(db.handle(), "DELETE FROM sobol_indices WHERE study_id = ?1");
-    clear_s.Bind(1, table.study_id);
-    ok = clear_c.Run() && clear_s.Run();
-    if (!ok) *error = clear_c.error().empty() ? clear_s.error() : clear_c.error();
-    SqlStatement insert_c(db.handle(),
-                          "INSERT INTO sample_sensitivities (study_id, study, design, metric,"
-                          " variable, samples, pearson, spearman, src, prcc, r2) VALUES"
-                          " (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
-    SqlStatement insert_s(db.handle(),
-                          "INSERT INTO sobol_indices (study_id, study, metric, variable, groups,"
-                          " first_order, first_order_low, first_order_high, total, total_low,"
-                          " total_high, confidence, bootstrap, bootstrap_seed) VALUES"
-                          " (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+    Statement clear_c(db, "DELETE FROM sample_sensitivities WHERE study_id = ?1");
+    clear_c.Bind(1, table.study_id).Run();
+    Statement clear_s(db, "DELETE FROM sobol_indices WHERE study_id = ?1");
+    clear_s.Bind(1, table.study_id).Run();
+    Statement insert_c(db,
+                       "INSERT INTO sample_sensitivities (study_id, study, design, metric,"
+                       " variable, samples, pearson, spearman, src, prcc, r2) VALUES"
+                       " (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
+    Statement insert_s(db,
+                       "INSERT INTO sobol_indices (study_id, study, metric, variable, groups,"
+                       " first_order, first_order_low, first_order_high, total, total_low,"
+                       " total_high, confidence, bootstrap, bootstrap_seed) VALUES"
+                       " (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
     const size_t d = table.variables.size();
-    for (size_t k = 0; ok && k < table.rows.size(); ++k) {
+    for (size_t k = 0; k < table.rows.size(); ++k) {
       const SampledSensitivity& s = table.rows[k];
       const size_t m = d == 0 ? 0 : k / d;
-      insert_c.Bind(1, table.study_id);
-      insert_c.Bind(2, table.study);
-      insert_c.Bind(3, table.design);
-      insert_c.Bind(4, s.metric);
-      insert_c.Bind(5, s.variable);
-      insert_c.Bind(6, static_cast<std::int64_t>(table.samples[m]));
-      insert_c.Bind(7, s.pearson);
-      insert_c.Bind(8, s.spearman);
-      insert_c.Bind(9, s.src);
-      insert_c.Bind(10, s.prcc);
-      insert_c.Bind(11, s.r2);
-      ok = insert_c.Run();
-      if (!ok) *error = insert_c.error();
-      if (!ok || table.design != "saltelli") continue;
+      insert_c.Bind(1, table.study_id)
+          .Bind(2, table.study)
+          .Bind(3, table.design)
+          .Bind(4, s.metric)
+          .Bind(5, s.variable)
+          .Bind(6, static_cast<std::int64_t>(table.samples[m]))
+          .Bind(7, s.pearson)
+          .Bind(8, s.spearman)
+          .Bind(9, s.src)
+          .Bind(10, s.prcc)
+          .Bind(11, s.r2)
+          .Run();
+      if (table.design != "saltelli") continue;
       auto part = [](const std::optional<Estimate>& e, double Estimate::*field) {
         return e ? std::optional<double>(*e.*field) : std::nullopt;
       };
-      insert_s.Bind(1, table.study_id);
-      insert_s.Bind(2, table.study);
-      insert_s.Bind(3, s.metric);
-      insert_s.Bind(4, s.variable);
-      insert_s.Bind(5, static_cast<std::int64_t>(table.groups[m]));
-      insert_s.Bind(6, part(s.first_order, &Estimate::value));
-      insert_s.Bind(7, part(s.first_order, &Estimate::low));
-      insert_s.Bind(8, part(s.first_order, &Estimate::high));
-      insert_s.Bind(9, part(s.total, &Estimate::value));
-      insert_s.Bind(10, part(s.total, &Estimate::low));
-      insert_s.Bind(11, part(s.total, &Estimate::high));
-      insert_s.Bind(12, std::optional<double>(table.sobol.confidence));
-      insert_s.Bind(13, static_cast<std::int64_t>(table.sobol.bootstrap));
-      insert_s.Bind(14, static_cast<std::int64_t>(table.sobol.seed));
-      ok = insert_s.Run();
-      if (!ok) *error = insert_s.error();
+      insert_s.Bind(1, table.study_id)
+          .Bind(2, table.study)
+          .Bind(3, s.metric)
+          .Bind(4, s.variable)
+          .Bind(5, static_cast<std::int64_t>(table.groups[m]))
+          .Bind(6, part(s.first_order, &Estimate::value))
+          .Bind(7, part(s.first_order, &Estimate::low))
+          .Bind(8, part(s.first_order, &Estimate::high))
+          .Bind(9, part(s.total, &Estimate::value))
+          .Bind(10, part(s.total, &Estimate::low))
+          .Bind(11, part(s.total, &Estimate::high))
+          .Bind(12, table.sobol.confidence)
+          .Bind(13, static_cast<std::int64_t>(table.sobol.bootstrap))
+          .Bind(14, static_cast<std::int64_t>(table.sobol.seed))
+          .Run();
     }
   }
-  if (!db.Exec(ok ? "COMMIT" : "ROLLBACK") && ok) {
-    *error = db.error();
-    ok = false;
-  }
-  return ok;
+  transaction.Commit();
 }
 
 std::string FormatSampledTable(const SampledSensitivityTable& table,

@@ -93,9 +93,9 @@ std::optional<SampledSensitivityTable> ComputeSampledSensitivities(const StoredS
                                                                    std::string* error);
 
 /// Creates the tables sample_sensitivities and sobol_indices when missing and
-/// replaces the study's rows (docs/sensitivity.md). False with *error.
-bool StoreSampledSensitivities(Database& db, const SampledSensitivityTable& table,
-                               std::string* error);
+/// replaces the study's rows in one transaction (docs/sensitivity.md).
+/// Throws StoreError.
+void StoreSampledSensitivities(ResultsStore& store, const SampledSensitivityTable& table);
 
 /// `metrics` empty: all.
 std::string FormatSampledTable(const SampledSensitivityTable& table,

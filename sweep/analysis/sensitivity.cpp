@@ -9,7 +9,6 @@
 
 #include "engine/report/csv_writer.h"
 #include "sweep/analysis/text_table.h"
-#include "sweep/store/sql_statement.h"
 
 namespace sssp::sweep {
 namespace {
@@ -199,7 +198,7 @@ std::optional<SensitivityTable> ComputeSensitivities(const StoredStudy& study,
   return table;
 }
 
-bool StoreSensitivities(Database& db, const SensitivityTable& table, std::string* error) {
+void StoreSensitivities(ResultsStore& store, const SensitivityTable& table) {
   // The analysis tables belong to sweep/analysis; the store's schema
   // (schemas/results.sql) does not know them.
   static constexpr const char* kSchema =
@@ -217,63 +216,51 @@ bool StoreSensitivities(Database& db, const SensitivityTable& table, std::string
       " per_variable TEXT NOT NULL, ratio REAL, flag TEXT NOT NULL,"
       " computed TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),"
       " PRIMARY KEY (study_id, metric, of_variable, per_variable)) WITHOUT ROWID;";
-  if (!db.Exec(kSchema) || !db.Exec("BEGIN IMMEDIATE")) {
-    *error = db.error();
-    return false;
-  }
-  bool ok = true;
+  Connection& db = store.connection();
+  db.Exec(kSchema);
+  Transaction transaction(db);
   {
-    SqlStatement clear_s(db.handle(), "DELETE FROM sensitivities WHERE study_id = ?1");
-    clear_s.Bind(1, table.study_id);
-    SqlStatement clear_r(db.handle(), "DELETE FROM exchange_ratios WHERE study_id = ?1");
-    clear_r.Bind(1, table.study_id);
-    ok = clear_s.Run() && clear_r.Run();
-    if (!ok) *error = clear_s.error().empty() ? clear_r.error() : clear_s.error();
-    SqlStatement insert_s(db.handle(),
-                          "INSERT INTO sensitivities (study_id, study, metric, variable,"
-                          " base_value, step, base_metric, derivative, elasticity, forward,"
-                          " backward, second_derivative, flag, tolerance) VALUES"
-                          " (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
-    for (size_t i = 0; ok && i < table.sensitivities.size(); ++i) {
-      const Sensitivity& s = table.sensitivities[i];
-      insert_s.Bind(1, table.study_id);
-      insert_s.Bind(2, table.study);
-      insert_s.Bind(3, s.metric);
-      insert_s.Bind(4, s.variable);
-      insert_s.Bind(5, std::optional<double>(s.base_value));
-      insert_s.Bind(6, std::optional<double>(s.step));
-      insert_s.Bind(7, s.base_metric);
-      insert_s.Bind(8, s.derivative);
-      insert_s.Bind(9, s.elasticity);
-      insert_s.Bind(10, s.forward);
-      insert_s.Bind(11, s.backward);
-      insert_s.Bind(12, s.second_derivative);
-      insert_s.Bind(13, std::string(DifferenceFlagName(s.flag)));
-      insert_s.Bind(14, std::optional<double>(table.tolerance));
-      ok = insert_s.Run();
-      if (!ok) *error = insert_s.error();
+    Statement clear_s(db, "DELETE FROM sensitivities WHERE study_id = ?1");
+    clear_s.Bind(1, table.study_id).Run();
+    Statement clear_r(db, "DELETE FROM exchange_ratios WHERE study_id = ?1");
+    clear_r.Bind(1, table.study_id).Run();
+    Statement insert_s(db,
+                       "INSERT INTO sensitivities (study_id, study, metric, variable,"
+                       " base_value, step, base_metric, derivative, elasticity, forward,"
+                       " backward, second_derivative, flag, tolerance) VALUES"
+                       " (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+    for (const Sensitivity& s : table.sensitivities) {
+      insert_s.Bind(1, table.study_id)
+          .Bind(2, table.study)
+          .Bind(3, s.metric)
+          .Bind(4, s.variable)
+          .Bind(5, s.base_value)
+          .Bind(6, s.step)
+          .Bind(7, s.base_metric)
+          .Bind(8, s.derivative)
+          .Bind(9, s.elasticity)
+          .Bind(10, s.forward)
+          .Bind(11, s.backward)
+          .Bind(12, s.second_derivative)
+          .Bind(13, std::string_view(DifferenceFlagName(s.flag)))
+          .Bind(14, table.tolerance);
+      insert_s.Run();
     }
-    SqlStatement insert_r(db.handle(),
-                          "INSERT INTO exchange_ratios (study_id, study, metric, of_variable,"
-                          " per_variable, ratio, flag) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
-    for (size_t i = 0; ok && i < table.exchange_ratios.size(); ++i) {
-      const ExchangeRatio& r = table.exchange_ratios[i];
-      insert_r.Bind(1, table.study_id);
-      insert_r.Bind(2, table.study);
-      insert_r.Bind(3, r.metric);
-      insert_r.Bind(4, r.of_variable);
-      insert_r.Bind(5, r.per_variable);
-      insert_r.Bind(6, r.ratio);
-      insert_r.Bind(7, r.flag);
-      ok = insert_r.Run();
-      if (!ok) *error = insert_r.error();
+    Statement insert_r(db,
+                       "INSERT INTO exchange_ratios (study_id, study, metric, of_variable,"
+                       " per_variable, ratio, flag) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    for (const ExchangeRatio& r : table.exchange_ratios) {
+      insert_r.Bind(1, table.study_id)
+          .Bind(2, table.study)
+          .Bind(3, r.metric)
+          .Bind(4, r.of_variable)
+          .Bind(5, r.per_variable)
+          .Bind(6, r.ratio)
+          .Bind(7, r.flag);
+      insert_r.Run();
     }
   }
-  if (!db.Exec(ok ? "COMMIT" : "ROLLBACK") && ok) {
-    *error = db.error();
-    ok = false;
-  }
-  return ok;
+  transaction.Commit();
 }
 
 std::string FormatValue(std::optional<double> value) {

@@ -84,8 +84,8 @@ std::optional<SensitivityTable> ComputeSensitivities(const StoredStudy& study,
                                                      std::string* error);
 
 /// Creates the analysis tables when missing and replaces the study's rows
-/// (docs/sensitivity.md: sensitivities, exchange_ratios). False with *error.
-bool StoreSensitivities(Database& db, const SensitivityTable& table, std::string* error);
+/// (docs/sensitivity.md: sensitivities, exchange_ratios). Throws StoreError.
+void StoreSensitivities(ResultsStore& store, const SensitivityTable& table);
 
 /// What to print: derivatives of `metrics` (all when empty) and exchange
 /// ratios at `constrained` metrics (all when it holds "all").

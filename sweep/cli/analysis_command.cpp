@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <unordered_map>
 
 #include "engine/input/diagnostics.h"
 #include "sweep/cli/exit_codes.h"
+#include "engine/version/build_info.h"
 #include "sweep/analysis/expectations.h"
 #include "sweep/analysis/results_reader.h"
 #include "sweep/analysis/sampled_sensitivity.h"
@@ -55,26 +55,12 @@ class ScratchDatabase {
   std::filesystem::path path_;
 };
 
-// What `check` needs of `sssp study run`: register the study, evaluate what
-// is not stored yet, mark it and recreate its view. Returns an exit code
-// (0 when every case is stored), with the counts printed.
-int RunStudy(const Study& study, const std::filesystem::path& db, int threads) {
+// What `check` needs of `sssp study run`: register the study and evaluate
+// what is not stored yet. Returns an exit code (0 when every case is
+// stored), with the counts printed.
+int RunStudy(const Study& study, ResultsStore& store, int threads) {
   // A signal from here on stops the run cleanly (the study marked interrupted).
   cli::EnableGracefulStop();
-  const std::vector<StudyCase> cases = ExpandStudy(study);
-  ResultsStore store(db);
-  const RegisterResult registered =
-      store.RegisterStudy(study, cases, StudyDigest(study, cases), false);
-  if (registered.outcome == Registration::kRefused) {
-    std::cerr << study.file.string() << ": error: " << registered.message << '\n';
-    return kExitBadInput;
-  }
-  std::unordered_map<std::string, const StudyCase*> by_identity;
-  for (const StudyCase& c : cases) by_identity.emplace(c.identity, &c);
-  std::vector<const StudyCase*> to_run;
-  for (const std::string& identity : store.PendingIdentities(registered.study_id)) {
-    if (auto it = by_identity.find(identity); it != by_identity.end()) to_run.push_back(it->second);
-  }
   RunOptions options;
   options.threads = cli::CheckedThreads(threads);
   options.stop = &cli::StopRequested();
@@ -83,20 +69,20 @@ int RunStudy(const Study& study, const std::filesystem::path& db, int threads) {
   // Progress only on a terminal: a CI log gets the table alone.
   options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
   options.progress = options.progress_is_terminal ? &std::cerr : nullptr;
-  std::cout << "study " << study.name << ": " << cases.size() << " cases, "
-            << cases.size() - std::min(cases.size(), to_run.size()) << " already stored, "
-            << to_run.size() << " to run\n"
-            << std::flush;
-  if (cli::StopRequested()) {
-    store.SetStudyStatus(registered.study_id, "interrupted");
-    std::cerr << "interrupted before any case ran\n";
-    return kExitInterrupted;
+  options.stop = &cli::StopRequested();
+  RegisterOptions registration;
+  registration.engine_version = std::string(GetBuildInfo().version);
+  const StudyRunOutcome run = RunStudyInStore(
+      study, store, registration, options, [&](const RegisterResult& r, std::int64_t to_run) {
+        std::cout << "study " << study.name << ": " << r.total_cases << " cases, "
+                  << r.total_cases - to_run << " already stored, " << to_run << " to run\n"
+                  << std::flush;
+      });
+  if (run.registered.outcome == Registration::kRefused) {
+    std::cerr << study.file.string() << ": error: " << run.registered.message << '\n';
+    return kExitBadInput;
   }
-  store.SetStudyStatus(registered.study_id, "running");
-  const RunSummary summary = RunCases(to_run, registered.study_id, store, options);
-  const bool complete = !summary.interrupted && summary.store_error.empty();
-  store.SetStudyStatus(registered.study_id, complete ? "complete" : "interrupted");
-  store.RecreateView(registered.study_id);
+  const RunSummary& summary = run.summary;
   char line[160];
   std::snprintf(line, sizeof line, "evaluated %lld in %.2f s: %lld converged, %lld failed\n",
                 static_cast<long long>(summary.evaluated), summary.wall_s,
@@ -105,10 +91,10 @@ int RunStudy(const Study& study, const std::filesystem::path& db, int threads) {
   for (const auto& [code, n] : summary.failures)
     std::cout << "  failed " << code << ": " << n << '\n';
   if (!summary.store_error.empty()) {
-    std::cerr << db.string() << ": error: " << summary.store_error << '\n';
+    std::cerr << store.connection().path().string() << ": error: " << summary.store_error << '\n';
     return kExitDatabase;
   }
-  if (summary.interrupted) {
+  if (!run.complete) {
     std::cerr << "interrupted: not every case ran; the check cannot hold\n";
     return kExitInterrupted;
   }
@@ -202,16 +188,13 @@ int AnalysisCommand::Run() const {
   return kExitUsage;
 }
 
-std::optional<StoredStudy> AnalysisCommand::OpenStudy(Database& db, int* exit_code) const {
-  if (!db.handle()) {
-    std::cerr << "error: " << db.error() << '\n';
-    *exit_code = std::filesystem::exists(db_) ? kExitDatabase : kExitBadInput;
-    return std::nullopt;
-  }
+std::optional<StoredStudy> AnalysisCommand::OpenStudy(ResultsStore& store,
+                                                      const StudySelection& selection,
+                                                      int* exit_code) const {
   std::string error;
-  const std::string name = ResolveStudyName(db, study_, &error);
+  const std::string name = ResolveStudyName(store, study_, &error);
   std::optional<StoredStudy> study;
-  if (!name.empty()) study = LoadStudy(db, name, &error);
+  if (!name.empty()) study = LoadStudy(store, name, &error, selection);
   if (!study) {
     std::cerr << db_ << ": error: " << error << '\n';
     *exit_code = kExitBadInput;
@@ -219,10 +202,22 @@ std::optional<StoredStudy> AnalysisCommand::OpenStudy(Database& db, int* exit_co
   return study;
 }
 
+// The store of an analysis command: writable when it stores tables back.
+std::unique_ptr<ResultsStore> OpenAnalysisStore(const std::string& db, bool writable) {
+  if (!std::filesystem::exists(db)) throw StoreError(db + ": no such database");
+  if (writable) return std::make_unique<ResultsStore>(db);
+  auto store = ResultsStore::OpenReadOnly(db);
+  if (!store->connection().read_only_note().empty())
+    std::cerr << store->connection().read_only_note() << '\n';
+  return store;
+}
+
 int AnalysisCommand::RunSensitivity() const {
-  Database db(db_, !no_store_);
+  const auto store = OpenAnalysisStore(db_, !no_store_);
   int exit_code = 0;
-  const std::optional<StoredStudy> study = OpenStudy(db, &exit_code);
+  StudySelection selection;
+  selection.roles_only = true;
+  const std::optional<StoredStudy> study = OpenStudy(*store, selection, &exit_code);
   if (!study) return exit_code;
   for (const std::string& m : metrics_) {
     if (std::find(study->metrics.begin(), study->metrics.end(), m) == study->metrics.end()) {
@@ -230,7 +225,7 @@ int AnalysisCommand::RunSensitivity() const {
       return kExitBadInput;
     }
   }
-  if (IsSampledDesign(study->design_type)) return RunSampledSensitivity(db, *study);
+  if (IsSampledDesign(study->design_type)) return RunSampledSensitivity(*store, *study);
   std::string error;
   SensitivityOptions options;
   options.tolerance = tolerance_;
@@ -239,10 +234,7 @@ int AnalysisCommand::RunSensitivity() const {
     std::cerr << db_ << ": error: " << error << '\n';
     return kExitBadInput;
   }
-  if (!no_store_ && !StoreSensitivities(db, *table, &error)) {
-    std::cerr << db_ << ": error: cannot store the sensitivities: " << error << '\n';
-    return kExitDatabase;
-  }
+  if (!no_store_) StoreSensitivities(*store, *table);
   SensitivityFilter filter{metrics_, constrain_};
   if (filter.constrained.empty()) filter.constrained = {"glow_lb"};
   if (format_ == "csv")
@@ -254,7 +246,7 @@ int AnalysisCommand::RunSensitivity() const {
   return 0;
 }
 
-int AnalysisCommand::RunSampledSensitivity(Database& db, const StoredStudy& study) const {
+int AnalysisCommand::RunSampledSensitivity(ResultsStore& store, const StoredStudy& study) const {
   SobolOptions options;
   options.bootstrap = bootstrap_;
   options.confidence = confidence_;
@@ -266,10 +258,7 @@ int AnalysisCommand::RunSampledSensitivity(Database& db, const StoredStudy& stud
     std::cerr << db_ << ": error: " << error << '\n';
     return kExitBadInput;
   }
-  if (!no_store_ && !StoreSampledSensitivities(db, *table, &error)) {
-    std::cerr << db_ << ": error: cannot store the sensitivities: " << error << '\n';
-    return kExitDatabase;
-  }
+  if (!no_store_) StoreSampledSensitivities(store, *table);
   if (format_ == "csv")
     std::cout << FormatSampledCsv(*table, metrics_);
   else if (format_ == "json")
@@ -280,9 +269,12 @@ int AnalysisCommand::RunSampledSensitivity(Database& db, const StoredStudy& stud
 }
 
 int AnalysisCommand::RunTrade() const {
-  Database db(db_, false);
+  const auto store = OpenAnalysisStore(db_, false);
   int exit_code = 0;
-  const std::optional<StoredStudy> study = OpenStudy(db, &exit_code);
+  StudySelection selection;
+  selection.variables = {x_, y_};
+  selection.metrics = {metric_};
+  const std::optional<StoredStudy> study = OpenStudy(*store, selection, &exit_code);
   if (!study) return exit_code;
   std::string error;
   const std::optional<TradeTable> table = PivotTrade(*study, x_, y_, metric_, &error);
@@ -305,14 +297,15 @@ int AnalysisCommand::RunCheck() const {
   std::optional<ScratchDatabase> scratch;
   if (db_.empty()) scratch.emplace();
   const std::filesystem::path db_path = scratch ? scratch->path() : std::filesystem::path(db_);
-  if (const int ran = RunStudy(study, db_path, threads_); ran != 0) return ran;
+  ResultsStore store(db_path);
+  if (const int ran = RunStudy(study, store, threads_); ran != 0) return ran;
 
-  Database db(db_path, true);
   std::string error;
-  std::optional<StoredStudy> stored;
-  if (db.handle()) stored = LoadStudy(db, study.name, &error);
+  StudySelection selection;
+  selection.roles_only = true;
+  const std::optional<StoredStudy> stored = LoadStudy(store, study.name, &error, selection);
   if (!stored) {
-    std::cerr << db_path.string() << ": error: " << (db.handle() ? error : db.error()) << '\n';
+    std::cerr << db_path.string() << ": error: " << error << '\n';
     return kExitDatabase;
   }
   std::vector<input::Diagnostic> unknown = CheckNames(expectations, *stored);
@@ -330,10 +323,7 @@ int AnalysisCommand::RunCheck() const {
     std::cerr << file_ << ": error: " << error << '\n';
     return kExitBadInput;
   }
-  if (!StoreSensitivities(db, *table, &error)) {
-    std::cerr << db_path.string() << ": error: cannot store the sensitivities: " << error << '\n';
-    return kExitDatabase;
-  }
+  StoreSensitivities(store, *table);
   const std::vector<ExpectationOutcome> outcomes = EvaluateExpectations(expectations, *table);
   std::cout << '\n' << FormatOutcomes(outcomes);
   for (const ExpectationOutcome& o : outcomes) {

@@ -32,9 +32,11 @@ class AnalysisCommand {
  private:
   /// The study --study names (or the database's only one) from an open
   /// database; nullopt, the reason said and *exit_code set, when there is none.
-  std::optional<sweep::StoredStudy> OpenStudy(sweep::Database& db, int* exit_code) const;
+  std::optional<sweep::StoredStudy> OpenStudy(sweep::ResultsStore& store,
+                                              const sweep::StudySelection& selection,
+                                              int* exit_code) const;
   int RunSensitivity() const;
-  int RunSampledSensitivity(Database& db, const StoredStudy& study) const;
+  int RunSampledSensitivity(ResultsStore& store, const StoredStudy& study) const;
   int RunTrade() const;
   int RunCheck() const;
 

@@ -18,9 +18,11 @@
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/input_limits.h"
 #include "sweep/cli/report_command.h"
+#include "sweep/cli/export_command.h"
 #include "sweep/cli/run_command.h"
 #include "sweep/cli/stop_signals.h"
 #include "sweep/cli/study_command.h"
+#include "sweep/store/sqlite.h"
 #include "sweep/identity/case_identity.h"
 
 namespace {
@@ -280,6 +282,7 @@ int main(int argc, char** argv) {
   const sssp::cli::RunCommand run_command(app);
   const sssp::sweep::AnalysisCommand analysis_command(app);
   const sssp::sweep::ReportCommand report_command(app);
+  const sssp::sweep::ExportCommand export_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -298,6 +301,7 @@ int main(int argc, char** argv) {
     if (run_command.parsed()) return run_command.Run();
     if (analysis_command.parsed()) return analysis_command.Run();
     if (report_command.parsed()) return report_command.Run();
+    if (export_command.parsed()) return export_command.Run();
     if (to_json->parsed()) return DeckToJson(file, output, limits.max_file_bytes());
     if (punch->parsed()) return DeckPunch(file, output, limits.max_file_bytes());
     if (check->parsed()) return DeckCheck(file, limits.max_file_bytes());
@@ -309,6 +313,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.errors()) std::cerr << d.Format() << '\n';
     return kExitBadInput;
+  } catch (const sssp::sweep::StoreError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return sssp::cli::kExitDatabase;
   }
   return kExitUsage;
 }

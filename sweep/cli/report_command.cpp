@@ -140,11 +140,13 @@ ReportCommand::ReportCommand(CLI::App& app) {
 }
 
 int ReportCommand::Run() const {
-  Database db(db_, false);
-  if (!db.handle()) {
-    std::cerr << "error: " << db.error() << '\n';
-    return std::filesystem::exists(db_) ? kExitDatabase : kExitBadInput;
+  if (!std::filesystem::exists(db_)) {
+    std::cerr << db_ << ": error: no such database\n";
+    return kExitBadInput;
   }
+  const std::unique_ptr<ResultsStore> store = ResultsStore::OpenReadOnly(db_);
+  if (!store->connection().read_only_note().empty())
+    std::cerr << store->connection().read_only_note() << '\n';
   ReportOptions options;
   options.studies = studies_;
   options.metrics = metrics_;
@@ -153,7 +155,7 @@ int ReportCommand::Run() const {
   std::string error;
   const std::string title =
       title_.empty() ? "SSSP report: " + std::filesystem::path(db_).filename().string() : title_;
-  const std::optional<Report> report = BuildReport(db, title, options, &error);
+  const std::optional<Report> report = BuildReport(*store, title, options, &error);
   if (!report) {
     std::cerr << db_ << ": error: " << error << '\n';
     return kExitBadInput;

@@ -4,12 +4,13 @@
 
 #include <cstdio>
 #include <iostream>
-#include <unordered_map>
 
 #include "engine/input/diagnostics.h"
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/input_limits.h"
 #include "sweep/cli/stop_signals.h"
+#include "engine/input/json_case.h"
+#include "engine/version/build_info.h"
 #include "sweep/runner/study_runner.h"
 #include "sweep/store/results_store.h"
 #include "sweep/study/expansion.h"
@@ -32,10 +33,18 @@ void PrintReport(const StudyReport& r, bool definition) {
   std::cout << "study " << r.name << " (" << r.mode << ", " << r.status << ")\n"
             << "  created " << r.created << ", updated " << r.updated << ", digest " << r.digest
             << '\n'
+            << "  engine sssp " << r.engine_version;
+  if (!r.started.empty()) {
+    std::cout << "; last run " << r.started << " to " << (r.finished.empty() ? "-" : r.finished)
+              << " on " << r.host << ", " << Plural(r.threads, "thread") << ", "
+              << Plural(r.ranks, "rank") << " (commit " << r.sssp_commit << ", " << r.build_type
+              << ", " << r.compiler << ")";
+  }
+  std::cout << '\n'
             << "  cases " << r.total << ": " << r.converged << " converged, " << r.failed
             << " failed, " << r.pending << " pending\n";
   for (const auto& [code, n] : r.failures) std::cout << "    failed " << code << ": " << n << '\n';
-  std::cout << "  view " << ResultsStore::ViewName(r.name) << '\n';
+  std::cout << "  table " << r.table << '\n';
   if (definition) std::cout << "  definition: " << r.definition << '\n';
 }
 
@@ -57,6 +66,8 @@ StudyCommand::StudyCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   run_->add_flag("--extend", extend_,
                  "Accept a changed study of the same name: add its new cases, keep stored ones");
+  run_->add_flag("--rerun", rerun_,
+                 "Evaluate every stored case again under this sssp (after an engine change)");
   run_->add_option("--commit-every", commit_every_, "Commit after this many cases (default 64)")
       ->check(CLI::PositiveNumber);
   run_->add_option("--commit-seconds", commit_seconds_,
@@ -84,141 +95,23 @@ StudyCommand::StudyCommand(CLI::App& app) {
   expand_->add_option("STUDY", file_, "Study definition (JSON)")->required();
   expand_->footer(cli::HelpFooter("sssp study expand studies/baseline-lhs.json", {kExitBadInput}));
   limits_.AddStudyOptions(expand_);
+
+  case_ = study_->add_subcommand("case", "Print a stored case's full input as a JSON case");
+  case_->add_option("--db", db_, "SQLite results database")->required();
+  case_->add_option("--study", name_, "The study")->required();
+  case_->add_option("--case", case_index_, "The case_index")->required()->check(
+      CLI::NonNegativeNumber);
 }
 
 bool StudyCommand::parsed() const { return study_->parsed(); }
 
 int StudyCommand::Run() const {
   try {
-    if (expand_->parsed()) {
-      const Study study = ReadStudyFile(file_, limits_.study());
-      const std::vector<StudyCase> cases = ExpandStudy(study);
-      std::cout << "# study " << study.name << ": " << Plural(cases.size(), "case") << ", "
-                << DesignTypeName(study.design.type) << " design, digest "
-                << StudyDigest(study, cases) << "\nindex\tidentity\trole";
-      for (const Variable& v : study.variables) std::cout << '\t' << v.name;
-      std::cout << '\n';
-      for (const StudyCase& c : cases) {
-        std::cout << c.index << '\t' << c.identity << '\t' << CaseRoleName(c.role);
-        if (c.role_variable >= 0) std::cout << ':' << study.variables[c.role_variable].name;
-        for (double v : c.values) {
-          char text[32];
-          std::snprintf(text, sizeof text, "%.17g", v);
-          std::cout << '\t' << text;
-        }
-        std::cout << '\n';
-      }
-      return 0;
-    }
-
-    if (status_->parsed()) {
-      if (!std::filesystem::exists(db_)) {
-        std::cerr << db_ << ": error: no such database\n";
-        return kExitBadInput;
-      }
-      auto store = ResultsStore::OpenReadOnly(db_);
-      std::vector<std::string> names =
-          name_.empty() ? store->StudyNames() : std::vector<std::string>{name_};
-      if (names.empty()) std::cout << db_ << ": no studies\n";
-      for (const std::string& name : names) {
-        auto report = store->Report(name);
-        if (!report) {
-          std::cerr << db_ << ": error: no study named '" << name << "'\n";
-          return kExitBadInput;
-        }
-        PrintReport(*report, true);
-      }
-      return 0;
-    }
-
-    if (!run_->parsed()) return kExitUsage;
-    // From here a signal stops the run cleanly: before registration nothing
-    // is written; after it, the study is marked interrupted, never left running.
-    cli::EnableGracefulStop();
-    const auto interrupted_before_running = [] {
-      std::cerr << "interrupted before any case ran; run again to start\n";
-      return kExitInterrupted;
-    };
-    const Study study = ReadStudyFile(file_, limits_.study());
-    if (cli::StopRequested()) return interrupted_before_running();
-    const std::vector<StudyCase> cases = ExpandStudy(study);
-    if (cli::StopRequested()) return interrupted_before_running();
-    const std::string digest = StudyDigest(study, cases);
-    ResultsStore store(db_);
-    const RegisterResult registered = store.RegisterStudy(study, cases, digest, extend_);
-    if (registered.outcome == Registration::kRefused) {
-      std::cerr << file_ << ": error: " << registered.message << '\n';
-      return kExitBadInput;
-    }
-    if (cli::StopRequested()) {
-      store.SetStudyStatus(registered.study_id, "interrupted");
-      return interrupted_before_running();
-    }
-    std::unordered_map<std::string, const StudyCase*> by_identity;
-    for (const StudyCase& c : cases) by_identity.emplace(c.identity, &c);
-    std::vector<const StudyCase*> to_run;
-    std::int64_t unknown_pending = 0;
-    for (const std::string& identity : store.PendingIdentities(registered.study_id)) {
-      auto it = by_identity.find(identity);
-      if (it == by_identity.end())
-        ++unknown_pending;  // left by an earlier definition (--extend)
-      else
-        to_run.push_back(it->second);
-    }
-
-    RunOptions options;
-    options.threads = cli::CheckedThreads(threads_);
-    options.mode = study.mode;
-    options.budget = study.budget;
-    if (max_steps_ > 0) options.budget.max_integration_steps = max_steps_;
-    if (max_rhs_ > 0) options.budget.max_rhs_evaluations = max_rhs_;
-    if (max_wall_s_ >= 0) options.budget.max_wall_s = max_wall_s_;
-    options.commit_every = commit_every_;
-    options.commit_seconds = commit_seconds_;
-    options.progress = &std::cerr;
-    options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
-    options.progress_seconds = progress_seconds_;
-    options.stop = &cli::StopRequested();
-
-    std::cout << "study " << study.name << " (" << synthesis::EvaluationModeName(study.mode) << ", "
-              << DesignTypeName(study.design.type) << "): " << Plural(cases.size(), "case") << ", "
-              << cases.size() - std::min(cases.size(), to_run.size()) << " already stored, "
-              << to_run.size() << " to run";
-    if (registered.outcome == Registration::kExtended)
-      std::cout << " (extended: " << registered.added_cases << " new)";
-    std::cout << '\n' << std::flush;
-
-    store.SetStudyStatus(registered.study_id, "running");
-    const RunSummary summary = RunCases(to_run, registered.study_id, store, options);
-    const bool complete =
-        !summary.interrupted && summary.store_error.empty() && unknown_pending == 0;
-    store.SetStudyStatus(registered.study_id, complete ? "complete" : "interrupted");
-    store.RecreateView(registered.study_id);
-
-    char rate[64];
-    std::snprintf(rate, sizeof rate, "%.1f",
-                  summary.wall_s > 0 ? summary.evaluated / summary.wall_s : 0.0);
-    std::cout << "evaluated " << summary.evaluated << " in " << summary.wall_s << " s (" << rate
-              << " cases/s): " << summary.converged << " converged, " << summary.failed
-              << " failed\n";
-    for (const auto& [code, n] : summary.failures)
-      std::cout << "  failed " << code << ": " << n << '\n';
-    const auto report = store.Report(study.name);
-    if (report) PrintReport(*report, false);
-    if (!summary.store_error.empty()) {
-      std::cerr << db_ << ": error: " << summary.store_error << '\n';
-      return kExitDatabase;
-    }
-    if (summary.interrupted) {
-      std::cerr << "interrupted: " << summary.evaluated
-                << " cases committed; run again to resume\n";
-      return kExitInterrupted;
-    }
-    if (unknown_pending > 0) {
-      std::cerr << "note: " << unknown_pending
-                << " pending cases belong to an earlier definition of the study\n";
-    }
-    return report && report->failed > 0 ? kExitNotConverged : 0;
+    if (expand_->parsed()) return Expand();
+    if (status_->parsed()) return ShowStatus();
+    if (case_->parsed()) return ShowCase();
+    if (run_->parsed()) return RunStudy();
+    return kExitUsage;
   } catch (const input::InputError& e) {
     for (const input::Diagnostic& d : e.errors()) std::cerr << d.Format() << '\n';
     return kExitBadInput;
@@ -226,6 +119,147 @@ int StudyCommand::Run() const {
     std::cerr << "error: " << e.what() << '\n';
     return kExitDatabase;
   }
+}
+
+int StudyCommand::Expand() const {
+  const Study study = ReadStudyFile(file_, limits_.study());
+  const Expansion expansion(study);
+  std::cout << "# study " << study.name << ": " << Plural(expansion.size(), "case") << ", "
+            << DesignTypeName(study.design.type) << " design, digest "
+            << StudyDigest(study, expansion) << "\nindex\tidentity\trole";
+  for (const Variable& v : study.variables) std::cout << '\t' << v.name;
+  std::cout << '\n';
+  for (std::int64_t i = 0; i < expansion.size(); ++i) {
+    const StudyCase c = expansion.At(i);
+    std::cout << c.index << '\t' << c.identity << '\t' << CaseRoleName(c.role);
+    if (c.role_variable >= 0) std::cout << ':' << study.variables[c.role_variable].name;
+    for (double v : c.values) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", v);
+      std::cout << '\t' << text;
+    }
+    std::cout << '\n';
+  }
+  return 0;
+}
+
+int StudyCommand::ShowStatus() const {
+  auto store = ResultsStore::OpenReadOnly(db_);
+  if (!store->connection().read_only_note().empty())
+    std::cerr << store->connection().read_only_note() << '\n';
+  std::vector<std::string> names =
+      name_.empty() ? store->StudyNames() : std::vector<std::string>{name_};
+  if (names.empty()) std::cout << db_ << ": no studies\n";
+  for (const std::string& name : names) {
+    auto report = store->Report(name);
+    if (!report) {
+      std::cerr << db_ << ": error: no study named '" << name << "'\n";
+      return kExitBadInput;
+    }
+    PrintReport(*report, true);
+  }
+  return 0;
+}
+
+int StudyCommand::ShowCase() const {
+  auto store = ResultsStore::OpenReadOnly(db_);
+  if (!store->Info(name_)) {
+    std::cerr << db_ << ": error: no study named '" << name_ << "'\n";
+    return kExitBadInput;
+  }
+  const std::optional<model::CaseInput> input = store->StoredCaseInput(name_, case_index_);
+  if (!input) {
+    std::cerr << db_ << ": error: study '" << name_ << "' has no case " << case_index_ << '\n';
+    return kExitBadInput;
+  }
+  std::cout << input::CaseToJson(*input).dump(2) << '\n';
+  return 0;
+}
+
+int StudyCommand::RunStudy() const {
+  // From here a signal stops the run cleanly: before registration nothing
+  // is written; after it, the study is marked interrupted, never left running.
+  cli::EnableGracefulStop();
+  const Study study = ReadStudyFile(file_, limits_.study());
+  if (cli::StopRequested()) {
+    std::cerr << "interrupted before any case ran; run again to start\n";
+    return kExitInterrupted;
+  }
+  RunOptions options;
+  options.threads = cli::CheckedThreads(threads_);
+  options.mode = study.mode;
+  options.budget = study.budget;
+  if (max_steps_ > 0) options.budget.max_integration_steps = max_steps_;
+  if (max_rhs_ > 0) options.budget.max_rhs_evaluations = max_rhs_;
+  if (max_wall_s_ >= 0) options.budget.max_wall_s = max_wall_s_;
+  options.commit_every = commit_every_;
+  options.commit_seconds = commit_seconds_;
+  options.progress = &std::cerr;
+  options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
+  options.progress_seconds = progress_seconds_;
+  options.stop = &cli::StopRequested();
+  RegisterOptions registration;
+  registration.extend = extend_;
+  registration.rerun = rerun_;
+  registration.engine_version = std::string(GetBuildInfo().version);
+
+  ResultsStore store(db_);
+  StudyRunOutcome run;
+  {
+    run = RunStudyInStore(
+        study, store, registration, options,
+        [&](const RegisterResult& registered, std::int64_t to_run) {
+          std::cout << "study " << study.name << " ("
+                    << synthesis::EvaluationModeName(study.mode) << ", "
+                    << DesignTypeName(study.design.type)
+                    << "): " << Plural(registered.total_cases, "case") << ", "
+                    << registered.total_cases - to_run << " already stored, " << to_run
+                    << " to run";
+          if (registered.outcome == Registration::kExtended)
+            std::cout << " (extended: " << registered.added_cases << " new)";
+          if (registered.outcome == Registration::kRerun)
+            std::cout << " (rerun: every case again under sssp " << registration.engine_version
+                      << ")";
+          std::cout << '\n' << std::flush;
+        });
+  }
+  if (run.registered.outcome == Registration::kRefused) {
+    std::cerr << file_ << ": error: " << run.registered.message << '\n';
+    return kExitBadInput;
+  }
+  const RunSummary& summary = run.summary;
+  char rate[64];
+  std::snprintf(rate, sizeof rate, "%.1f",
+                summary.wall_s > 0 ? summary.evaluated / summary.wall_s : 0.0);
+  std::cout << "evaluated " << summary.evaluated << " in " << summary.wall_s << " s (" << rate
+            << " cases/s): " << summary.converged << " converged, " << summary.failed
+            << " failed\n";
+  for (const auto& [code, n] : summary.failures)
+    std::cout << "  failed " << code << ": " << n << '\n';
+  if (summary.already_stored > 0)
+    std::cout << "  " << summary.already_stored << " evaluated here were stored first by another run\n";
+  std::optional<StudyReport> report;
+  try {
+    report = store.Report(study.name);
+  } catch (const StoreError&) {
+    // A full disk may refuse even the read: the error below says what matters.
+  }
+  if (report) PrintReport(*report, false);
+  if (!summary.store_error.empty()) {
+    std::cerr << db_ << ": error: " << summary.store_error << "; " << summary.evaluated
+              << " cases of this run are committed\n";
+    return kExitDatabase;
+  }
+  if (summary.interrupted) {
+    std::cerr << "interrupted: " << summary.evaluated
+              << " cases committed; run again to resume\n";
+    return kExitInterrupted;
+  }
+  if (!run.complete && report && report->pending > 0) {
+    std::cout << "note: " << report->pending
+              << " cases are held by another run of this study, which stores them\n";
+  }
+  return report && report->failed > 0 ? kExitNotConverged : 0;
 }
 
 }  // namespace sssp::sweep

@@ -1,4 +1,4 @@
-// `sssp study run|status|expand`: the sweep service's subcommands.
+// `sssp study run|status|expand|case`: the sweep service's subcommands.
 // Exit codes (sweep/cli/exit_codes.h): 0 every case converged; 1 usage; 2 bad
 // input (file, line, column, JSON path) or a changed study refused; 3 some case
 // failed; 4 interrupted (SIGINT/SIGTERM: finished cases are committed, rerun
@@ -21,13 +21,21 @@ class StudyCommand {
   int Run() const;
 
  private:
+  int RunStudy() const;
+  int ShowStatus() const;
+  int ShowCase() const;
+  int Expand() const;
+
   CLI::App* study_ = nullptr;
   CLI::App* run_ = nullptr;
   CLI::App* status_ = nullptr;
   CLI::App* expand_ = nullptr;
+  CLI::App* case_ = nullptr;
   std::string file_, db_, name_;
+  long long case_index_ = -1;
   int threads_ = 0;
   bool extend_ = false;
+  bool rerun_ = false;
   int commit_every_ = 64;
   double commit_seconds_ = 2.0;
   double progress_seconds_ = 10.0;

@@ -190,11 +190,16 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
                const MpiStudyOptions& options, int ranks) {
   int code = 0;
   std::unique_ptr<ResultsStore> store;
-  std::int64_t study_id = 0, finished_before = 0;
+  std::int64_t study_id = 0, finished_before = 0, writer_id = 0;
   std::vector<int> pending;
+  std::unordered_map<std::string, std::int64_t> stored_index;  // identity -> case_index
+  (void)digest;
   try {
     store = std::make_unique<ResultsStore>(options.db);
-    const RegisterResult registered = store->RegisterStudy(study, cases, digest, options.extend);
+    RegisterOptions registration;
+    registration.extend = options.extend;
+    registration.engine_version = std::string(GetBuildInfo().version);
+    const RegisterResult registered = store->RegisterStudy(study, Expansion(study), registration);
     if (registered.outcome == Registration::kRefused) {
       std::cerr << options.study_file.string() << ": error: " << registered.message << '\n';
       code = kExitBadInput;
@@ -203,12 +208,16 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
       std::unordered_map<std::string, int> index_of;
       for (size_t i = 0; i < cases.size(); ++i)
         index_of.emplace(cases[i].identity, static_cast<int>(i));
-      for (const std::string& identity : store->PendingIdentities(study_id)) {
-        const auto it = index_of.find(identity);
-        if (it != index_of.end()) pending.push_back(it->second);
-      }
       finished_before = Finished(store->Report(study.name));
-      store->SetStudyStatus(study_id, "running");
+      writer_id = store->StartRun(study_id, CurrentProvenance(options.threads, ranks));
+      StoredCaseFeed feed(options.db, study_id, writer_id);
+      for (auto piece = feed.Next(4096); !piece.empty(); piece = feed.Next(4096)) {
+        for (const PendingCase& c : piece) {
+          stored_index.emplace(c.identity, c.case_index);
+          const auto it = index_of.find(c.identity);
+          if (it != index_of.end()) pending.push_back(it->second);
+        }
+      }
     }
   } catch (const StoreError& e) {
     std::cerr << options.db.string() << ": error: " << e.what() << '\n';
@@ -250,7 +259,7 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
       // signalled, and the study must not be left "running".
       marked_interrupted = true;
       try {
-        store->SetStudyStatus(study_id, "interrupted");
+        store->FinishRun(study_id, writer_id, false);
       } catch (const StoreError& e) {
         std::cerr << options.db.string() << ": error: " << e.what() << '\n';
         store_failed = true;
@@ -283,11 +292,13 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
             ++unexpected;
             continue;
           }
-          store->Write(study_id, o);
+          CaseOutcome stored = o;
+          stored.case_index = stored_index.at(o.identity);
+          store->Write(study_id, stored);
           ++received;
           if (!o.result.succeeded()) ++received_failed;
         }
-        store->Commit();
+        store->Commit(writer_id);
       } catch (const StoreError& e) {
         std::cerr << options.db.string() << ": error: " << e.what() << '\n';
         store_failed = true;
@@ -318,8 +329,7 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
   try {
     const auto report = store->Report(study.name);
     const bool interrupted = report && report->pending > 0 && stopping;
-    store->SetStudyStatus(study_id, interrupted ? "interrupted" : "complete");
-    store->RecreateView(study_id);
+    store->FinishRun(study_id, writer_id, !interrupted && store->PendingCount(study_id) == 0);
     char usage[128];
     std::snprintf(usage, sizeof usage, "rank 0 used %.2f s of CPU in the %.1f s it coordinated (%.1f %%)", cpu_s,
                   wall_s, wall_s > 0 ? 100.0 * cpu_s / wall_s : 0.0);
@@ -328,7 +338,7 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
     std::cout << "stored " << Finished(report) - finished_before << " cases ("
               << (report ? report->failed : 0) << " failed in all, "
               << (report ? report->pending : 0) << " pending); view "
-              << ResultsStore::ViewName(study.name) << "; " << usage << '\n';
+              << ResultsStore::TableName(study.name) << "; " << usage << '\n';
     if (interrupted) {
       std::cerr << "interrupted: " << Finished(report) - finished_before
                 << " cases committed; run again to resume\n";
@@ -374,8 +384,13 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
       chunk_size = std::max(chunk_size, chunk.size());
       for (int index : chunk) {
         ++unfinished;
-        arena.enqueue(group.defer([&queue, &run, &c = cases[static_cast<size_t>(index)]] {
-          queue.Push(EvaluateContained(c, run));
+        arena.enqueue(group.defer([&queue, &run, &study, &c = cases[static_cast<size_t>(index)]] {
+          PendingCase p;
+          p.case_index = c.index;
+          p.identity = c.identity;
+          const nlohmann::ordered_json delta = InputDelta(c.input, study.base);
+          if (!delta.empty()) p.inputs = delta.dump();
+          queue.Push(EvaluateContained(p, study.base, run));
         }));
       }
     }
@@ -425,7 +440,7 @@ int RunStudyOnRanks(const MpiStudyOptions& options) {
   try {
     study = ReadStudyFile(options.study_file);
     cases = ExpandStudy(study);
-    digest = StudyDigest(study, cases);
+    digest = StudyDigest(study, Expansion(study));
   } catch (const input::InputError& e) {
     for (const input::Diagnostic& d : e.errors()) errors.push_back(d.Format());
     if (errors.empty()) errors.push_back(e.what());

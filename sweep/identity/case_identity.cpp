@@ -14,7 +14,10 @@ std::string CanonicalInputText(const model::CaseInput& input) {
 }
 
 std::uint64_t Fnv1a64(std::string_view text) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;  // FNV offset basis
+  return Fnv1a64Continue(0xcbf29ce484222325ull, text);  // FNV offset basis
+}
+
+std::uint64_t Fnv1a64Continue(std::uint64_t hash, std::string_view text) {
   for (unsigned char c : text) {
     hash ^= c;
     hash *= 0x100000001b3ull;  // FNV prime

@@ -18,6 +18,8 @@ std::string CanonicalInputText(const model::CaseInput& input);
 
 /// 64-bit FNV-1a of a text.
 std::uint64_t Fnv1a64(std::string_view text);
+/// FNV-1a of the concatenation of the texts hashed so far (`hash`) and `text`.
+std::uint64_t Fnv1a64Continue(std::uint64_t hash, std::string_view text);
 
 /// 16 lower-case hex digits of Fnv1a64(CanonicalInputText(input)).
 std::string CaseIdentity(const model::CaseInput& input);

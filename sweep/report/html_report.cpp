@@ -12,7 +12,7 @@
 #include "sweep/analysis/sampled_sensitivity.h"
 #include "sweep/analysis/sensitivity.h"
 #include "sweep/report/case_history.h"
-#include "sweep/store/sql_statement.h"
+#include "sweep/store/sqlite.h"
 #include "sweep/study/study.h"
 
 namespace sssp::sweep {
@@ -72,59 +72,30 @@ struct CaseCounters {
 struct StudyExtras {
   Json definition;
   std::string failure_messages_sample;
-  std::map<int, CaseCounters> counters;  ///< by case_index
+  std::map<std::int64_t, CaseCounters> counters;  ///< by case_index
 };
 
-std::optional<StudyExtras> LoadExtras(Database& db, const StoredStudy& study, std::string* error) {
-  StudyExtras extras;
-  {
-    SqlStatement select(db.handle(), "SELECT definition FROM studies WHERE study_id = ?1");
-    select.Bind(1, study.study_id);
-    if (select.Step()) extras.definition = Json::parse(select.Text(0), nullptr, false);
-    if (!select.error().empty()) {
-      *error = select.error();
-      return std::nullopt;
-    }
+std::optional<StudyExtras> LoadExtras(ResultsStore& store, const StoredStudy& study,
+                                      std::string* error) {
+  const std::optional<StudyInfo> info = store.Info(study.name);
+  if (!info) {
+    *error = "no study '" + study.name + "' in the database";
+    return std::nullopt;
   }
-  SqlStatement select(db.handle(),
-                      "SELECT case_index, COALESCE(iterations, 0), COALESCE(rhs_evaluations, 0),"
-                      " COALESCE(wall_s, 0), status FROM cases WHERE study_id = ?1");
-  select.Bind(1, study.study_id);
+  StudyExtras extras;
+  extras.definition = Json::parse(info->definition, nullptr, false);
+  Statement select(store.connection(),
+                   "SELECT case_index, COALESCE(iterations, 0), COALESCE(rhs_evaluations, 0),"
+                   " COALESCE(wall_s, 0), status FROM " + QuotedIdentifier(info->table));
   while (select.Step()) {
     CaseCounters c;
     c.iterations = static_cast<int>(select.Int(1));
     c.rhs_evaluations = select.Double(2);
     c.wall_s = select.Double(3);
     c.finished = select.Text(4) != "pending";
-    extras.counters[static_cast<int>(select.Int(0))] = c;
-  }
-  if (!select.error().empty()) {
-    *error = select.error();
-    return std::nullopt;
+    extras.counters[select.Int(0)] = c;
   }
   return extras;
-}
-
-std::optional<model::CaseInput> LoadInput(Database& db, const StoredStudy& study, int case_index,
-                                          std::string* error) {
-  SqlStatement select(db.handle(),
-                      "SELECT inputs FROM cases WHERE study_id = ?1 AND case_index = ?2");
-  select.Bind(1, study.study_id);
-  select.Bind(2, static_cast<std::int64_t>(case_index));
-  if (!select.Step()) {
-    *error = select.error().empty() ? "study '" + study.name + "' has no case " +
-                                          std::to_string(case_index)
-                                    : select.error();
-    return std::nullopt;
-  }
-  try {
-    input::JsonCases cases = input::ReadJsonCases(select.Text(0), study.name + " case");
-    if (cases.cases.size() == 1) return cases.cases.front();
-    *error = "the stored input of case " + std::to_string(case_index) + " is not one case";
-  } catch (const input::InputError& e) {
-    *error = e.what();
-  }
-  return std::nullopt;
 }
 
 // The manual unit of each variable: its first parameter's, or its name's suffix.
@@ -197,7 +168,8 @@ std::string DesignName(const StoredStudy& study) {
 
 class PageBuilder {
  public:
-  PageBuilder(Database& db, const ReportOptions& options) : db_(db), options_(options) {}
+  PageBuilder(ResultsStore& store, const ReportOptions& options)
+      : store_(store), options_(options) {}
 
   bool AddStudy(const StoredStudy& study, std::string* error);
   Report Finish(const std::string& title);
@@ -225,7 +197,7 @@ class PageBuilder {
   std::optional<GridData> Grid(const StoredStudy& study, const std::string& metric,
                                size_t max_levels, std::string* note) const;
 
-  Database& db_;
+  ResultsStore& store_;
   const ReportOptions& options_;
   std::ostringstream html_;
   std::vector<Figure> figures_;
@@ -235,7 +207,7 @@ class PageBuilder {
 };
 
 bool PageBuilder::AddStudy(const StoredStudy& study, std::string* error) {
-  const std::optional<StudyExtras> extras = LoadExtras(db_, study, error);
+  const std::optional<StudyExtras> extras = LoadExtras(store_, study, error);
   if (!extras) return false;
   prefix_ = IdOf(study.name);
   units_ = VariableUnits(extras->definition);
@@ -601,8 +573,12 @@ bool PageBuilder::AddHistory(const StoredStudy& study, std::string* error) {
     }
   }
   if (chosen == nullptr) return true;
-  const std::optional<model::CaseInput> input = LoadInput(db_, study, chosen->case_index, error);
-  if (!input) return false;
+  const std::optional<model::CaseInput> input =
+      store_.StoredCaseInput(study.name, chosen->case_index);
+  if (!input) {
+    *error = "study '" + study.name + "' has no case " + std::to_string(chosen->case_index);
+    return false;
+  }
   const synthesis::EvaluationMode mode = study.mode == "trajectory"
                                              ? synthesis::EvaluationMode::kTrajectory
                                              : synthesis::EvaluationMode::kSynthesis;
@@ -717,13 +693,12 @@ bool ReportOptions::IsValid(std::string* error) const {
 
 
 
-std::optional<Report> BuildReport(Database& db, const std::string& title,
+std::optional<Report> BuildReport(ResultsStore& store, const std::string& title,
                                   const ReportOptions& options, std::string* error) {
   if (!options.IsValid(error)) return std::nullopt;
   std::vector<std::string> names = options.studies;
   if (names.empty()) {
-    names = StoredStudyNames(db, error);
-    if (!error->empty()) return std::nullopt;
+    names = store.StudyNames();
     if (names.empty()) {
       *error = "the database holds no study";
       return std::nullopt;
@@ -731,9 +706,9 @@ std::optional<Report> BuildReport(Database& db, const std::string& title,
   }
   std::vector<StoredStudy> studies;
   for (const std::string& name : names) {
-    const std::string resolved = ResolveStudyName(db, name, error);
+    const std::string resolved = ResolveStudyName(store, name, error);
     if (resolved.empty()) return std::nullopt;
-    std::optional<StoredStudy> study = LoadStudy(db, resolved, error);
+    std::optional<StoredStudy> study = LoadStudy(store, resolved, error);
     if (!study) return std::nullopt;
     studies.push_back(std::move(*study));
   }
@@ -746,7 +721,7 @@ std::optional<Report> BuildReport(Database& db, const std::string& title,
       return std::nullopt;
     }
   }
-  PageBuilder page(db, options);
+  PageBuilder page(store, options);
   for (const StoredStudy& study : studies) {
     if (!page.AddStudy(study, error)) return std::nullopt;
   }

@@ -35,8 +35,9 @@ struct Report {
 };
 
 /// Builds the report. nullopt with *error set (a study or metric that is not
-/// stored, a case index out of range, a database that cannot be read).
-std::optional<Report> BuildReport(Database& db, const std::string& title,
+/// stored, a case index out of range); a database that cannot be read throws
+/// StoreError.
+std::optional<Report> BuildReport(ResultsStore& store, const std::string& title,
                                   const ReportOptions& options, std::string* error);
 
 /// Parses what the page's export mode (report.html#export) leaves in the DOM

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <deque>
 #include <exception>
+#include <map>
+#include <mutex>
 #include <thread>
 
 #include "sweep/runner/outcome_queue.h"
@@ -21,13 +23,64 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 }  // namespace
 
-CaseOutcome EvaluateContained(const StudyCase& c, const RunOptions& options) {
+StoredCaseFeed::StoredCaseFeed(const std::filesystem::path& db, std::int64_t study_id,
+                               std::int64_t writer_id)
+    : store_(writer_id > 0 ? std::make_unique<ResultsStore>(db) : ResultsStore::OpenReadOnly(db)),
+      study_id_(study_id),
+      writer_id_(writer_id) {
+  total_ = store_->PendingCount(study_id);
+}
+
+std::vector<PendingCase> StoredCaseFeed::Next(int max_cases) {
+  if (writer_id_ == 0) {
+    std::vector<PendingCase> out = store_->PendingCases(study_id_, after_, max_cases);
+    if (!out.empty()) after_ = out.back().case_index;
+    return out;
+  }
+  std::vector<PendingCase> out = store_->ClaimPending(study_id_, writer_id_, after_, max_cases);
+  if (out.empty() && after_ >= 0) {
+    after_ = -1;  // once more from the start: cases a run that died had claimed
+    out = store_->ClaimPending(study_id_, writer_id_, after_, max_cases);
+  }
+  if (!out.empty()) after_ = out.back().case_index;
+  return out;
+}
+
+ListCaseFeed::ListCaseFeed(const std::vector<StudyCase>& cases, const model::CaseInput& base) {
+  for (const StudyCase& c : cases) {
+    PendingCase p;
+    p.case_index = c.index;
+    p.identity = c.identity;
+    p.role = c.role;
+    p.role_variable = c.role_variable;
+    const nlohmann::ordered_json delta = InputDelta(c.input, base);
+    if (!delta.empty()) p.inputs = delta.dump();
+    cases_.push_back(std::move(p));
+  }
+}
+
+std::vector<PendingCase> ListCaseFeed::Next(int max_cases) {
+  const size_t end = std::min(cases_.size(), next_ + static_cast<size_t>(std::max(1, max_cases)));
+  std::vector<PendingCase> out(cases_.begin() + static_cast<std::ptrdiff_t>(next_),
+                               cases_.begin() + static_cast<std::ptrdiff_t>(end));
+  next_ = end;
+  return out;
+}
+
+CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+                              const RunOptions& options) {
   CaseOutcome out;
+  out.case_index = c.case_index;
   out.identity = c.identity;
   const Clock::time_point start = Clock::now();
   try {
-    out.result = options.evaluator ? options.evaluator(c.input, options.budget, options.mode)
-                                   : synthesis::EvaluateCase(c.input, options.budget, options.mode);
+    model::CaseInput input = base;
+    if (!c.inputs.empty()) {
+      input = ApplyInputDelta(base, nlohmann::ordered_json::parse(c.inputs),
+                              "case " + std::to_string(c.case_index));
+    }
+    out.result = options.evaluator ? options.evaluator(input, options.budget, options.mode)
+                                   : synthesis::EvaluateCase(input, options.budget, options.mode);
   } catch (const std::exception& e) {
     out.result = synthesis::CaseResult{};
     out.result.failure_code = "internal_error";
@@ -41,10 +94,10 @@ CaseOutcome EvaluateContained(const StudyCase& c, const RunOptions& options) {
   return out;
 }
 
-RunSummary RunCases(const std::vector<const StudyCase*>& cases, std::int64_t study_id,
-                    ResultsStore& store, const RunOptions& options) {
+RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t study_id,
+                    ResultsStore& store, const RunOptions& options, std::int64_t writer_id) {
   RunSummary summary;
-  summary.to_run = static_cast<std::int64_t>(cases.size());
+  summary.to_run = feed.Total();
   const Clock::time_point start = Clock::now();
   OutcomeQueue queue;
   std::atomic<bool> writer_failed{false};
@@ -52,15 +105,34 @@ RunSummary RunCases(const std::vector<const StudyCase*>& cases, std::int64_t stu
     return writer_failed.load(std::memory_order_relaxed) ||
            (options.stop && options.stop->load(std::memory_order_relaxed));
   };
+  const int threads =
+      options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  bool exhausted = false;
+  const std::int64_t already_before = store.already_stored();
+  const std::int64_t committed_before = store.committed_cases();
 
   // The writer: the only thread that touches the connection during the run.
+  // Counts are of committed cases: what a resume will not evaluate again.
   std::thread writer([&] {
     ProgressLine progress(options, summary.to_run);
     std::deque<CaseOutcome> batch;
-    std::int64_t in_transaction = 0;
-    Clock::time_point transaction_start{};
+    std::int64_t in_transaction = 0, pending_converged = 0;
+    std::map<std::string, std::int64_t> pending_failures;
+    Clock::time_point transaction_start{}, last_heartbeat = Clock::now();
     const auto commit_age = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(std::max(0.0, options.commit_seconds)));
+    auto commit = [&] {
+      store.Commit(writer_id);
+      last_heartbeat = Clock::now();
+      summary.evaluated = store.committed_cases() - committed_before;
+      summary.converged += pending_converged;
+      for (const auto& [code, n] : pending_failures) {
+        summary.failed += n;
+        summary.failures[code] += n;
+      }
+      in_transaction = pending_converged = 0;
+      pending_failures.clear();
+    };
     try {
       for (bool open = true; open;) {
         open = queue.PopAll(batch, std::chrono::milliseconds(100));
@@ -71,28 +143,27 @@ RunSummary RunCases(const std::vector<const StudyCase*>& cases, std::int64_t stu
           }
           store.Write(study_id, outcome);
           ++in_transaction;
-          ++summary.evaluated;
-          if (outcome.result.succeeded()) {
-            ++summary.converged;
-          } else {
-            ++summary.failed;
-            ++summary.failures[outcome.result.failure_code];
-          }
-          if (in_transaction >= std::max(1, options.commit_every)) {
-            store.Commit();
-            in_transaction = 0;
-          }
+          if (outcome.result.succeeded())
+            ++pending_converged;
+          else
+            ++pending_failures[outcome.result.failure_code];
+          if (in_transaction >= std::max(1, options.commit_every)) commit();
         }
         batch.clear();
         if (in_transaction > 0 && (!open || Clock::now() - transaction_start >= commit_age)) {
-          store.Commit();
-          in_transaction = 0;
+          commit();
+        } else if (in_transaction == 0 && writer_id > 0 &&
+                   Clock::now() - last_heartbeat > std::chrono::seconds(10)) {
+          // Long cases: the lease on this run's study stays fresh without a commit.
+          store.Begin();
+          commit();
         }
         progress.Update(summary.evaluated, summary.failed, false);
       }
       progress.Update(summary.evaluated, summary.failed, true);
     } catch (const std::exception& e) {
       summary.store_error = e.what();
+      store.Rollback();
       writer_failed = true;
       // Drain so that the workers never block; what is lost was never committed.
       while (queue.PopAll(batch, std::chrono::milliseconds(100))) batch.clear();
@@ -100,24 +171,66 @@ RunSummary RunCases(const std::vector<const StudyCase*>& cases, std::int64_t stu
   });
 
   {
-    const int threads =
-        options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    // Pieces of references; each worker builds the input of the case it takes.
+    const int piece = std::max(256, 64 * threads);
     tbb::task_arena arena(threads);
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, cases.size(), 1),
-                        [&](const tbb::blocked_range<size_t>& range) {
-                          for (size_t i = range.begin(); i != range.end(); ++i) {
-                            if (stopping()) return;
-                            queue.Push(EvaluateContained(*cases[i], options));
-                          }
-                        });
-    });
+    try {
+      arena.execute([&] {
+        while (!stopping()) {
+          const std::vector<PendingCase> cases = feed.Next(piece);
+          if (cases.empty()) {
+            exhausted = true;
+            break;
+          }
+          tbb::parallel_for(tbb::blocked_range<size_t>(0, cases.size(), 1),
+                            [&](const tbb::blocked_range<size_t>& range) {
+                              for (size_t i = range.begin(); i != range.end(); ++i) {
+                                if (stopping()) return;
+                                queue.Push(EvaluateContained(cases[i], base, options));
+                              }
+                            });
+        }
+      });
+    } catch (const std::exception& e) {
+      // The feed could not read the database: stop, keep what is committed.
+      summary.store_error = e.what();
+    }
   }
   queue.Close();
   writer.join();
-  summary.interrupted = summary.evaluated < summary.to_run && summary.store_error.empty();
+  if (summary.to_run < 0) summary.to_run = summary.evaluated;
+  summary.already_stored = store.already_stored() - already_before;
+  summary.interrupted = !exhausted && summary.store_error.empty();
   summary.wall_s = Seconds(Clock::now() - start);
   return summary;
+}
+
+StudyRunOutcome RunStudyInStore(
+    const Study& study, ResultsStore& store, const RegisterOptions& registration,
+    const RunOptions& options,
+    const std::function<void(const RegisterResult&, std::int64_t)>& on_start) {
+  StudyRunOutcome out;
+  const Expansion expansion(study);
+  out.registered = store.RegisterStudy(study, expansion, registration);
+  if (out.registered.outcome == Registration::kRefused) return out;
+  const std::int64_t study_id = out.registered.study_id;
+  const int threads =
+      options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  const std::int64_t writer_id = store.StartRun(study_id, CurrentProvenance(threads, 1));
+  StoredCaseFeed feed(store.connection().path(), study_id, writer_id);
+  out.to_run = feed.Total();
+  if (on_start) on_start(out.registered, out.to_run);
+  RunOptions run = options;
+  run.mode = study.mode;
+  out.summary = RunCases(feed, study.base, study_id, store, run, writer_id);
+  out.complete = !out.summary.interrupted && out.summary.store_error.empty() &&
+                 store.PendingCount(study_id) == 0;
+  try {
+    store.FinishRun(study_id, writer_id, out.complete);
+  } catch (const StoreError& e) {
+    if (out.summary.store_error.empty()) out.summary.store_error = e.what();
+  }
+  return out;
 }
 
 }  // namespace sssp::sweep

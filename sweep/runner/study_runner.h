@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -43,22 +44,84 @@ struct RunOptions {
 
 struct RunSummary {
   std::int64_t to_run = 0;     ///< pending cases when the run started
-  std::int64_t evaluated = 0;  ///< stored by this run
+  std::int64_t evaluated = 0;  ///< committed by this run (what a resume will not repeat)
   std::int64_t converged = 0;
   std::int64_t failed = 0;
   std::map<std::string, std::int64_t> failures;  ///< code -> cases, this run
-  bool interrupted = false;
+  std::int64_t already_stored = 0;  ///< evaluated, but stored meanwhile by another run
+  bool interrupted = false;  ///< stopped before the feed was exhausted
   std::string store_error;  ///< non-empty: the writer failed and the run stopped
   double wall_s = 0.0;
 };
 
-/// Evaluates `cases` (those still pending) and writes them to `store` under
-/// `study_id`. The store must not be used elsewhere until this returns.
-RunSummary RunCases(const std::vector<const StudyCase*>& cases, std::int64_t study_id,
-                    ResultsStore& store, const RunOptions& options);
+/// Where the runner's cases come from, a piece at a time: small references
+/// (index, identity, stored inputs) whose input is built by the worker that
+/// evaluates it, so memory holds one resolved case per worker.
+class CaseFeed {
+ public:
+  virtual ~CaseFeed() = default;
+  /// Up to `max_cases` further cases; empty when there are no more.
+  virtual std::vector<PendingCase> Next(int max_cases) = 0;
+  /// Cases this feed will hand out in all (for progress; -1 when unknown).
+  virtual std::int64_t Total() const { return -1; }
+};
 
-/// Evaluates one case, containing anything it throws: an exception becomes
-/// the failure "internal_error" with its what().
-CaseOutcome EvaluateContained(const StudyCase& c, const RunOptions& options);
+/// The pending cases of a stored study, read in case_index order through a
+/// connection of the feed's own (the writer keeps the store's). With a
+/// `writer_id` (ResultsStore::StartRun) each piece is claimed for that run,
+/// so that another run on the same study takes other cases; at the end the
+/// feed looks once more from the start for cases a dead run left.
+class StoredCaseFeed : public CaseFeed {
+ public:
+  StoredCaseFeed(const std::filesystem::path& db, std::int64_t study_id,
+                 std::int64_t writer_id = 0);
+  std::vector<PendingCase> Next(int max_cases) override;
+  std::int64_t Total() const override { return total_; }
+
+ private:
+  std::unique_ptr<ResultsStore> store_;
+  std::int64_t study_id_ = 0;
+  std::int64_t writer_id_ = 0;
+  std::int64_t after_ = -1;
+  std::int64_t total_ = 0;
+};
+
+/// Fixed cases (tests, small studies): each with its inputs as a delta from `base`.
+class ListCaseFeed : public CaseFeed {
+ public:
+  ListCaseFeed(const std::vector<StudyCase>& cases, const model::CaseInput& base);
+  std::vector<PendingCase> Next(int max_cases) override;
+  std::int64_t Total() const override { return static_cast<std::int64_t>(cases_.size()); }
+
+ private:
+  std::vector<PendingCase> cases_;
+  size_t next_ = 0;
+};
+
+/// Evaluates the cases of `feed` (built on `base`) and writes them to `store`
+/// under `study_id`; `writer_id` (StartRun) gets a heartbeat at every commit.
+/// The store must not be used elsewhere until this returns.
+RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t study_id,
+                    ResultsStore& store, const RunOptions& options, std::int64_t writer_id = 0);
+
+/// Builds one case's input and evaluates it, containing anything either
+/// throws: an exception becomes the failure "internal_error" with its what().
+CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+                              const RunOptions& options);
+
+/// What `sssp study run` and `sssp check` do with a study and a database:
+/// register, then (unless refused) run every pending case as one recorded run.
+struct StudyRunOutcome {
+  RegisterResult registered;
+  std::int64_t to_run = 0;  ///< pending when the run started
+  RunSummary summary;
+  bool complete = false;  ///< every case of the study is stored
+};
+/// `on_start` is called after registration (not when refused) with the
+/// outcome and the pending count, before any case runs.
+StudyRunOutcome RunStudyInStore(
+    const Study& study, ResultsStore& store, const RegisterOptions& registration,
+    const RunOptions& options,
+    const std::function<void(const RegisterResult&, std::int64_t)>& on_start = {});
 
 }  // namespace sssp::sweep

@@ -1,12 +1,20 @@
 #include "sweep/store/results_store.h"
 
-#include <sqlite3.h>
+#include <signal.h>
+#include <unistd.h>
 
-#include <cmath>
+#include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <set>
+#include <unordered_map>
+
+#include <tbb/parallel_for.h>
 
 #include "engine/input/json_case.h"
-#include "sweep/store/sql_statement.h"
+#include "engine/version/build_info.h"
+#include "sweep/identity/case_identity.h"
+#include "sweep/store/schema_migration.h"
 
 namespace sssp::sweep::embedded {
 std::string_view results();  // schemas/results.sql, embedded at build time
@@ -17,388 +25,726 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-std::string Quoted(const std::string& identifier) {
-  std::string out = "\"";
-  for (char c : identifier) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
+constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+// A writer whose heartbeat is older than this holds nothing (on another host,
+// where its pid cannot be asked).
+constexpr double kLeaseSeconds = 120.0;
+
+double UnixSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 
-std::string Literal(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
+std::string HostName() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) return "unknown";
+  return host;
 }
 
-// The shared prepared statement, throwing StoreError: the store's writes and
-// reads must not fail silently.
-class Statement {
- public:
-  Statement(sqlite3* db, const std::string& sql) : statement_(db, sql) {
-    Check("cannot prepare statement: ");
+std::vector<std::string> JsonStrings(const std::string& text) {
+  std::vector<std::string> out;
+  const json j = json::parse(text, nullptr, false);
+  if (j.is_array()) {
+    for (const json& v : j) {
+      if (v.is_string()) out.push_back(v.get<std::string>());
+    }
   }
-  Statement& Bind(int i, const std::string& text) {
-    statement_.Bind(i, text);
-    return *this;
-  }
-  Statement& Bind(int i, std::int64_t value) {
-    statement_.Bind(i, value);
-    return *this;
-  }
-  void BindNull(int i) { statement_.BindNull(i); }
-  void Reset() { statement_.Reset(); }
-  /// SQLITE_ROW or SQLITE_DONE; anything else throws.
-  int Step() {
-    const bool row = statement_.Step();
-    Check("database step failed: ");
-    return row ? SQLITE_ROW : SQLITE_DONE;
-  }
-  std::string Text(int column) { return statement_.Text(column); }
-  std::int64_t Int(int column) { return statement_.Int(column); }
+  return out;
+}
 
- private:
-  void Check(const char* what) {
-    if (!statement_.error().empty()) throw StoreError(what + statement_.error());
+model::CaseInput ParseStoredCase(const std::string& text, const std::string& where) {
+  input::JsonCases read = input::ReadJsonCases(text, where);
+  if (read.cases.size() != 1) {
+    throw StoreError(where + ": the stored base case is not one JSON case");
   }
-  SqlStatement statement_;
-};
+  return std::move(read.cases.front());
+}
+
+// The rows of a pending-case query: case_index, identity, role,
+// role_variable, inputs.
+std::vector<PendingCase> ReadPending(Statement& select, const StudyInfo& info) {
+  std::vector<PendingCase> out;
+  while (select.Step()) {
+    PendingCase c;
+    c.case_index = select.Int(0);
+    c.identity = select.Text(1);
+    c.role = CaseRoleFromName(select.Text(2));
+    if (!select.IsNull(3)) {
+      const std::string variable = select.Text(3);
+      for (size_t k = 0; k < info.variables.size(); ++k) {
+        if (info.variables[k] == variable) c.role_variable = static_cast<int>(k);
+      }
+    }
+    c.inputs = select.Text(4);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
 
 }  // namespace
 
 std::string_view ResultsSchemaSql() { return embedded::results(); }
 
-ResultsStore::ResultsStore(sqlite3* db) : db_(db) {}
+Provenance CurrentProvenance(int threads, int ranks) {
+  Provenance p;
+  const BuildInfo& build = GetBuildInfo();
+  p.sssp_version = std::string(build.version);
+  p.sssp_commit = std::string(build.commit);
+  p.build_type = std::string(build.build_type);
+  p.compiler = std::string(build.compiler);
+  p.host = HostName();
+  p.threads = threads;
+  p.ranks = ranks;
+  return p;
+}
 
-ResultsStore::ResultsStore(const std::filesystem::path& path, int busy_timeout_ms) {
-  if (sqlite3_open_v2(path.string().c_str(), &db_,
-                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
-                      nullptr) != SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw StoreError(path.string() + ": cannot open the database: " + why);
+bool IsValidVariableName(const std::string& name, std::string* why) {
+  auto ident = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '(' ||
+           c == ')' || c == ',';
+  };
+  if (name.empty() || name.size() > 64 ||
+      !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') ||
+      !std::all_of(name.begin(), name.end(), ident)) {
+    *why = "a variable name must match [A-Za-z_][A-Za-z0-9_.(),]* (at most 64 characters): it "
+           "names a database column";
+    return false;
   }
-  sqlite3_busy_timeout(db_, busy_timeout_ms);
-  try {
-    Exec("PRAGMA journal_mode = WAL");
-    // WAL with synchronous NORMAL: a commit survives a crash of the process
-    // (the test kills it with SIGKILL); only a power loss may drop the last ones.
-    Exec("PRAGMA synchronous = NORMAL");
-    Exec(std::string(ResultsSchemaSql()));
-    update_case_ = Prepare(
-        "UPDATE cases SET status = ?3, failure_code = ?4, failure_message = ?5, iterations = ?6,"
-        " rhs_evaluations = ?7, integration_steps = ?8, wall_s = ?9,"
-        " finished = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')"
-        " WHERE study_id = ?1 AND identity = ?2 AND status = 'pending'");
-    insert_metric_ = Prepare(
-        "INSERT OR REPLACE INTO metrics (study_id, identity, name, ordinal, value)"
-        " VALUES (?1, ?2, ?3, ?4, ?5)");
-  } catch (const StoreError& e) {
-    sqlite3_finalize(update_case_);
-    sqlite3_finalize(insert_metric_);
-    sqlite3_close(db_);
-    throw StoreError(path.string() + ": " + e.what());
+  const std::string lower = LowerAscii(name);
+  for (const std::string& fixed : StudyTableFixedColumns()) {
+    if (lower == fixed) {
+      *why = "'" + name + "' is one of the fixed columns of a study table; name the variable "
+             "otherwise";
+      return false;
+    }
   }
+  if (lower.rfind("metric_", 0) == 0) {
+    *why = "a variable name may not start with 'metric_' (kept for metrics named like a variable)";
+    return false;
+  }
+  return true;
+}
+
+struct ResultsStore::StudyWriter {
+  std::string table;
+  std::set<std::string> taken;  ///< lower-case column names in use
+  std::unordered_map<std::string, int> metric_slot;  ///< metric -> position
+  std::vector<std::string> metric_columns;           ///< by position
+  std::unique_ptr<Statement> update;
+  std::vector<std::optional<double>> values;  ///< scratch, by position
+};
+
+ResultsStore::ResultsStore(std::unique_ptr<Connection> db, bool writable) : db_(std::move(db)) {
+  Open(writable);
+}
+
+ResultsStore::ResultsStore(const std::filesystem::path& path, int busy_timeout_ms)
+    : db_(std::make_unique<Connection>(path, OpenMode::kReadWrite, busy_timeout_ms)) {
+  Open(true);
 }
 
 std::unique_ptr<ResultsStore> ResultsStore::OpenReadOnly(const std::filesystem::path& path) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.string().c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX,
-                      nullptr) != SQLITE_OK) {
-    const std::string why = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw StoreError(path.string() + ": cannot open the database: " + why);
+  {
+    // A schema-1 database is converted once by the first sssp that opens it.
+    Connection probe(path, OpenMode::kReadOnly);
+    const int version = StoredSchemaVersion(probe);
+    if (version == 1) {
+      if (access(path.c_str(), W_OK) != 0) {
+        throw StoreError(path.string() +
+                         ": a results database of schema 1 (sssp 0.1.0) in a place this sssp "
+                         "cannot write: copy it somewhere writable, where it is converted");
+      }
+    }
+    if (version == 1) {
+      ResultsStore convert(path);
+    }
   }
-  sqlite3_busy_timeout(db, 10000);
-  return std::unique_ptr<ResultsStore>(new ResultsStore(db));
+  return std::unique_ptr<ResultsStore>(
+      new ResultsStore(std::make_unique<Connection>(path, OpenMode::kReadOnly), false));
 }
 
 ResultsStore::~ResultsStore() {
-  if (in_transaction_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-  sqlite3_finalize(update_case_);
-  sqlite3_finalize(insert_metric_);
-  sqlite3_close(db_);
-}
-
-void ResultsStore::Fail(const std::string& what) {
-  throw StoreError(what + ": " + sqlite3_errmsg(db_));
-}
-
-void ResultsStore::Exec(const std::string& sql) {
-  char* error = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
-    const std::string why = error ? error : "unknown error";
-    sqlite3_free(error);
-    throw StoreError("database error: " + why);
+  writers_.clear();
+  if (in_transaction_) {
+    try {
+      db_->Exec("ROLLBACK");
+    } catch (const StoreError&) {
+      // Closing the connection rolls back what is left.
+    }
   }
 }
 
-sqlite3_stmt* ResultsStore::Prepare(const std::string& sql) {
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr) != SQLITE_OK)
-    Fail("cannot prepare statement");
-  return stmt;
+void ResultsStore::Open(bool writable) {
+  const int version = StoredSchemaVersion(*db_);
+  if (version > kResultsSchemaVersion) {
+    throw StoreError(db_->path().string() + ": written by " + StoredWriterVersion(*db_) +
+                     " with results schema " + std::to_string(version) + "; this sssp (" +
+                     std::string(GetBuildInfo().version) + ") reads schemas up to " +
+                     std::to_string(kResultsSchemaVersion) + ": use a newer sssp");
+  }
+  if (!writable) {
+    if (version != kResultsSchemaVersion && version != 0) {
+      throw StoreError(db_->path().string() + ": results schema " + std::to_string(version) +
+                       " cannot be read");
+    }
+    return;
+  }
+  db_->Exec("PRAGMA journal_mode = WAL");
+  // WAL with synchronous NORMAL: a commit survives a crash of the process
+  // (the tests kill it with SIGKILL); only a power loss may drop the last ones.
+  db_->Exec("PRAGMA synchronous = NORMAL");
+  db_->Exec("PRAGMA foreign_keys = ON");
+  if (version == 1) ConvertSchema1(*db_);
+  db_->Exec(std::string(ResultsSchemaSql()));
+  if (version != kResultsSchemaVersion) {
+    db_->Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
+  }
+  RecordWriterVersion(*db_, GetBuildInfo().version);
 }
 
-std::string ResultsStore::ViewName(const std::string& study_name) {
-  std::string out = "study_";
-  for (char c : study_name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+std::string ResultsStore::CanonicalName(const std::string& study_name) {
+  std::string out;
+  for (char c : study_name) {
+    const auto u = static_cast<unsigned char>(c);
+    out += std::isalnum(u) ? static_cast<char>(std::tolower(u)) : '_';
+  }
   return out;
 }
 
-RegisterResult ResultsStore::RegisterStudy(const Study& study, const std::vector<StudyCase>& cases,
-                                           const std::string& digest, bool extend) {
+std::string ResultsStore::TableName(const std::string& study_name) {
+  return "study_" + CanonicalName(study_name);
+}
+
+std::int64_t ResultsStore::InsertCases(const std::string& table, const Study& study,
+                                       const Expansion& expansion, std::int64_t first_index,
+                                       std::string* digest) {
+  std::string sql = "INSERT OR IGNORE INTO " + QuotedIdentifier(table) +
+                    " (case_index, identity, role, role_variable, inputs";
+  std::string values = "?1, ?2, ?3, ?4, ?5";
+  for (size_t k = 0; k < study.variables.size(); ++k) {
+    sql += ", " + QuotedIdentifier(study.variables[k].name);
+    values += ", ?" + std::to_string(6 + k);
+  }
+  Statement insert(*db_, sql + ") VALUES (" + values + ")");
+  StudyDigester digester(study);
+  // What a row needs, resolved in parallel a piece at a time (a resolved
+  // case is large; its row is not), inserted in the design's order.
+  struct Row {
+    std::string identity, inputs;
+    std::vector<double> values;
+    CaseRole role = CaseRole::kNone;
+    int role_variable = -1;
+  };
+  constexpr std::int64_t kPiece = 4096;
+  std::vector<Row> rows;
+  std::int64_t next = first_index, added = 0;
+  for (std::int64_t start = 0; start < expansion.size(); start += kPiece) {
+    const std::int64_t n = std::min(kPiece, expansion.size() - start);
+    rows.assign(static_cast<size_t>(n), Row{});
+    tbb::parallel_for(std::int64_t{0}, n, [&](std::int64_t i) {
+      const StudyCase c = expansion.At(start + i);
+      Row& row = rows[static_cast<size_t>(i)];
+      row.identity = c.identity;
+      row.values = c.values;
+      row.role = c.role;
+      row.role_variable = c.role_variable;
+      const json delta = InputDelta(c.input, study.base);
+      if (!delta.empty()) row.inputs = delta.dump();
+    });
+    for (const Row& row : rows) {
+      digester.Add(row.identity);
+      insert.Bind(1, next).Bind(2, row.identity);
+      if (row.role == CaseRole::kNone)
+        insert.BindNull(3);
+      else
+        insert.Bind(3, std::string_view(CaseRoleName(row.role)));
+      if (row.role_variable < 0)
+        insert.BindNull(4);
+      else
+        insert.Bind(4, study.variables[static_cast<size_t>(row.role_variable)].name);
+      if (row.inputs.empty())
+        insert.BindNull(5);
+      else
+        insert.Bind(5, row.inputs);
+      for (size_t k = 0; k < row.values.size(); ++k)
+        insert.Bind(static_cast<int>(6 + k), row.values[k]);
+      insert.Run();
+      if (db_->Changes() > 0) {
+        ++added;
+        ++next;
+      } else if (first_index == 0) {
+        ++next;  // a first registration keeps the design's position (a repeat leaves a gap)
+      }
+    }
+  }
+  *digest = digester.Hex();
+  return added;
+}
+
+RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& expansion,
+                                           const RegisterOptions& options) {
   RegisterResult out;
+  auto refuse = [&](std::string message) {
+    out.outcome = Registration::kRefused;
+    out.message = std::move(message);
+    return out;
+  };
+  for (const Variable& v : study.variables) {
+    std::string why;
+    if (!IsValidVariableName(v.name, &why)) return refuse("variable '" + v.name + "': " + why);
+  }
+  {
+    std::set<std::string> seen;
+    for (const Variable& v : study.variables) {
+      if (!seen.insert(LowerAscii(v.name)).second)
+        return refuse("two variables are named '" + v.name +
+                      "' (column names do not tell case apart)");
+    }
+  }
+  const std::string canonical = CanonicalName(study.name);
+  const std::string table = TableName(study.name);
   json variable_names = json::array();
   for (const Variable& v : study.variables) variable_names.push_back(v.name);
-  Exec("BEGIN IMMEDIATE");
+  const std::string key = StudyKey(study);
+  const std::string base_identity = CaseIdentity(study.base);
+
+  db_->Exec("BEGIN IMMEDIATE");
   in_transaction_ = true;
   try {
-    std::string stored_digest;
+    std::string stored_name, stored_digest, stored_variables, stored_base, stored_engine,
+        stored_key;
     {
-      Statement find(db_, "SELECT study_id, definition_hash FROM studies WHERE name = ?1");
-      find.Bind(1, study.name);
-      if (find.Step() == SQLITE_ROW) {
+      Statement find(*db_,
+                     "SELECT study_id, name, definition_hash, variables, base_identity,"
+                     " engine_version, definition_key FROM studies WHERE canonical_name = ?1");
+      find.Bind(1, canonical);
+      if (find.Step()) {
         out.study_id = find.Int(0);
-        stored_digest = find.Text(1);
+        stored_name = find.Text(1);
+        stored_digest = find.Text(2);
+        stored_variables = find.Text(3);
+        stored_base = find.Text(4);
+        stored_engine = find.Text(5);
+        stored_key = find.Text(6);
       }
+    }
+    if (out.study_id != 0 && stored_name != study.name) {
+      Rollback();
+      return refuse("study '" + study.name + "' would share the table " + table +
+                    " with the stored study '" + stored_name +
+                    "' (names are compared in lower case, with every character outside "
+                    "[a-z0-9] as '_'): give it another name or database");
     }
     if (out.study_id == 0) {
-      Statement insert(db_,
-                       "INSERT INTO studies (name, definition, definition_hash, mode, variables)"
-                       " VALUES (?1, ?2, ?3, ?4, ?5)");
+      Statement insert(*db_,
+                       "INSERT INTO studies (name, canonical_name, table_name, definition,"
+                       " definition_hash, mode, variables, base_input, base_identity,"
+                       " engine_version, definition_key)"
+                       " VALUES (?1, ?2, ?3, ?4, '', ?6, ?7, ?8, ?9, ?10, ?5)");
       insert.Bind(1, study.name)
-          .Bind(2, study.definition.dump())
-          .Bind(3, digest)
-          .Bind(4, synthesis::EvaluationModeName(study.mode))
-          .Bind(5, variable_names.dump());
-      insert.Step();
-      out.study_id = sqlite3_last_insert_rowid(db_);
+          .Bind(2, canonical)
+          .Bind(3, table)
+          .Bind(4, study.definition.dump())
+          .Bind(5, key)
+          .Bind(6, std::string_view(synthesis::EvaluationModeName(study.mode)))
+          .Bind(7, variable_names.dump())
+          .Bind(8, input::CaseToJson(study.base).dump())
+          .Bind(9, base_identity)
+          .Bind(10, options.engine_version);
+      insert.Run();
+      out.study_id = db_->LastInsertRowId();
+      std::vector<std::string> names;
+      for (const Variable& v : study.variables) names.push_back(v.name);
+      CreateStudyTable(*db_, table, names);
+      std::string digest;
+      out.added_cases = InsertCases(table, study, expansion, 0, &digest);
+      Statement set_digest(*db_, "UPDATE studies SET definition_hash = ?2 WHERE study_id = ?1");
+      set_digest.Bind(1, out.study_id).Bind(2, digest).Run();
       out.outcome = Registration::kNew;
-    } else if (stored_digest == digest) {
-      out.outcome = Registration::kSame;
-    } else if (!extend) {
-      out.outcome = Registration::kRefused;
-      out.message = "study '" + study.name +
-                    "' is already stored with another definition (digest " + stored_digest +
-                    ", this one " + digest +
-                    "): run it with --extend to add the new cases and keep the stored ones, "
-                    "or give it another name or database";
-      Exec("ROLLBACK");
-      in_transaction_ = false;
-      return out;
     } else {
-      Statement update(db_,
-                       "UPDATE studies SET definition = ?2, definition_hash = ?3, mode = ?4,"
-                       " variables = ?5, updated = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')"
-                       " WHERE study_id = ?1");
-      update.Bind(1, out.study_id)
-          .Bind(2, study.definition.dump())
-          .Bind(3, digest)
-          .Bind(4, synthesis::EvaluationModeName(study.mode))
-          .Bind(5, variable_names.dump());
-      update.Step();
-      out.outcome = Registration::kExtended;
-    }
-    if (out.outcome != Registration::kSame) {
-      std::int64_t next_index = 0;
-      {
-        Statement max(db_,
-                      "SELECT COALESCE(MAX(case_index) + 1, 0) FROM cases WHERE study_id = ?1");
-        max.Bind(1, out.study_id);
-        max.Step();
-        next_index = max.Int(0);
+      if (stored_engine != options.engine_version) {
+        if (!options.rerun) {
+          Rollback();
+          return refuse("study '" + study.name + "' was evaluated by sssp " + stored_engine +
+                        " and this is sssp " + options.engine_version +
+                        ": results of two engines never share a study. Run it into a new "
+                        "database, or with --rerun to evaluate every case again under sssp " +
+                        options.engine_version + " into this study");
+        }
+        ResetForRerun(*db_, out.study_id, table, options.engine_version);
+        out.outcome = Registration::kRerun;
+      } else {
+        out.outcome = Registration::kSame;
       }
-      Statement insert(db_,
-                       "INSERT OR IGNORE INTO cases (study_id, identity, case_index, role,"
-                       " role_variable, inputs, variables) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
-      for (const StudyCase& c : cases) {
-        json values = json::object();
-        for (size_t k = 0; k < study.variables.size(); ++k)
-          values[study.variables[k].name] = c.values[k];
-        insert.Reset();
-        insert.Bind(1, out.study_id).Bind(2, c.identity).Bind(3, next_index);
-        if (c.role == CaseRole::kNone) {
-          insert.BindNull(4);
-        } else {
-          insert.Bind(4, std::string(CaseRoleName(c.role)));
+      // The same key places the same cases: no expansion needed.
+      const std::string digest =
+          stored_key == key ? stored_digest : StudyDigest(study, expansion);
+      if (stored_digest == digest && stored_key != key) {
+        Statement set_key(*db_, "UPDATE studies SET definition_key = ?2 WHERE study_id = ?1");
+        set_key.Bind(1, out.study_id).Bind(2, key).Run();
+      }
+      if (stored_digest != digest) {
+        if (!options.extend) {
+          Rollback();
+          return refuse("study '" + study.name +
+                        "' is already stored with another definition (digest " + stored_digest +
+                        ", this one " + digest +
+                        "): run it with --extend to add the new cases and keep the stored ones, "
+                        "or give it another name or database");
         }
-        if (c.role_variable < 0) {
-          insert.BindNull(5);
-        } else {
-          insert.Bind(5, study.variables[c.role_variable].name);
+        if (stored_variables != variable_names.dump()) {
+          Rollback();
+          return refuse("--extend cannot change the variables of study '" + study.name +
+                        "' (stored " + stored_variables + ", this one " + variable_names.dump() +
+                        "): give the changed study another name or database");
         }
-        insert.Bind(6, input::CaseToJson(c.input).dump()).Bind(7, values.dump());
-        insert.Step();
-        if (sqlite3_changes(db_) > 0) {
-          ++next_index;
-          ++out.added_cases;
+        if (!stored_base.empty() && stored_base != base_identity) {
+          Rollback();
+          return refuse("--extend cannot change the base case of study '" + study.name +
+                        "' (stored identity " + stored_base + ", this one " + base_identity +
+                        "): cases of two bases would look alike; give it another name or "
+                        "database");
         }
+        Statement update(*db_,
+                         std::string("UPDATE studies SET definition = ?2, definition_hash = ?3,"
+                                     " definition_key = ?4, updated = ") +
+                             kNow + " WHERE study_id = ?1");
+        update.Bind(1, out.study_id).Bind(2, study.definition.dump()).Bind(3, digest).Bind(4, key);
+        update.Run();
+        std::int64_t next = 0;
+        {
+          Statement max(*db_, "SELECT COALESCE(MAX(case_index) + 1, 0) FROM " +
+                                  QuotedIdentifier(table));
+          max.Step();
+          next = max.Int(0);
+        }
+        std::string inserted_digest;
+        out.added_cases = InsertCases(table, study, expansion, next, &inserted_digest);
+        if (out.outcome == Registration::kSame) out.outcome = Registration::kExtended;
       }
     }
-    Exec("COMMIT");
+    {
+      Statement count(*db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(table));
+      count.Step();
+      out.total_cases = count.Int(0);
+    }
+    db_->Exec("COMMIT");
     in_transaction_ = false;
   } catch (...) {
-    Exec("ROLLBACK");
-    in_transaction_ = false;
+    Rollback();
     throw;
   }
+  writers_.erase(out.study_id);
   return out;
 }
 
-std::vector<std::string> ResultsStore::PendingIdentities(std::int64_t study_id) {
-  Statement select(db_,
-                   "SELECT identity FROM cases WHERE study_id = ?1 AND status = 'pending'"
-                   " ORDER BY case_index");
-  select.Bind(1, study_id);
-  std::vector<std::string> out;
-  while (select.Step() == SQLITE_ROW) out.push_back(select.Text(0));
-  return out;
+std::int64_t ResultsStore::StartRun(std::int64_t study_id, const Provenance& p) {
+  db_->Exec("BEGIN IMMEDIATE");
+  in_transaction_ = true;
+  try {
+    Statement writer(*db_,
+                     "INSERT INTO writers (study_id, host, pid, heartbeat_s) VALUES (?1, ?2, ?3, ?4)");
+    writer.Bind(1, study_id).Bind(2, p.host).Bind(3, static_cast<std::int64_t>(getpid()))
+        .Bind(4, UnixSeconds());
+    writer.Run();
+    const std::int64_t writer_id = db_->LastInsertRowId();
+    Statement update(*db_, std::string("UPDATE studies SET status = 'running', sssp_version = ?2,"
+                                       " sssp_commit = ?3, build_type = ?4, compiler = ?5,"
+                                       " host = ?6, threads = ?7, ranks = ?8, started = ") +
+                               kNow + ", finished = NULL, updated = " + kNow +
+                               " WHERE study_id = ?1");
+    update.Bind(1, study_id)
+        .Bind(2, p.sssp_version)
+        .Bind(3, p.sssp_commit)
+        .Bind(4, p.build_type)
+        .Bind(5, p.compiler)
+        .Bind(6, p.host)
+        .Bind(7, p.threads)
+        .Bind(8, p.ranks);
+    update.Run();
+    db_->Exec("COMMIT");
+    in_transaction_ = false;
+    return writer_id;
+  } catch (...) {
+    Rollback();
+    throw;
+  }
+}
+
+void ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool complete) {
+  if (in_transaction_) Rollback();
+  Statement writer(*db_, std::string("UPDATE writers SET finished = ") + kNow +
+                             " WHERE writer_id = ?1");
+  writer.Bind(1, writer_id).Run();
+  // Cases claimed by this run and not stored are free again for any run.
+  const std::optional<StudyInfo> info = InfoById(study_id);
+  Statement release(*db_, "UPDATE " + QuotedIdentifier(info->table) +
+                              " SET claim = NULL WHERE claim = ?1");
+  release.Bind(1, writer_id).Run();
+  const char* status = complete                                  ? "complete"
+                       : OtherWriterAlive(study_id, writer_id) ? "running"
+                                                                 : "interrupted";
+  Statement update(*db_, std::string("UPDATE studies SET status = ?2, finished = ") + kNow +
+                             ", updated = " + kNow + " WHERE study_id = ?1");
+  update.Bind(1, study_id).Bind(2, std::string_view(status));
+  update.Run();
+}
+
+std::vector<PendingCase> ResultsStore::PendingCases(std::int64_t study_id,
+                                                    std::int64_t after_index, int max_cases) {
+  StudyWriter& w = WriterFor(study_id);
+  Statement select(*db_, "SELECT case_index, identity, COALESCE(role, ''), role_variable,"
+                         " COALESCE(inputs, '') FROM " +
+                             QuotedIdentifier(w.table) +
+                             " WHERE status = 'pending' AND case_index > ?1"
+                             " ORDER BY case_index LIMIT ?2");
+  select.Bind(1, after_index).Bind(2, max_cases);
+  return ReadPending(select, *InfoById(study_id));
+}
+
+std::int64_t ResultsStore::PendingCount(std::int64_t study_id) {
+  StudyWriter& w = WriterFor(study_id);
+  Statement count(*db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(w.table) +
+                            " WHERE status = 'pending'");
+  count.Step();
+  return count.Int(0);
+}
+
+ResultsStore::StudyWriter& ResultsStore::WriterFor(std::int64_t study_id) {
+  auto it = writers_.find(study_id);
+  if (it != writers_.end()) return *it->second;
+  const std::optional<StudyInfo> info = InfoById(study_id);
+  if (!info) throw StoreError(db_->path().string() + ": no study with id " +
+                              std::to_string(study_id));
+  auto w = std::make_unique<StudyWriter>();
+  w->table = info->table;
+  for (const std::string& c : StudyTableFixedColumns()) w->taken.insert(c);
+  for (const std::string& v : info->variables) w->taken.insert(LowerAscii(v));
+  for (const auto& [metric, column] : info->metric_columns) {
+    w->metric_slot.emplace(metric, static_cast<int>(w->metric_columns.size()));
+    w->metric_columns.push_back(column);
+    w->taken.insert(LowerAscii(column));
+  }
+  return *writers_.emplace(study_id, std::move(w)).first->second;
+}
+
+void ResultsStore::AddMetricColumn(StudyWriter& w, const std::string& metric) {
+  const std::string column = MetricColumnName(metric, w.taken);
+  db_->Exec("ALTER TABLE " + QuotedIdentifier(w.table) + " ADD COLUMN " +
+            QuotedIdentifier(column) + " REAL");
+  Statement insert(*db_,
+                   "INSERT INTO metric_columns (study_id, position, metric, column_name)"
+                   " SELECT study_id, ?2, ?3, ?4 FROM studies WHERE table_name = ?1");
+  insert.Bind(1, w.table)
+      .Bind(2, static_cast<std::int64_t>(w.metric_columns.size()))
+      .Bind(3, metric)
+      .Bind(4, column);
+  insert.Run();
+  w.taken.insert(LowerAscii(column));
+  w.metric_slot.emplace(metric, static_cast<int>(w.metric_columns.size()));
+  w.metric_columns.push_back(column);
+  w.update.reset();  // the statement names every metric column
 }
 
 void ResultsStore::Begin() {
-  Exec("BEGIN IMMEDIATE");
+  db_->Exec("BEGIN IMMEDIATE");
   in_transaction_ = true;
+  in_transaction_cases_ = 0;
 }
 
-void ResultsStore::Commit() {
-  Exec("COMMIT");
+void ResultsStore::Commit(std::int64_t writer_id) {
+  if (writer_id > 0) {
+    Statement heartbeat(*db_, "UPDATE writers SET heartbeat_s = ?2 WHERE writer_id = ?1");
+    heartbeat.Bind(1, writer_id).Bind(2, UnixSeconds()).Run();
+  }
+  db_->Exec("COMMIT");
   in_transaction_ = false;
+  committed_cases_ += in_transaction_cases_;
+  in_transaction_cases_ = 0;
+}
+
+void ResultsStore::Rollback() {
+  if (!in_transaction_) return;
+  in_transaction_ = false;
+  in_transaction_cases_ = 0;
+  // After a full disk SQLite may have rolled back already; that is no error.
+  try {
+    db_->Exec("ROLLBACK");
+  } catch (const StoreError&) {
+  }
 }
 
 void ResultsStore::Write(std::int64_t study_id, const CaseOutcome& outcome) {
+  StudyWriter& w = WriterFor(study_id);
   const synthesis::CaseResult& r = outcome.result;
-  sqlite3_stmt* u = update_case_;
-  sqlite3_reset(u);
-  sqlite3_bind_int64(u, 1, study_id);
-  sqlite3_bind_text(u, 2, outcome.identity.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_text(u, 3, r.succeeded() ? "converged" : "failed", -1, SQLITE_STATIC);
+  for (const synthesis::Metric& m : r.metrics) {
+    if (!w.metric_slot.count(m.name)) AddMetricColumn(w, m.name);
+  }
+  if (!w.update) {
+    std::string sql = "UPDATE " + QuotedIdentifier(w.table) +
+                      " SET status = ?3, failure_code = ?4, failure_message = ?5,"
+                      " iterations = ?6, rhs_evaluations = ?7, integration_steps = ?8,"
+                      " wall_s = ?9, claim = NULL";
+    for (size_t i = 0; i < w.metric_columns.size(); ++i)
+      sql += ", " + QuotedIdentifier(w.metric_columns[i]) + " = ?" + std::to_string(10 + i);
+    sql += " WHERE case_index = ?1 AND identity = ?2 AND status = 'pending'";
+    w.update = std::make_unique<Statement>(*db_, sql);
+  }
+  w.values.assign(w.metric_columns.size(), std::nullopt);
+  for (const synthesis::Metric& m : r.metrics) w.values[w.metric_slot.at(m.name)] = m.value;
+  Statement& u = *w.update;
+  u.Bind(1, outcome.case_index).Bind(2, outcome.identity);
+  u.Bind(3, std::string_view(r.succeeded() ? "converged" : "failed"));
   if (r.succeeded()) {
-    sqlite3_bind_null(u, 4);
-    sqlite3_bind_null(u, 5);
+    u.BindNull(4).BindNull(5);
   } else {
-    sqlite3_bind_text(u, 4, r.failure_code.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(u, 5, r.message.c_str(), -1, SQLITE_TRANSIENT);
+    u.Bind(4, r.failure_code).Bind(5, r.message);
   }
-  sqlite3_bind_int64(u, 6, r.iterations);
-  sqlite3_bind_int64(u, 7, r.rhs_evaluations);
-  sqlite3_bind_int64(u, 8, r.integration_steps);
-  sqlite3_bind_double(u, 9, outcome.wall_s);
-  if (sqlite3_step(u) != SQLITE_DONE) Fail("cannot store case " + outcome.identity);
-  if (sqlite3_changes(db_) == 0) return;  // not pending: stored already, keep the first
-  sqlite3_stmt* m = insert_metric_;
-  for (size_t i = 0; i < r.metrics.size(); ++i) {
-    sqlite3_reset(m);
-    sqlite3_bind_int64(m, 1, study_id);
-    sqlite3_bind_text(m, 2, outcome.identity.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_text(m, 3, r.metrics[i].name.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_int64(m, 4, static_cast<std::int64_t>(i));
-    if (std::isfinite(r.metrics[i].value))
-      sqlite3_bind_double(m, 5, r.metrics[i].value);
-    else
-      sqlite3_bind_null(m, 5);
-    if (sqlite3_step(m) != SQLITE_DONE) Fail("cannot store metrics of case " + outcome.identity);
-  }
+  u.Bind(6, r.iterations).Bind(7, r.rhs_evaluations).Bind(8, r.integration_steps);
+  u.Bind(9, outcome.wall_s);
+  for (size_t i = 0; i < w.values.size(); ++i) u.Bind(static_cast<int>(10 + i), w.values[i]);
+  u.Run();
+  if (db_->Changes() > 0)
+    ++in_transaction_cases_;
+  else
+    ++already_stored_;  // stored already (by another run): keep the first
 }
 
-void ResultsStore::SetStudyStatus(std::int64_t study_id, const std::string& status) {
-  Statement update(db_,
-                   "UPDATE studies SET status = ?2, updated = strftime('%Y-%m-%dT%H:%M:%fZ',"
-                   " 'now') WHERE study_id = ?1");
-  update.Bind(1, study_id).Bind(2, status);
-  update.Step();
+std::optional<StudyInfo> ResultsStore::InfoById(std::int64_t study_id) {
+  Statement find(*db_, "SELECT name FROM studies WHERE study_id = ?1");
+  find.Bind(1, study_id);
+  if (!find.Step()) return std::nullopt;
+  return Info(find.Text(0));
 }
 
-void ResultsStore::RecreateView(std::int64_t study_id) {
-  std::string name;
-  json variables;
+std::vector<std::string> ResultsStore::StudyNames() {
+  Statement select(*db_, "SELECT name FROM studies ORDER BY study_id");
+  std::vector<std::string> out;
+  while (select.Step()) out.push_back(select.Text(0));
+  return out;
+}
+
+std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
+  StudyInfo info;
   {
-    Statement find(db_, "SELECT name, variables FROM studies WHERE study_id = ?1");
-    find.Bind(1, study_id);
-    if (find.Step() != SQLITE_ROW) throw StoreError("no study with id " + std::to_string(study_id));
-    name = find.Text(0);
-    variables = json::parse(find.Text(1));
+    Statement find(*db_, "SELECT study_id, name, table_name, mode, status, definition,"
+                         " base_input, engine_version, variables FROM studies WHERE name = ?1");
+    find.Bind(1, name);
+    if (!find.Step()) return std::nullopt;
+    info.study_id = find.Int(0);
+    info.name = find.Text(1);
+    info.table = find.Text(2);
+    info.mode = find.Text(3);
+    info.status = find.Text(4);
+    info.definition = find.Text(5);
+    info.base_input = find.Text(6);
+    info.engine_version = find.Text(7);
+    info.variables = JsonStrings(find.Text(8));
   }
-  std::vector<std::string> metrics;
-  {
-    Statement select(db_,
-                     "SELECT name FROM metrics WHERE study_id = ?1 GROUP BY name"
-                     " ORDER BY MIN(ordinal), name");
-    select.Bind(1, study_id);
-    while (select.Step() == SQLITE_ROW) metrics.push_back(select.Text(0));
+  Statement metrics(*db_, "SELECT metric, column_name FROM metric_columns WHERE study_id = ?1"
+                          " ORDER BY position");
+  metrics.Bind(1, info.study_id);
+  while (metrics.Step()) info.metric_columns.emplace_back(metrics.Text(0), metrics.Text(1));
+  return info;
+}
+
+std::vector<std::int64_t> ResultsStore::LiveWriters(std::int64_t study_id) {
+  Statement select(*db_, "SELECT writer_id, host, pid, heartbeat_s FROM writers"
+                         " WHERE study_id = ?1 AND finished IS NULL");
+  select.Bind(1, study_id);
+  const std::string host = HostName();
+  const double now = UnixSeconds();
+  std::vector<std::int64_t> out;
+  while (select.Step()) {
+    bool alive = false;
+    if (select.Text(1) == host) {
+      const auto pid = static_cast<pid_t>(select.Int(2));
+      alive = kill(pid, 0) == 0 || errno == EPERM;
+    } else {
+      alive = now - select.Double(3) < kLeaseSeconds;
+    }
+    if (alive) out.push_back(select.Int(0));
   }
-  const std::string view = Quoted(ViewName(name));
-  std::string sql = "CREATE VIEW " + view +
-                    " AS SELECT c.case_index AS case_index, c.identity AS identity,"
-                    " c.status AS status, c.failure_code AS failure_code, c.role AS role,"
-                    " c.role_variable AS role_variable";
-  for (const json& v : variables) {
-    const std::string variable = v.get<std::string>();
-    std::string key = variable;  // a JSON path label in double quotes
-    std::string escaped;
-    for (char c : key) escaped += c == '"' ? std::string("\\\"") : std::string(1, c);
-    sql += ", json_extract(c.variables, " + Literal("$.\"" + escaped + "\"") + ") AS " +
-           Quoted(variable);
+  return out;
+}
+
+bool ResultsStore::WriterAlive(std::int64_t study_id) { return !LiveWriters(study_id).empty(); }
+
+bool ResultsStore::OtherWriterAlive(std::int64_t study_id, std::int64_t writer_id) {
+  for (std::int64_t id : LiveWriters(study_id)) {
+    if (id != writer_id) return true;
   }
-  std::set<std::string> taken = {
-      "case_index",    "identity",   "status",          "failure_code",      "role",
-      "role_variable", "iterations", "rhs_evaluations", "integration_steps", "wall_s"};
-  for (const json& v : variables) taken.insert(v.get<std::string>());
-  for (const std::string& metric : metrics) {
-    // A metric named like a variable (payload_lb) or a fixed column gets a prefix.
-    const std::string column = taken.count(metric) ? "metric_" + metric : metric;
-    sql +=
-        ", (SELECT m.value FROM metrics m WHERE m.study_id = c.study_id AND m.identity ="
-        " c.identity AND m.name = " +
-        Literal(metric) + ") AS " + Quoted(column);
-  }
-  sql +=
-      ", c.iterations AS iterations, c.rhs_evaluations AS rhs_evaluations,"
-      " c.integration_steps AS integration_steps, c.wall_s AS wall_s"
-      " FROM cases c WHERE c.study_id = " +
-      std::to_string(study_id) + " ORDER BY c.case_index";
-  Exec("BEGIN IMMEDIATE");
+  return false;
+}
+
+std::vector<PendingCase> ResultsStore::ClaimPending(std::int64_t study_id, std::int64_t writer_id,
+                                                    std::int64_t after_index, int max_cases) {
+  StudyWriter& w = WriterFor(study_id);
+  const std::optional<StudyInfo> info = InfoById(study_id);
+  db_->Exec("BEGIN IMMEDIATE");
   in_transaction_ = true;
   try {
-    Exec("DROP VIEW IF EXISTS " + view);
-    Exec(sql);
-    Commit();
-  } catch (...) {
-    Exec("ROLLBACK");
+    // Free: unclaimed, or claimed by a run that is gone. This run's own
+    // claims are in flight (the cursor has passed them): never again.
+    std::string live = std::to_string(writer_id);
+    for (std::int64_t id : LiveWriters(study_id)) {
+      if (id != writer_id) live += ", " + std::to_string(id);
+    }
+    const std::string held = "claim IS NULL OR claim NOT IN (" + live + ")";
+    Statement select(*db_, "SELECT case_index, identity, COALESCE(role, ''), role_variable,"
+                           " COALESCE(inputs, '') FROM " +
+                               QuotedIdentifier(w.table) +
+                               " WHERE status = 'pending' AND case_index > ?1 AND (" + held +
+                               ") ORDER BY case_index LIMIT ?2");
+    select.Bind(1, after_index).Bind(2, max_cases);
+    Statement claim(*db_, "UPDATE " + QuotedIdentifier(w.table) +
+                              " SET claim = ?2 WHERE case_index = ?1");
+    const std::vector<PendingCase> out = ReadPending(select, *info);
+    for (const PendingCase& c : out) claim.Bind(1, c.case_index).Bind(2, writer_id).Run();
+    db_->Exec("COMMIT");
     in_transaction_ = false;
+    return out;
+  } catch (...) {
+    Rollback();
     throw;
   }
 }
 
-std::vector<std::string> ResultsStore::StudyNames() {
-  Statement select(db_, "SELECT name FROM studies ORDER BY study_id");
-  std::vector<std::string> out;
-  while (select.Step() == SQLITE_ROW) out.push_back(select.Text(0));
-  return out;
-}
-
 std::optional<StudyReport> ResultsStore::Report(const std::string& name) {
+  const std::optional<StudyInfo> info = Info(name);
+  if (!info) return std::nullopt;
   StudyReport report;
-  std::int64_t study_id = 0;
   {
-    Statement find(db_,
-                   "SELECT study_id, name, mode, status, created, updated, definition_hash,"
-                   " definition FROM studies WHERE name = ?1");
-    find.Bind(1, name);
-    if (find.Step() != SQLITE_ROW) return std::nullopt;
-    study_id = find.Int(0);
-    report.name = find.Text(1);
+    Statement find(*db_, "SELECT name, table_name, mode, status, created, updated,"
+                         " definition_hash, definition, engine_version, COALESCE(sssp_commit, ''),"
+                         " COALESCE(build_type, ''), COALESCE(compiler, ''), COALESCE(host, ''),"
+                         " COALESCE(started, ''), COALESCE(finished, ''), COALESCE(threads, 0),"
+                         " COALESCE(ranks, 0) FROM studies WHERE study_id = ?1");
+    find.Bind(1, info->study_id);
+    find.Step();
+    report.name = find.Text(0);
+    report.table = find.Text(1);
     report.mode = find.Text(2);
     report.status = find.Text(3);
     report.created = find.Text(4);
     report.updated = find.Text(5);
     report.digest = find.Text(6);
     report.definition = find.Text(7);
+    report.engine_version = find.Text(8);
+    report.sssp_commit = find.Text(9);
+    report.build_type = find.Text(10);
+    report.compiler = find.Text(11);
+    report.host = find.Text(12);
+    report.started = find.Text(13);
+    report.finished = find.Text(14);
+    report.threads = find.Int(15);
+    report.ranks = find.Int(16);
   }
-  Statement counts(db_,
-                   "SELECT status, COALESCE(failure_code, ''), COUNT(*) FROM cases"
-                   " WHERE study_id = ?1 GROUP BY 1, 2 ORDER BY 1, 2");
-  counts.Bind(1, study_id);
-  while (counts.Step() == SQLITE_ROW) {
+  report.writer_alive = WriterAlive(info->study_id);
+  if (report.status == "running" && !report.writer_alive) report.status = "interrupted";
+  Statement counts(*db_, "SELECT status, COALESCE(failure_code, ''), COUNT(*) FROM " +
+                             QuotedIdentifier(info->table) + " GROUP BY 1, 2 ORDER BY 1, 2");
+  while (counts.Step()) {
     const std::string status = counts.Text(0);
     const std::int64_t n = counts.Int(2);
     report.total += n;
@@ -410,6 +756,24 @@ std::optional<StudyReport> ResultsStore::Report(const std::string& name) {
     }
   }
   return report;
+}
+
+std::optional<model::CaseInput> ResultsStore::StoredCaseInput(const std::string& study_name,
+                                                              std::int64_t case_index) {
+  const std::optional<StudyInfo> info = Info(study_name);
+  if (!info) return std::nullopt;
+  Statement select(*db_, "SELECT COALESCE(inputs, '') FROM " + QuotedIdentifier(info->table) +
+                             " WHERE case_index = ?1");
+  select.Bind(1, case_index);
+  if (!select.Step()) return std::nullopt;
+  const std::string where = db_->path().string() + ": " + info->table + " case " +
+                            std::to_string(case_index);
+  const model::CaseInput base = ParseStoredCase(info->base_input, where + " (base)");
+  const std::string inputs = select.Text(0);
+  if (inputs.empty()) return base;
+  const json delta = json::parse(inputs, nullptr, false);
+  if (delta.is_discarded()) throw StoreError(where + ": the stored inputs are not JSON");
+  return ApplyInputDelta(base, delta, where);
 }
 
 }  // namespace sssp::sweep

@@ -3,111 +3,202 @@
 // runner's writer thread alone. WAL mode lets readers (queries, reports)
 // work while a study writes; results are committed in batched BEGIN
 // IMMEDIATE transactions with prepared statements.
+//
+// A study keeps its base case once; each case is one row of the study's own
+// table study_<canonical name> (created when the study is registered) with
+// its variable values, the inputs where it differs from the base, its
+// status, counters and one column per metric.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "engine/synthesis/case_evaluation.h"
+#include "sweep/store/sqlite.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
 
-struct sqlite3;
-struct sqlite3_stmt;
-
 namespace sssp::sweep {
 
-/// The database cannot be opened, read or written (a disk or file problem,
-/// not a case's outcome).
-class StoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// The schema this sssp writes (PRAGMA user_version). 1 is the schema of
+/// sssp 0.1.0 (a `cases` and a `metrics` table), converted on first open.
+inline constexpr int kResultsSchemaVersion = 2;
 
 /// The schema text applied to every database (schemas/results.sql).
 std::string_view ResultsSchemaSql();
+
+/// Who evaluates: recorded on the study row for each run.
+struct Provenance {
+  std::string sssp_version;  ///< also the engine version a study is checked against
+  std::string sssp_commit, build_type, compiler, host;
+  int threads = 0;
+  int ranks = 1;
+};
+
+/// This process's provenance (version and build from the build, the host name).
+Provenance CurrentProvenance(int threads, int ranks);
 
 /// What registering a study found.
 enum class Registration {
   kNew,       ///< the study was not stored: it and all its cases are added as pending
   kSame,      ///< stored with the same digest: resume
   kExtended,  ///< stored with another digest and extend was asked: new cases added
-  kRefused,   ///< stored with another digest, extend not asked: nothing changed
+  kRerun,     ///< stored by another engine version and rerun was asked: every case pending again
+  kRefused,   ///< nothing changed: see message (exit 2)
+};
+
+struct RegisterOptions {
+  bool extend = false;  ///< accept a changed design with the same variables and base
+  bool rerun = false;   ///< accept another engine version: every case is evaluated again
+  std::string engine_version;  ///< the version that will evaluate (Provenance::sssp_version)
 };
 
 struct RegisterResult {
   Registration outcome = Registration::kNew;
   std::int64_t study_id = 0;
   std::string message;  ///< for kRefused: what differs and what to do
-  int added_cases = 0;
+  std::int64_t added_cases = 0;
+  std::int64_t total_cases = 0;  ///< stored cases of the study after registration
 };
 
 /// One finished case as the writer stores it.
 struct CaseOutcome {
+  std::int64_t case_index = 0;
   std::string identity;
   synthesis::CaseResult result;
   double wall_s = 0.0;
 };
 
+/// A pending case to evaluate, as stored.
+struct PendingCase {
+  std::int64_t case_index = 0;
+  std::string identity;
+  CaseRole role = CaseRole::kNone;
+  int role_variable = -1;
+  std::string inputs;  ///< JSON delta from the base ("" when none)
+};
+
 /// Counts and definition of one stored study (`sssp study status`).
 struct StudyReport {
-  std::string name, mode, status, created, updated, digest, definition;
+  std::string name, table, mode, status, created, updated, digest, definition;
+  std::string engine_version, sssp_commit, build_type, compiler, host, started, finished;
+  std::int64_t threads = 0, ranks = 0;
   std::int64_t total = 0, converged = 0, failed = 0, pending = 0;
   std::map<std::string, std::int64_t> failures;  ///< failure code -> cases
+  bool writer_alive = false;  ///< a live process holds the study (status running)
+};
+
+/// The stored facts of one study that readers need.
+struct StudyInfo {
+  std::int64_t study_id = 0;
+  std::string name, table, mode, status, definition, base_input, engine_version;
+  std::vector<std::string> variables;  ///< = their column names, in study order
+  /// metric -> column, in the engine's order.
+  std::vector<std::pair<std::string, std::string>> metric_columns;
 };
 
 class ResultsStore {
  public:
-  /// Opens (creating when absent) and applies the schema; WAL mode, a busy
-  /// timeout of `busy_timeout_ms`. Throws StoreError.
+  /// Opens (creating when absent), converts a schema-1 database (after a
+  /// backup copy `<file>.schema1.bak`), refuses a newer schema, applies the
+  /// schema; WAL mode. Throws StoreError.
   explicit ResultsStore(const std::filesystem::path& path, int busy_timeout_ms = 10000);
-  /// Opens an existing database for reading only (no schema, no WAL switch).
+  /// Opens an existing database for reading only (no schema change, no WAL
+  /// switch; immutable in a read-only place, see Connection). A schema-1
+  /// database is converted first where it can be written, else refused.
   static std::unique_ptr<ResultsStore> OpenReadOnly(const std::filesystem::path& path);
   ~ResultsStore();
   ResultsStore(const ResultsStore&) = delete;
   ResultsStore& operator=(const ResultsStore&) = delete;
 
-  /// Stores the study and its cases as pending, or checks that the stored
-  /// one is the same (by digest); see Registration.
-  RegisterResult RegisterStudy(const Study& study, const std::vector<StudyCase>& cases,
-                               const std::string& digest, bool extend);
+  Connection& connection() { return *db_; }
 
-  /// Identities of the study's cases still pending, in case_index order.
-  std::vector<std::string> PendingIdentities(std::int64_t study_id);
+  /// Stores the study and its cases as pending, or checks the stored one
+  /// against it (digest, variables, base, engine version); see Registration.
+  /// Streams through the expansion.
+  RegisterResult RegisterStudy(const Study& study, const Expansion& expansion,
+                               const RegisterOptions& options);
+
+  /// Records a run of this process on the study (status running, the
+  /// provenance, a writer row whose heartbeat is every commit). Returns the writer id.
+  std::int64_t StartRun(std::int64_t study_id, const Provenance& provenance);
+  /// Ends the run: status complete, or interrupted (running while another
+  /// live run still holds cases), finished time.
+  void FinishRun(std::int64_t study_id, std::int64_t writer_id, bool complete);
+
+  /// Up to `max_cases` pending cases after `after_index`, in case_index order
+  /// (a cursor in pieces: memory is bounded by the piece).
+  std::vector<PendingCase> PendingCases(std::int64_t study_id, std::int64_t after_index,
+                                        int max_cases);
+  /// The same, claimed for `writer_id` in one transaction: cases claimed by
+  /// another live writer are left to it, those of a dead one are taken over.
+  /// Two runs on one study so split the work.
+  std::vector<PendingCase> ClaimPending(std::int64_t study_id, std::int64_t writer_id,
+                                        std::int64_t after_index, int max_cases);
+  /// Another run than `writer_id` is alive on the study.
+  bool OtherWriterAlive(std::int64_t study_id, std::int64_t writer_id);
+  std::int64_t PendingCount(std::int64_t study_id);
 
   /// Writes finished cases; they become visible to readers at Commit().
   void Begin();
   void Write(std::int64_t study_id, const CaseOutcome& outcome);
-  void Commit();
+  /// Commits, refreshing the heartbeat of `writer_id` (0: none).
+  void Commit(std::int64_t writer_id = 0);
+  void Rollback();
   bool InTransaction() const { return in_transaction_; }
-
-  void SetStudyStatus(std::int64_t study_id, const std::string& status);
-  /// (Re)creates the view study_<name>: one row per case, one column per
-  /// variable and per stored metric name.
-  void RecreateView(std::int64_t study_id);
+  /// Cases committed by Commit() so far, and outcomes Write() found stored already.
+  std::int64_t committed_cases() const { return committed_cases_; }
+  std::int64_t already_stored() const { return already_stored_; }
 
   std::vector<std::string> StudyNames();
+  std::optional<StudyInfo> Info(const std::string& name);
   std::optional<StudyReport> Report(const std::string& name);
 
-  /// "study_" + the name with every character outside [A-Za-z0-9_] as '_'.
-  static std::string ViewName(const std::string& study_name);
+  /// The full input of one stored case as a JSON case (the base with the
+  /// case's stored inputs applied). nullopt when there is no such case.
+  std::optional<model::CaseInput> StoredCaseInput(const std::string& study_name,
+                                                  std::int64_t case_index);
+
+  /// The canonical form of a study name: lower case, every character outside
+  /// [a-z0-9] as '_'. Two names with one canonical form cannot share a database.
+  static std::string CanonicalName(const std::string& study_name);
+  /// "study_" + CanonicalName(name): the study's table.
+  static std::string TableName(const std::string& study_name);
 
  private:
-  explicit ResultsStore(sqlite3* db);
-  void Exec(const std::string& sql);
-  sqlite3_stmt* Prepare(const std::string& sql);
-  [[noreturn]] void Fail(const std::string& what);
+  ResultsStore(std::unique_ptr<Connection> db, bool writable);
+  void Open(bool writable);
+  struct StudyWriter;
+  std::optional<StudyInfo> InfoById(std::int64_t study_id);
+  bool WriterAlive(std::int64_t study_id);
+  /// The writer ids of the study's live runs.
+  std::vector<std::int64_t> LiveWriters(std::int64_t study_id);
+  StudyWriter& WriterFor(std::int64_t study_id);
+  void AddMetricColumn(StudyWriter& w, const std::string& metric);
+  /// Inserts every placement as a pending case (a repeated identity is
+  /// skipped); *digest receives StudyDigest, computed on the way.
+  std::int64_t InsertCases(const std::string& table, const Study& study,
+                           const Expansion& expansion, std::int64_t first_index,
+                           std::string* digest);
 
-  sqlite3* db_ = nullptr;
-  sqlite3_stmt* update_case_ = nullptr;
-  sqlite3_stmt* insert_metric_ = nullptr;
+  std::unique_ptr<Connection> db_;
+  std::map<std::int64_t, std::unique_ptr<StudyWriter>> writers_;
   bool in_transaction_ = false;
+  std::int64_t in_transaction_cases_ = 0;
+  std::int64_t committed_cases_ = 0;
+  std::int64_t already_stored_ = 0;
 };
+
+/// True when `name` may be a variable (a column) of a study: it matches
+/// [A-Za-z_][A-Za-z0-9_.(),]* (at most 64 characters), is not one of the
+/// fixed column names and does not start with "metric_" (any case). Else
+/// *why says what is wrong.
+bool IsValidVariableName(const std::string& name, std::string* why);
 
 }  // namespace sssp::sweep

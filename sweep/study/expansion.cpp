@@ -1,6 +1,7 @@
 #include "sweep/study/expansion.h"
 
 #include <cstdio>
+#include <cstring>
 #include <unordered_set>
 
 #include "engine/input/diagnostics.h"
@@ -10,98 +11,14 @@
 namespace sssp::sweep {
 namespace {
 
-// The unit-cube points of a sampling design, [case][variable].
-std::vector<std::vector<double>> UnitPoints(const Study& study) {
-  const int n = study.design.samples;
-  const int d = static_cast<int>(study.variables.size());
-  if (study.design.type == DesignType::kLatinHypercube)
-    return LatinHypercube(n, d, study.design.seed);
-  const SobolSequence sobol(d);
-  const std::vector<std::uint32_t> shift = SobolShift(d, study.design.seed);
-  std::vector<std::vector<double>> points;
-  for (int i = 0; i < n; ++i) points.push_back(sobol.Point(static_cast<std::uint32_t>(i), shift));
-  return points;
-}
-
-struct Placement {
-  std::vector<double> values;
-  std::vector<bool> moved;  ///< false: keep the base's own value (bit for bit)
-  CaseRole role = CaseRole::kNone;
-  int role_variable = -1;
-};
-
-std::vector<Placement> Place(const Study& study) {
-  const auto& vars = study.variables;
-  const size_t nv = vars.size();
-  std::vector<Placement> out;
-  switch (study.design.type) {
-    case DesignType::kGrid: {
-      std::vector<std::vector<double>> levels;
-      size_t total = 1;
-      for (const Variable& v : vars) {
-        levels.push_back(v.Levels());
-        total *= levels.back().size();
-      }
-      for (size_t i = 0; i < total; ++i) {
-        Placement p{std::vector<double>(nv), std::vector<bool>(nv, true)};
-        size_t rest = i;
-        for (size_t k = nv; k-- > 0;) {  // the last variable varies fastest
-          p.values[k] = levels[k][rest % levels[k].size()];
-          rest /= levels[k].size();
-        }
-        out.push_back(std::move(p));
-      }
-      break;
-    }
-    case DesignType::kZip: {
-      std::vector<std::vector<double>> levels;
-      for (const Variable& v : vars) levels.push_back(v.Levels());
-      for (size_t i = 0; i < levels.front().size(); ++i) {
-        Placement p{std::vector<double>(nv), std::vector<bool>(nv, true)};
-        for (size_t k = 0; k < nv; ++k) p.values[k] = levels[k][i];
-        out.push_back(std::move(p));
-      }
-      break;
-    }
-    case DesignType::kOneAtATime: {
-      Placement base{std::vector<double>(nv), std::vector<bool>(nv, false), CaseRole::kBase};
-      for (size_t k = 0; k < nv; ++k) base.values[k] = vars[k].base_value;
-      out.push_back(base);
-      for (size_t k = 0; k < nv; ++k) {
-        for (CaseRole role : {CaseRole::kMinus, CaseRole::kPlus}) {
-          Placement p = base;
-          p.role = role;
-          p.role_variable = static_cast<int>(k);
-          p.moved[k] = true;
-          p.values[k] = vars[k].base_value +
-                        (role == CaseRole::kMinus ? -vars[k].StepSize() : vars[k].StepSize());
-          out.push_back(std::move(p));
-        }
-      }
-      break;
-    }
-    case DesignType::kSaltelli:
-      for (const SaltelliRow& row : SaltelliRows(study.design.samples, static_cast<int>(nv),
-                                                 study.design.seed)) {
-        Placement p{std::vector<double>(nv), std::vector<bool>(nv, true)};
-        for (size_t k = 0; k < nv; ++k) p.values[k] = vars[k].AtUnit(row.unit[k]);
-        p.role = row.matrix == SaltelliRow::Matrix::kA   ? CaseRole::kSampleA
-                 : row.matrix == SaltelliRow::Matrix::kB ? CaseRole::kSampleB
-                                                         : CaseRole::kSampleAB;
-        p.role_variable = row.variable;
-        out.push_back(std::move(p));
-      }
-      break;
-    case DesignType::kLatinHypercube:
-    case DesignType::kSobol:
-      for (const std::vector<double>& u : UnitPoints(study)) {
-        Placement p{std::vector<double>(nv), std::vector<bool>(nv, true)};
-        for (size_t k = 0; k < nv; ++k) p.values[k] = vars[k].AtUnit(u[k]);
-        out.push_back(std::move(p));
-      }
-      break;
-  }
-  return out;
+// A one-at-a-time case moves its own variable only, so every other one keeps
+// the base's value bit for bit; every other design moves them all.
+std::vector<bool> MovedFlags(size_t variables, CaseRole role, int role_variable) {
+  if (role != CaseRole::kBase && role != CaseRole::kMinus && role != CaseRole::kPlus)
+    return std::vector<bool>(variables, true);
+  std::vector<bool> moved(variables, false);
+  if (role_variable >= 0) moved[static_cast<size_t>(role_variable)] = true;
+  return moved;
 }
 
 }  // namespace
@@ -126,50 +43,232 @@ const char* CaseRoleName(CaseRole role) {
   return "";
 }
 
+CaseRole CaseRoleFromName(std::string_view name) {
+  for (CaseRole role : {CaseRole::kBase, CaseRole::kMinus, CaseRole::kPlus, CaseRole::kSampleA,
+                        CaseRole::kSampleB, CaseRole::kSampleAB}) {
+    if (name == CaseRoleName(role)) return role;
+  }
+  return CaseRole::kNone;
+}
+
+Expansion::Expansion(const Study& study) : study_(study) {
+  const auto& vars = study.variables;
+  switch (study.design.type) {
+    case DesignType::kGrid:
+      size_ = 1;
+      for (const Variable& v : vars) {
+        levels_.push_back(v.Levels());
+        size_ *= static_cast<std::int64_t>(levels_.back().size());
+      }
+      break;
+    case DesignType::kZip:
+      for (const Variable& v : vars) levels_.push_back(v.Levels());
+      size_ = levels_.empty() ? 0 : static_cast<std::int64_t>(levels_.front().size());
+      break;
+    case DesignType::kOneAtATime:
+      size_ = 1 + 2 * static_cast<std::int64_t>(vars.size());
+      break;
+    case DesignType::kLatinHypercube:
+      unit_points_ = LatinHypercube(study.design.samples, static_cast<int>(vars.size()),
+                                    study.design.seed);
+      size_ = static_cast<std::int64_t>(unit_points_.size());
+      break;
+    case DesignType::kSobol:
+      size_ = study.design.samples;
+      sobol_.emplace(static_cast<int>(vars.size()));
+      sobol_shift_ = SobolShift(static_cast<int>(vars.size()), study.design.seed);
+      break;
+    case DesignType::kSaltelli: {
+      saltelli_rows_ = SaltelliRows(study.design.samples, static_cast<int>(vars.size()),
+                                    study.design.seed);
+      size_ = static_cast<std::int64_t>(saltelli_rows_.size());
+      // The A/B/A_B^i groups need every row to be its own case.
+      std::unordered_set<std::string> seen;
+      for (std::int64_t i = 0; i < size_; ++i) {
+        if (!seen.insert(At(i).identity).second) {
+          throw input::InputError({{input::Severity::kError, {study.file.string(), 0, 0}, "",
+                                    "saltelli design: two of its rows give the same case, which "
+                                    "breaks the A/B/A_B^i groups; choose another seed "
+                                    "(at /design/seed)"}});
+        }
+      }
+      break;
+    }
+  }
+}
+
+StudyCase Expansion::At(std::int64_t index) const {
+  const auto& vars = study_.variables;
+  const size_t nv = vars.size();
+  StudyCase c;
+  c.index = index;
+  c.values.assign(nv, 0.0);
+  switch (study_.design.type) {
+    case DesignType::kGrid: {
+      std::int64_t rest = index;
+      for (size_t k = nv; k-- > 0;) {  // the last variable varies fastest
+        const auto n = static_cast<std::int64_t>(levels_[k].size());
+        c.values[k] = levels_[k][static_cast<size_t>(rest % n)];
+        rest /= n;
+      }
+      break;
+    }
+    case DesignType::kZip:
+      for (size_t k = 0; k < nv; ++k) c.values[k] = levels_[k][static_cast<size_t>(index)];
+      break;
+    case DesignType::kOneAtATime: {
+      for (size_t k = 0; k < nv; ++k) c.values[k] = vars[k].base_value;
+      if (index == 0) {
+        c.role = CaseRole::kBase;
+      } else {
+        const auto k = static_cast<size_t>((index - 1) / 2);
+        c.role = (index - 1) % 2 == 0 ? CaseRole::kMinus : CaseRole::kPlus;
+        c.role_variable = static_cast<int>(k);
+        c.values[k] = vars[k].base_value +
+                      (c.role == CaseRole::kMinus ? -vars[k].StepSize() : vars[k].StepSize());
+      }
+      break;
+    }
+    case DesignType::kLatinHypercube:
+      for (size_t k = 0; k < nv; ++k)
+        c.values[k] = vars[k].AtUnit(unit_points_[static_cast<size_t>(index)][k]);
+      break;
+    case DesignType::kSobol: {
+      const std::vector<double> u = sobol_->Point(static_cast<std::uint32_t>(index), sobol_shift_);
+      for (size_t k = 0; k < nv; ++k) c.values[k] = vars[k].AtUnit(u[k]);
+      break;
+    }
+    case DesignType::kSaltelli: {
+      const SaltelliRow& row = saltelli_rows_[static_cast<size_t>(index)];
+      for (size_t k = 0; k < nv; ++k) c.values[k] = vars[k].AtUnit(row.unit[k]);
+      c.role = row.matrix == SaltelliRow::Matrix::kA   ? CaseRole::kSampleA
+               : row.matrix == SaltelliRow::Matrix::kB ? CaseRole::kSampleB
+                                                       : CaseRole::kSampleAB;
+      c.role_variable = row.variable;
+      break;
+    }
+  }
+  c.input = study_.base;
+  const std::vector<bool> moved = MovedFlags(nv, c.role, c.role_variable);
+  for (size_t k = 0; k < nv; ++k) {
+    if (!moved[k]) continue;
+    const Variable& v = vars[k];
+    const double parameter = v.ParameterValue(c.values[k]);
+    for (const ParameterTarget& t : v.targets) {
+      model::ScopeSet(c.input, t.scope).Set(*t.spec, t.flat_index, parameter);
+    }
+  }
+  c.identity = CaseIdentity(c.input);
+  return c;
+}
+
 std::vector<StudyCase> ExpandStudy(const Study& study) {
+  const Expansion expansion(study);
   std::vector<StudyCase> cases;
   std::unordered_set<std::string> seen;
-  for (Placement& p : Place(study)) {
-    StudyCase c;
-    c.input = study.base;
-    for (size_t k = 0; k < study.variables.size(); ++k) {
-      if (!p.moved[k]) continue;
-      const Variable& v = study.variables[k];
-      const double parameter = v.ParameterValue(p.values[k]);
-      for (const ParameterTarget& t : v.targets) {
-        model::ScopeSet(c.input, t.scope).Set(*t.spec, t.flat_index, parameter);
-      }
-    }
-    c.identity = CaseIdentity(c.input);
-    if (!seen.insert(c.identity).second) {
-      if (study.design.type == DesignType::kSaltelli) {
-        throw input::InputError({{input::Severity::kError, {study.file.string(), 0, 0}, "",
-                                  "saltelli design: two of its rows give the same case, which "
-                                  "breaks the A/B/A_B^i groups; choose another seed "
-                                  "(at /design/seed)"}});
-      }
-      continue;
-    }
-    c.index = static_cast<int>(cases.size());
-    c.values = std::move(p.values);
-    c.role = p.role;
-    c.role_variable = p.role_variable;
-    cases.push_back(std::move(c));
+  for (std::int64_t i = 0; i < expansion.size(); ++i) {
+    StudyCase c = expansion.At(i);
+    if (seen.insert(c.identity).second) cases.push_back(std::move(c));
   }
   return cases;
 }
 
-std::string StudyDigest(const Study& study, const std::vector<StudyCase>& cases) {
+StudyDigester::StudyDigester(const Study& study) {
   std::string text = synthesis::EvaluationModeName(study.mode);
   text += "\nbudget " + std::to_string(study.budget.max_integration_steps) + " " +
           std::to_string(study.budget.max_rhs_evaluations) + " " +
           std::to_string(study.budget.max_wall_s) + "\nvariables";
   for (const Variable& v : study.variables) text += " " + v.name;
   text += "\ncases";
-  for (const StudyCase& c : cases) text += " " + c.identity;
+  hash_ = Fnv1a64(text);
+}
+
+void StudyDigester::Add(const std::string& identity) {
+  hash_ = Fnv1a64Continue(Fnv1a64Continue(hash_, " "), identity);
+}
+
+std::string StudyDigester::Hex() const {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash_));
+  return hex;
+}
+
+std::string StudyDigest(const Study& study, const Expansion& expansion) {
+  StudyDigester digest(study);
+  for (std::int64_t i = 0; i < expansion.size(); ++i) digest.Add(expansion.At(i).identity);
+  return digest.Hex();
+}
+
+std::string StudyKey(const Study& study) {
+  // Doubles as their bits: the key must change whenever a placement can.
+  auto bits = [](double v) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    return std::to_string(b);
+  };
+  std::string text = std::string(synthesis::EvaluationModeName(study.mode)) + "\nbudget " +
+                     std::to_string(study.budget.max_integration_steps) + " " +
+                     std::to_string(study.budget.max_rhs_evaluations) + " " +
+                     bits(study.budget.max_wall_s) + "\ndesign " +
+                     DesignTypeName(study.design.type) + " " +
+                     std::to_string(study.design.samples) + " " +
+                     std::to_string(study.design.seed);
+  for (const Variable& v : study.variables) {
+    text += "\nvariable " + v.name + " " + TransformName(v.transform) + " " +
+            std::to_string(static_cast<int>(v.source)) + " " + bits(v.from) + " " + bits(v.to) +
+            " " + std::to_string(v.count) + " " + bits(v.relative_span) + " " + bits(v.step) +
+            " " + (v.step_is_relative ? "relative" : "absolute") + " " + bits(v.base_value);
+    for (const ParameterTarget& t : v.targets) text += " " + t.Name();
+    for (double x : v.values) text += " " + bits(x);
+  }
+  text += "\nbase " + CanonicalInputText(study.base);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a64(text)));
   return hex;
+}
+
+nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::CaseInput& base) {
+  nlohmann::ordered_json delta = nlohmann::ordered_json::object();
+  if (input.title != base.title) delta["title"] = input.title;
+  const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
+  for (model::Scope scope : model::kAllScopes) {
+    const model::ParameterSet& set = model::ScopeSet(input, scope);
+    const model::ParameterSet& from = model::ScopeSet(base, scope);
+    if (set == from) continue;
+    for (const model::ParameterSpec& spec : registry.Parameters(model::ScopeBlock(scope))) {
+      const std::span<const double> a = set.Values(spec), b = from.Values(spec);
+      for (size_t i = 0; i < a.size(); ++i) {
+        // Bitwise: a NaN that stays a NaN is no difference, -0 and +0 are.
+        if (std::memcmp(&a[i], &b[i], sizeof(double)) == 0) continue;
+        const ParameterTarget target{scope, &spec, static_cast<int>(i)};
+        delta[target.Name()] = a[i];
+      }
+    }
+  }
+  return delta;
+}
+
+model::CaseInput ApplyInputDelta(const model::CaseInput& base, const nlohmann::ordered_json& delta,
+                                 const std::string& where) {
+  model::CaseInput out = base;
+  auto fail = [&](const std::string& key, const std::string& why) {
+    throw input::InputError({input::Diagnostic{input::Severity::kError, {where, 0, 0}, key, why}});
+  };
+  if (!delta.is_object()) fail("", "the stored inputs are not a JSON object");
+  for (const auto& [key, value] : delta.items()) {
+    if (key == "title") {
+      if (!value.is_string()) fail(key, "the title is not a string");
+      out.title = value.get<std::string>();
+      continue;
+    }
+    std::string error;
+    const auto targets = ParseTargets(key, &error);
+    if (!targets || targets->size() != 1) fail(key, targets ? "not one element" : error);
+    if (!value.is_number()) fail(key, "the stored value is not a number");
+    const ParameterTarget& t = targets->front();
+    model::ScopeSet(out, t.scope).Set(*t.spec, t.flat_index, value.get<double>());
+  }
+  return out;
 }
 
 }  // namespace sssp::sweep

@@ -1,13 +1,20 @@
 // Study -> cases: the design places every variable, each case's inputs are
 // resolved from the base, and its identity (sweep/identity) is computed.
-// Cases with the same identity collapse to the first. The order is the
-// design's, independent of any later scheduling.
+// Expansion is lazy: case N is resolved when someone asks for it, so memory
+// does not grow with the study (a Latin hypercube keeps its unit points,
+// 8 bytes per case and variable). Cases with the same identity collapse to
+// the first. The order is the design's, independent of any later scheduling.
 #pragma once
 
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/model/case_input.h"
+#include "sweep/study/sampling.h"
 #include "sweep/study/study.h"
 
 namespace sssp::sweep {
@@ -17,23 +24,72 @@ namespace sssp::sweep {
 enum class CaseRole { kNone, kBase, kMinus, kPlus, kSampleA, kSampleB, kSampleAB };
 /// "", "base", "minus", "plus", "sample_a", "sample_b", "sample_ab".
 const char* CaseRoleName(CaseRole role);
+CaseRole CaseRoleFromName(std::string_view name);  ///< kNone for anything else
 
 struct StudyCase {
-  int index = 0;         ///< zero-based position in the expansion
-  std::string identity;  ///< CaseIdentity(input)
+  std::int64_t index = 0;  ///< position in the expansion (the design's order)
+  std::string identity;    ///< CaseIdentity(input)
   model::CaseInput input;
   std::vector<double> values;  ///< one per study variable, in the variable's unit
   CaseRole role = CaseRole::kNone;
   int role_variable = -1;  ///< the variable a minus/plus case moves; i of a sample_ab case
 };
 
-/// Every case of a study, duplicates removed (a saltelli design whose rows
-/// coincide throws input::InputError: its A/B/A_B^i groups would break).
+/// The cases of a study, one at a time. Placement `index` in [0, size())
+/// is the design's index-th point; two placements may resolve to the same
+/// identity (a repeated level), and the store keeps the first.
+class Expansion {
+ public:
+  explicit Expansion(const Study& study);
+  std::int64_t size() const { return size_; }
+  /// The case at placement `index`, resolved and with its identity.
+  StudyCase At(std::int64_t index) const;
+
+ private:
+  const Study& study_;
+  std::int64_t size_ = 0;
+  std::vector<std::vector<double>> levels_;       ///< grid and zip
+  std::vector<std::vector<double>> unit_points_;  ///< Latin hypercube
+  std::vector<SaltelliRow> saltelli_rows_;        ///< saltelli
+  std::optional<SobolSequence> sobol_;
+  std::vector<std::uint32_t> sobol_shift_;
+};
+
+/// Every case of a study, duplicates removed (for listings and small studies).
+/// A saltelli design whose rows coincide throws input::InputError (its
+/// A/B/A_B^i groups would break); so does constructing its Expansion.
 std::vector<StudyCase> ExpandStudy(const Study& study);
 
 /// A digest of what a study evaluates: its mode, budget, variable names and
-/// the ordered identities of its cases. Two studies with the same digest
-/// store the same rows; resume refuses a study whose digest changed.
-std::string StudyDigest(const Study& study, const std::vector<StudyCase>& cases);
+/// the ordered identities of its placements. Two studies with the same
+/// digest store the same rows; resume refuses a study whose digest changed.
+/// Streams through the expansion: nothing is kept.
+std::string StudyDigest(const Study& study, const Expansion& expansion);
+
+/// StudyDigest built one placement at a time, for a pass that does more.
+class StudyDigester {
+ public:
+  explicit StudyDigester(const Study& study);
+  void Add(const std::string& identity);  ///< the next placement's identity
+  std::string Hex() const;
+
+ private:
+  std::uint64_t hash_ = 0;
+};
+
+/// A digest of everything that places and resolves a study's cases (mode,
+/// budget, each variable's definition, the design, the base case): two
+/// studies with the same key expand to the same cases, so a resume can skip
+/// the expansion. Cheap: it does not expand.
+std::string StudyKey(const Study& study);
+
+/// The elements where `input` differs from `base`, as a JSON object
+/// {"orbiter.C(103)": 30000, ...} (plus "title" where it differs); an empty
+/// object when none does.
+nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::CaseInput& base);
+/// `base` with a delta of InputDelta applied. Throws input::InputError
+/// naming `where` for an element that is not a manual parameter.
+model::CaseInput ApplyInputDelta(const model::CaseInput& base, const nlohmann::ordered_json& delta,
+                                 const std::string& where);
 
 }  // namespace sssp::sweep

@@ -50,7 +50,12 @@ pid_t Spawn(const std::vector<std::string>& argv, const std::filesystem::path& l
 bool WaitUntilStored(pid_t pid, const std::filesystem::path& db, int stored, int* status) {
   while (true) {
     if (waitpid(pid, status, WNOHANG) == pid) return false;
-    const std::string n = QueryValue(db, "SELECT COUNT(*) FROM cases WHERE status != 'pending'");
+    // The study's table is named on its row from the moment it is registered.
+    const std::string table = QueryValue(db, "SELECT table_name FROM studies LIMIT 1");
+    const std::string n =
+        table.empty()
+            ? ""
+            : QueryValue(db, "SELECT COUNT(*) FROM \"" + table + "\" WHERE status != 'pending'");
     if (!n.empty() && std::stoi(n) >= stored) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

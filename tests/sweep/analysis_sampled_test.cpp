@@ -13,7 +13,7 @@
 #include "sweep/analysis/results_reader.h"
 #include "sweep/analysis/sampled_sensitivity.h"
 #include "sweep/store/results_store.h"
-#include "sweep/store/sql_statement.h"
+#include "sweep/store/sqlite.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
 #include "tests/support/expect_close.h"
@@ -50,29 +50,30 @@ SampledSensitivityTable RunAndAnalyse(const Study& study, const Function& f,
                                       std::filesystem::path* database = nullptr) {
   const auto path = testing::ScratchDir() / "sampled.sqlite";
   if (database) *database = path;
-  const std::vector<StudyCase> cases = ExpandStudy(study);
+  const Expansion expansion(study);
   {
     ResultsStore store(path);
-    const RegisterResult registered =
-        store.RegisterStudy(study, cases, StudyDigest(study, cases), false);
+    const RegisterResult registered = store.RegisterStudy(study, expansion, RegisterOptions{});
     store.Begin();
-    for (const StudyCase& c : cases) {
+    for (std::int64_t i = 0; i < expansion.size(); ++i) {
+      const StudyCase c = expansion.At(i);
       CaseOutcome outcome;
+      outcome.case_index = c.index;
       outcome.identity = c.identity;
-      const bool failed = fails && fails(c.index);
+      const bool failed = fails && fails(static_cast<int>(c.index));
       if (failed) outcome.result.failure_code = "synthesis_iterations_exhausted";
       outcome.result.metrics.push_back({"y", failed ? 1e30 : f(c.values)});
       store.Write(registered.study_id, outcome);
     }
     store.Commit();
   }
-  Database db(path, true);
+  ResultsStore store(path);
   std::string error;
-  const auto stored = LoadStudy(db, "sampled", &error);
+  const auto stored = LoadStudy(store, "sampled", &error);
   EXPECT_TRUE(stored) << error;
   auto table = ComputeSampledSensitivities(*stored, options, &error);
   EXPECT_TRUE(table) << error;
-  EXPECT_TRUE(StoreSampledSensitivities(db, *table, &error)) << error;
+  StoreSampledSensitivities(store, *table);
   return *table;
 }
 
@@ -199,15 +200,14 @@ TEST(SampledSensitivity, StoredTablesHoldEveryRow) {
   std::filesystem::path path;
   const SampledSensitivityTable table = RunAndAnalyse(
       study, [](const std::vector<double>& x) { return x[0] + x[1] * x[2]; }, options, {}, &path);
-  Database db(path, true);
-  std::string error;
-  ASSERT_TRUE(StoreSampledSensitivities(db, table, &error)) << error;  // replaces, not adds
+  ResultsStore store(path);
+  StoreSampledSensitivities(store, table);  // replaces, not adds
   for (const char* sql :
        {"SELECT COUNT(*) FROM sample_sensitivities WHERE study = 'sampled' AND samples = 32",
         "SELECT COUNT(*) FROM sobol_indices WHERE study = 'sampled' AND groups = 16"
         " AND total_low <= total AND total <= total_high AND bootstrap = 10"}) {
-    SqlStatement count(db.handle(), sql);
-    ASSERT_TRUE(count.Step()) << count.error();
+    Statement count(store.connection(), sql);
+    ASSERT_TRUE(count.Step()) << sql;
     EXPECT_EQ(count.Int(0), 3) << sql;
   }
 }

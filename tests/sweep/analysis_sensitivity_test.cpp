@@ -3,11 +3,11 @@
 // backward differences exact), quadratic (central exact, one-sided ones off
 // by the step: flagged nonlinear), and a failed neighbour (one-sided, flagged).
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <nlohmann/json.hpp>
 
 #include "sweep/analysis/results_reader.h"
+#include "tests/sweep/synthetic_study.h"
 #include "sweep/analysis/sensitivity.h"
 #include "sweep/store/results_store.h"
 #include "tests/support/expect_close.h"
@@ -18,13 +18,6 @@ namespace {
 
 // Rounding of a difference quotient of O(100) values over a step of 0.5..1.
 constexpr double kFiniteDifferenceTol = 1e-12;
-
-void Exec(sqlite3* db, const std::string& sql) {
-  char* message = nullptr;
-  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message), SQLITE_OK)
-      << (message ? message : "") << "\n"
-      << sql;
-}
 
 struct SyntheticCase {
   const char* identity;
@@ -41,46 +34,27 @@ double Quadratic(double v, double w) { return v * v + w; }
 // w+ case failed; the failed case keeps nonsense partial metrics.
 std::filesystem::path SyntheticDatabase() {
   const auto path = testing::ScratchDir() / "synthetic.sqlite";
-  { ResultsStore store(path); }
-  sqlite3* db = nullptr;
-  EXPECT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  Exec(db,
-       "INSERT INTO studies (study_id, name, definition, definition_hash, mode, variables)"
-       " VALUES (1, 'synthetic', '{\"design\": {\"type\": \"one_at_a_time\"}}', 'x',"
-       " 'synthesis', '[\"v\", \"w\"]')");
   const SyntheticCase cases[] = {{"b", "base", "", 10, 4, false},
                                  {"v-", "minus", "v", 9, 4, false},
                                  {"v+", "plus", "v", 11, 4, false},
                                  {"w-", "minus", "w", 10, 3.5, false},
                                  {"w+", "plus", "w", 10, 4.5, true}};
-  int index = 0;
+  std::vector<SyntheticRow> rows;
   for (const SyntheticCase& c : cases) {
-    const nlohmann::json values = {{"v", c.v}, {"w", c.w}};
-    Exec(db,
-         "INSERT INTO cases (study_id, identity, case_index, role, role_variable, inputs,"
-         " variables, status, failure_code) VALUES (1, '" +
-             std::string(c.identity) + "', " + std::to_string(index++) + ", '" + c.role + "', " +
-             (c.role_variable[0] ? "'" + std::string(c.role_variable) + "'" : "NULL") +
-             ", '{}', '" + values.dump() + "', '" + (c.failed ? "failed" : "converged") + "', " +
-             (c.failed ? "'ascent_failed'" : "NULL") + ")");
     const double lin = c.failed ? 1e9 : Linear(c.v, c.w);
     const double quad = c.failed ? -1e9 : Quadratic(c.v, c.w);
-    char sql[512];
-    std::snprintf(sql, sizeof sql,
-                  "INSERT INTO metrics VALUES (1, '%s', 'lin_lb', 0, %.17g),"
-                  " (1, '%s', 'quad_lb', 1, %.17g), (1, '%s', 'flat_lb', 2, 7)",
-                  c.identity, lin, c.identity, quad, c.identity);
-    Exec(db, sql);
+    rows.push_back({c.identity, c.role, c.role_variable, {c.v, c.w},
+                    c.failed ? "ascent_failed" : "",
+                    {{"lin_lb", lin}, {"quad_lb", quad}, {"flat_lb", 7}}});
   }
-  sqlite3_close(db);
+  WriteSyntheticStudy(path, "synthetic", "one_at_a_time", {"v", "w"}, rows);
   return path;
 }
 
 SensitivityTable Compute(const std::filesystem::path& path) {
-  Database db(path, false);
-  EXPECT_NE(db.handle(), nullptr) << db.error();
+  const auto db = ResultsStore::OpenReadOnly(path);
   std::string error;
-  const auto study = LoadStudy(db, "synthetic", &error);
+  const auto study = LoadStudy(*db, "synthetic", &error);
   EXPECT_TRUE(study) << error;
   const auto table = ComputeSensitivities(*study, SensitivityOptions{}, &error);
   EXPECT_TRUE(table) << error;
@@ -121,9 +95,9 @@ TEST(AnalysisSensitivity, QuadraticMetricIsFlaggedNonlinear) {
   EXPECT_FALSE(s->degraded());
 
   // A looser tolerance than 2/21 accepts the same differences.
-  Database db(SyntheticDatabase(), false);
+  const auto db = ResultsStore::OpenReadOnly(SyntheticDatabase());
   std::string error;
-  const auto study = LoadStudy(db, "synthetic", &error);
+  const auto study = LoadStudy(*db, "synthetic", &error);
   ASSERT_TRUE(study) << error;
   SensitivityOptions loose;
   loose.tolerance = 0.1;
@@ -168,19 +142,13 @@ TEST(AnalysisSensitivity, ExchangeRatiosCarryTheirSignAndFlags) {
 TEST(AnalysisSensitivity, TablesAreStoredForSql) {
   const auto path = SyntheticDatabase();
   const SensitivityTable table = Compute(path);
-  Database db(path, true);
-  std::string error;
-  ASSERT_TRUE(StoreSensitivities(db, table, &error)) << error;
-  ASSERT_TRUE(StoreSensitivities(db, table, &error)) << "replacing: " << error;
+  ResultsStore store(path);
+  StoreSensitivities(store, table);
+  StoreSensitivities(store, table);  // replaces
   auto scalar = [&](const std::string& sql) {
-    sqlite3_stmt* stmt = nullptr;
-    EXPECT_EQ(sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &stmt, nullptr), SQLITE_OK) << sql;
-    EXPECT_EQ(sqlite3_step(stmt), SQLITE_ROW) << sql;
-    const std::string text = sqlite3_column_text(stmt, 0)
-                                 ? reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0))
-                                 : "NULL";
-    sqlite3_finalize(stmt);
-    return text;
+    Statement select(store.connection(), sql);
+    EXPECT_TRUE(select.Step()) << sql;
+    return select.IsNull(0) ? std::string("NULL") : select.Text(0);
   };
   EXPECT_EQ(scalar("SELECT COUNT(*) FROM sensitivities WHERE study = 'synthetic'"), "6");
   EXPECT_EQ(scalar("SELECT flag FROM sensitivities WHERE metric = 'quad_lb' AND variable = 'v'"),

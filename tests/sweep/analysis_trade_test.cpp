@@ -1,11 +1,11 @@
 // `sssp trade`: a metric pivoted over a small two-variable grid, one of whose
 // cells failed and shows its failure code.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <nlohmann/json.hpp>
 
 #include "sweep/analysis/results_reader.h"
+#include "tests/sweep/synthetic_study.h"
 #include "sweep/analysis/trade.h"
 #include "sweep/store/results_store.h"
 #include "tests/support/test_paths.h"
@@ -13,49 +13,27 @@
 namespace sssp::sweep {
 namespace {
 
-void Exec(sqlite3* db, const std::string& sql) {
-  char* message = nullptr;
-  ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message), SQLITE_OK)
-      << (message ? message : "") << "\n"
-      << sql;
-}
-
 // x in {1, 2, 3} (slowest in storage order: the pivot must sort), y in {20, 10};
 // z = 0 throughout; m = 100 x + y; the case at x = 2, y = 20 failed.
 std::filesystem::path GridDatabase() {
   const auto path = testing::ScratchDir() / "grid.sqlite";
-  { ResultsStore store(path); }
-  sqlite3* db = nullptr;
-  EXPECT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  Exec(db,
-       "INSERT INTO studies (study_id, name, definition, definition_hash, mode, variables)"
-       " VALUES (1, 'grid', '{\"design\": {\"type\": \"grid\"}}', 'x', 'synthesis',"
-       " '[\"x\", \"y\", \"z\"]')");
+  std::vector<SyntheticRow> rows;
   int index = 0;
   for (double x : {3.0, 1.0, 2.0}) {
     for (double y : {20.0, 10.0}) {
       const bool failed = x == 2.0 && y == 20.0;
-      const std::string identity = "c" + std::to_string(index);
-      const nlohmann::json values = {{"x", x}, {"y", y}, {"z", 0}};
-      Exec(db,
-           "INSERT INTO cases (study_id, identity, case_index, inputs, variables, status,"
-           " failure_code) VALUES (1, '" +
-               identity + "', " + std::to_string(index) + ", '{}', '" + values.dump() + "', '" +
-               (failed ? "failed" : "converged") + "', " +
-               (failed ? "'gis_iteration_limit'" : "NULL") + ")");
-      Exec(db, "INSERT INTO metrics VALUES (1, '" + identity + "', 'm_lb', 0, " +
-                   std::to_string(100 * x + y) + ")");
-      ++index;
+      rows.push_back({"c" + std::to_string(index++), "", "", {x, y, 0},
+                      failed ? "gis_iteration_limit" : "", {{"m_lb", 100 * x + y}}});
     }
   }
-  sqlite3_close(db);
+  WriteSyntheticStudy(path, "grid", "grid", {"x", "y", "z"}, rows);
   return path;
 }
 
 TEST(AnalysisTrade, PivotSortsAxesAndMarksTheFailedCell) {
-  Database db(GridDatabase(), false);
+  const auto db = ResultsStore::OpenReadOnly(GridDatabase());
   std::string error;
-  const auto study = LoadStudy(db, "grid", &error);
+  const auto study = LoadStudy(*db, "grid", &error);
   ASSERT_TRUE(study) << error;
   const auto table = PivotTrade(*study, "x", "y", "m_lb", &error);
   ASSERT_TRUE(table) << error;
@@ -102,9 +80,9 @@ TEST(AnalysisTrade, BadNamesAndNonGridsAreBadInput) {
   const auto metric = testing::RunCommand(cli + grid.string() + " --x x --y y --metric n 2>&1");
   EXPECT_EQ(metric.exit_code, 2) << metric.output;
 
-  Database db(GridDatabase(), false);
+  const auto db = ResultsStore::OpenReadOnly(GridDatabase());
   std::string error;
-  const auto study = LoadStudy(db, "grid", &error);
+  const auto study = LoadStudy(*db, "grid", &error);
   ASSERT_TRUE(study) << error;
   // Over (x, z) the two y values of each x land in one cell.
   EXPECT_FALSE(PivotTrade(*study, "x", "z", "m_lb", &error));

@@ -21,22 +21,37 @@ namespace {
 using testing::RunCommand;
 using testing::SourceDir;
 
-// Every stored metric of a database as text, %.17g, in a fixed order.
+// Rows of a query as text lines.
+std::string Lines(sqlite3* handle, const std::string& sql) {
+  std::string out;
+  sqlite3_stmt* stmt = nullptr;
+  if (sqlite3_prepare_v2(handle, sql.c_str(), -1, &stmt, nullptr) == SQLITE_OK) {
+    while (sqlite3_step(stmt) == SQLITE_ROW) {
+      const unsigned char* text = sqlite3_column_text(stmt, 0);
+      out += text ? reinterpret_cast<const char*>(text) : "NULL";
+      out += '\n';
+    }
+  }
+  sqlite3_finalize(stmt);
+  return out;
+}
+
+// Every stored metric of the database's one study as text, %.17g, in a fixed order.
 std::string AllMetrics(const std::filesystem::path& db) {
   sqlite3* handle = nullptr;
   std::string out;
   if (sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
-    sqlite3_stmt* stmt = nullptr;
-    const char* sql =
-        "SELECT identity || ' ' || name || ' ' || printf('%.17g', value) FROM metrics "
-        "ORDER BY identity, name";
-    if (sqlite3_prepare_v2(handle, sql, -1, &stmt, nullptr) == SQLITE_OK) {
-      while (sqlite3_step(stmt) == SQLITE_ROW) {
-        out += reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
-        out += '\n';
-      }
+    std::string table = Lines(handle, "SELECT table_name FROM studies");
+    if (!table.empty()) table.pop_back();
+    std::string row = "identity";
+    for (std::string columns = Lines(handle, "SELECT column_name FROM metric_columns ORDER BY"
+                                             " position");
+         !columns.empty();) {
+      const size_t end = columns.find('\n');
+      row += " || ' ' || printf('%.17g', \"" + columns.substr(0, end) + "\")";
+      columns.erase(0, end + 1);
     }
-    sqlite3_finalize(stmt);
+    out = Lines(handle, "SELECT " + row + " FROM \"" + table + "\" ORDER BY identity");
   }
   sqlite3_close(handle);
   return out;
@@ -50,8 +65,20 @@ std::string MpiRun(int ranks, const std::string& args) {
          " " + SSSP_MPI_CLI + " " + args + " 2>&1";
 }
 
+// The table of the database's one study.
+std::string StudyTable(const std::filesystem::path& db) {
+  return "\"" + testing::QueryValue(db, "SELECT table_name FROM studies") + "\"";
+}
+
 std::string Count(const std::filesystem::path& db, const std::string& where) {
-  return testing::QueryValue(db, "SELECT COUNT(*) FROM cases WHERE " + where);
+  return testing::QueryValue(db, "SELECT COUNT(*) FROM " + StudyTable(db) + " WHERE " + where);
+}
+
+// Stored cases without their first metric (every converged case has it).
+std::string StoredWithoutMetrics(const std::filesystem::path& db) {
+  const std::string column = testing::QueryValue(
+      db, "SELECT column_name FROM metric_columns ORDER BY position LIMIT 1");
+  return Count(db, "status = 'converged' AND \"" + column + "\" IS NULL");
 }
 
 // A trajectory-mode study of `count` cases on the single-stage deck, with
@@ -182,8 +209,8 @@ TEST(MpiStudy, AKilledWorkerLosesNothingAndARerunFinishesEveryCaseOnce) {
   EXPECT_LT(before, CutRun::kCases);
   const std::string stamp_before = testing::QueryValue(
       db,
-      "SELECT group_concat(identity || finished, ',') FROM (SELECT identity, finished "
-      "FROM cases WHERE status != 'pending' ORDER BY identity)");
+      "SELECT group_concat(identity || wall_s, ',') FROM (SELECT identity, wall_s FROM " +
+          StudyTable(db) + " WHERE status != 'pending' ORDER BY identity)");
 
   const auto rerun = run.Rerun(3);
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
@@ -193,17 +220,13 @@ TEST(MpiStudy, AKilledWorkerLosesNothingAndARerunFinishesEveryCaseOnce) {
       << rerun.output;
   EXPECT_NE(rerun.output.find("stored " + rest + " cases"), std::string::npos) << rerun.output;
   EXPECT_EQ(Count(db, "status = 'converged'"), std::to_string(CutRun::kCases));
-  EXPECT_EQ(testing::QueryValue(db, "SELECT COUNT(DISTINCT identity) FROM metrics"),
+  // One row per case (the table's keys), and none lacks its metrics.
+  EXPECT_EQ(testing::QueryValue(db, "SELECT COUNT(DISTINCT identity) FROM " + StudyTable(db)),
             std::to_string(CutRun::kCases));
-  // Every case has as many metrics as the first: none doubled, none missing.
-  EXPECT_EQ(testing::QueryValue(
-                db, "SELECT COUNT(*) FROM (SELECT identity, COUNT(*) AS n FROM metrics GROUP BY "
-                    "identity) WHERE n != (SELECT COUNT(*) FROM metrics WHERE identity = "
-                    "(SELECT MIN(identity) FROM metrics))"),
-            "0");
+  EXPECT_EQ(StoredWithoutMetrics(db), "0");
   EXPECT_EQ(testing::QueryValue(db, "SELECT status FROM studies"), "complete");
   // What was committed before the kill is kept as it was, not evaluated again.
-  EXPECT_EQ(Count(db, "instr('" + stamp_before + "', identity || finished) > 0"),
+  EXPECT_EQ(Count(db, "instr('" + stamp_before + "', identity || wall_s) > 0"),
             std::to_string(before));
 }
 
@@ -220,8 +243,8 @@ TEST(MpiStudy, SigtermToTheRanksCommitsWhatIsInFlightAndExitsFour) {
   const int stored = std::stoi(Count(run.db, "status != 'pending'"));
   EXPECT_LT(stored, CutRun::kCases);
   // Nothing handed out was dropped: every case rank 0 stored has its metrics.
-  EXPECT_EQ(testing::QueryValue(run.db, "SELECT COUNT(DISTINCT identity) FROM metrics"),
-            std::to_string(stored));
+  EXPECT_EQ(StoredWithoutMetrics(run.db), "0");
+  EXPECT_EQ(Count(run.db, "status = 'converged'"), std::to_string(stored));
   const auto rerun = run.Rerun(2);
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
   EXPECT_EQ(Count(run.db, "status = 'converged'"), std::to_string(CutRun::kCases));

@@ -28,21 +28,23 @@ Study TrajectoryStudy(int count, const std::string& name = "gtsm") {
   return ReadStudy(text, testing::SourceDir() / "studies" / (name + ".json"));
 }
 
+RegisterOptions Registering(bool extend = false) {
+  RegisterOptions options;
+  options.extend = extend;
+  options.engine_version = "test";
+  return options;
+}
+
 // Runs every pending case of a study into a database; returns the summary.
 RunSummary RunInto(const std::filesystem::path& db, const Study& study, RunOptions options) {
-  const auto cases = ExpandStudy(study);
   ResultsStore store(db);
-  const RegisterResult reg = store.RegisterStudy(study, cases, StudyDigest(study, cases), false);
-  EXPECT_NE(reg.outcome, Registration::kRefused) << reg.message;
-  std::map<std::string, const StudyCase*> by_id;
-  for (const StudyCase& c : cases) by_id[c.identity] = &c;
-  std::vector<const StudyCase*> pending;
-  for (const std::string& id : store.PendingIdentities(reg.study_id)) pending.push_back(by_id[id]);
-  options.mode = study.mode;
-  const RunSummary summary = RunCases(pending, reg.study_id, store, options);
-  store.RecreateView(reg.study_id);
-  return summary;
+  const StudyRunOutcome run = RunStudyInStore(study, store, Registering(), options);
+  EXPECT_NE(run.registered.outcome, Registration::kRefused) << run.registered.message;
+  return run.summary;
 }
+
+// Every column of a study's table but the measured wall time.
+std::string ResultColumns(const std::filesystem::path& db, const std::string& table);
 
 // Query helper on a separate connection.
 class Reader {
@@ -85,8 +87,17 @@ class Reader {
   sqlite3* db_ = nullptr;
 };
 
+std::string ResultColumns(const std::filesystem::path& db, const std::string& table) {
+  std::string columns;
+  for (const auto& row : Reader(db).Rows("SELECT name FROM pragma_table_info('" + table + "')")) {
+    if (row[0] == "wall_s") continue;
+    columns += (columns.empty() ? "\"" : ", \"") + row[0] + "\"";
+  }
+  return columns;
+}
+
 TEST(ResultsStore, SchemaIsEmbedded) {
-  EXPECT_NE(ResultsSchemaSql().find("CREATE TABLE IF NOT EXISTS metrics"), std::string::npos);
+  EXPECT_NE(ResultsSchemaSql().find("CREATE TABLE IF NOT EXISTS studies"), std::string::npos);
 }
 
 TEST(StudyRunner, OneAndTwoThreadsStoreBitIdenticalMetrics) {
@@ -98,12 +109,13 @@ TEST(StudyRunner, OneAndTwoThreadsStoreBitIdenticalMetrics) {
   two.commit_every = 3;
   EXPECT_EQ(RunInto(dir / "one.sqlite", study, one).converged, 24);
   EXPECT_EQ(RunInto(dir / "two.sqlite", study, two).converged, 24);
-  const std::string sql =
-      "SELECT c.case_index, c.identity, m.name, m.value FROM cases c JOIN metrics m USING "
-      "(study_id, identity) ORDER BY c.case_index, m.ordinal";
+  const std::string columns = ResultColumns(dir / "one.sqlite", "study_gtsm");
+  EXPECT_EQ(columns, ResultColumns(dir / "two.sqlite", "study_gtsm"));
+  const std::string sql = "SELECT " + columns + " FROM study_gtsm ORDER BY case_index";
   const auto a = Reader(dir / "one.sqlite").Rows(sql);
   const auto b = Reader(dir / "two.sqlite").Rows(sql);
-  EXPECT_GT(a.size(), 24u * 5);
+  ASSERT_EQ(a.size(), 24u);
+  EXPECT_GT(a[0].size(), 5u + 10u);
   EXPECT_EQ(a, b);
   // The view answers trade questions directly.
   Reader r(dir / "two.sqlite");
@@ -135,9 +147,9 @@ TEST(StudyRunner, FailuresAndExceptionsAreStoredWithTheirCodes) {
   EXPECT_EQ(summary.failures.at("internal_error"), 1);
   EXPECT_EQ(summary.failures.at("synthesis_iterations_exhausted"), 1);
   Reader r(dir / "f.sqlite");
-  EXPECT_EQ(r.One("SELECT failure_message FROM cases WHERE failure_code = 'internal_error'"),
+  EXPECT_EQ(r.One("SELECT failure_message FROM study_gtsm WHERE failure_code = 'internal_error'"),
             "bad luck at rate 0.300000");
-  EXPECT_EQ(r.One("SELECT COUNT(*) FROM cases WHERE status = 'converged'"), "7");
+  EXPECT_EQ(r.One("SELECT COUNT(*) FROM study_gtsm WHERE status = 'converged'"), "7");
   EXPECT_EQ(r.One("SELECT status FROM study_gtsm WHERE case_index = 8"), "failed");
   EXPECT_NE(r.One("SELECT partial_lb FROM study_gtsm WHERE case_index = 8"), "NULL");
 }
@@ -195,25 +207,26 @@ TEST(StudyRunner, AStopRequestStartsNoCaseAndKeepsTheFinished) {
   EXPECT_EQ(second.evaluated, 30);
   EXPECT_FALSE(second.interrupted);
   Reader r(dir / "s.sqlite");
-  EXPECT_EQ(r.One("SELECT COUNT(*) FROM cases WHERE status = 'converged'"), "40");
+  EXPECT_EQ(r.One("SELECT COUNT(*) FROM study_gtsm WHERE status = 'converged'"), "40");
 }
 
 TEST(StudyRunner, ReadersSeeConsistentDataWhileTheWriterCommits) {
   const auto dir = testing::ScratchDir();
   const auto db = dir / "r.sqlite";
   const Study study = TrajectoryStudy(300);
-  { ResultsStore create(db); }  // the schema exists before the reader opens
+  {
+    // The study's table exists (from registration) before the reader opens.
+    ResultsStore create(db);
+    create.RegisterStudy(study, Expansion(study), Registering());
+  }
   std::atomic<bool> done{false};
   int checks = 0, inconsistent = 0;
   std::thread reader([&] {
     Reader r(db);
     while (!done) {
-      // Every stored case has all its metrics: a case and its metrics commit together.
+      // Every stored case has its metrics: a case and its metrics commit together.
       const auto rows = r.Rows(
-          "SELECT (SELECT COUNT(*) FROM cases c WHERE c.status != 'pending' AND NOT EXISTS"
-          " (SELECT 1 FROM metrics m WHERE m.study_id = c.study_id AND m.identity = c.identity))"
-          " + (SELECT COUNT(*) FROM metrics m JOIN cases c USING (study_id, identity)"
-          " WHERE c.status = 'pending')");
+          "SELECT COUNT(*) FROM study_gtsm WHERE (status = 'pending') != (iterations IS NULL)");
       if (!rows.empty() && rows[0][0] != "0") ++inconsistent;
       ++checks;
     }
@@ -234,18 +247,16 @@ TEST(ResultsStore, AChangedStudyIsRefusedUnlessExtended) {
   const auto db = dir / "x.sqlite";
   RunInto(db, TrajectoryStudy(3), RunOptions{});
   const Study bigger = TrajectoryStudy(5);  // 0.3..0.7 in 5: shares 0.3, 0.5, 0.7
-  const auto cases = ExpandStudy(bigger);
+  const Expansion cases(bigger);
   ResultsStore store(db);
-  const RegisterResult refused =
-      store.RegisterStudy(bigger, cases, StudyDigest(bigger, cases), false);
+  const RegisterResult refused = store.RegisterStudy(bigger, cases, Registering());
   EXPECT_EQ(refused.outcome, Registration::kRefused);
   EXPECT_NE(refused.message.find("--extend"), std::string::npos);
-  const RegisterResult extended =
-      store.RegisterStudy(bigger, cases, StudyDigest(bigger, cases), true);
+  const RegisterResult extended = store.RegisterStudy(bigger, cases, Registering(true));
   EXPECT_EQ(extended.outcome, Registration::kExtended);
   EXPECT_EQ(extended.added_cases, 2);
-  EXPECT_EQ(store.PendingIdentities(extended.study_id).size(), 2u);
-  const RegisterResult same = store.RegisterStudy(bigger, cases, StudyDigest(bigger, cases), false);
+  EXPECT_EQ(store.PendingCount(extended.study_id), 2);
+  const RegisterResult same = store.RegisterStudy(bigger, cases, Registering());
   EXPECT_EQ(same.outcome, Registration::kSame);
 }
 

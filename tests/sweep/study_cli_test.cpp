@@ -77,7 +77,7 @@ TEST(StudyCli, RunStatusResume) {
   EXPECT_NE(extended.output.find("12 already stored, 11 to run (extended: 11 new)"),
             std::string::npos)
       << extended.output;
-  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM cases WHERE status = 'pending'"), "0");
+  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE status = 'pending'"), "0");
 }
 
 TEST(StudyCli, ExitCodesForFailuresAndBadInput) {
@@ -147,7 +147,7 @@ int RunAndSignal(const std::filesystem::path& study, const std::filesystem::path
   int status = 0;
   while (true) {
     if (waitpid(pid, &status, WNOHANG) == pid) return status;  // finished before the signal
-    const std::string n = Query(db, "SELECT COUNT(*) FROM cases WHERE status != 'pending'");
+    const std::string n = Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE status != 'pending'");
     if (!n.empty() && std::stoi(n) >= committed) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
@@ -170,26 +170,26 @@ TEST(StudyCli, AKilledRunResumesWithEveryCaseExactlyOnce) {
   const int status = RunAndSignal(study, db, 50, SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
       << "the run finished before it could be killed";
-  const int before = std::stoi(Query(db, "SELECT COUNT(*) FROM cases WHERE status != 'pending'"));
+  const int before = std::stoi(Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE status != 'pending'"));
   EXPECT_GE(before, 50);
   EXPECT_LT(before, kCases);
   const std::string stamp_before =
       Query(db,
-            "SELECT group_concat(identity || finished, ',') FROM (SELECT identity, finished "
-            "FROM cases WHERE status != 'pending' ORDER BY identity)");
+            "SELECT group_concat(identity || wall_s, ',') FROM (SELECT identity, wall_s "
+            "FROM study_gtsm_cli WHERE status != 'pending' ORDER BY identity)");
 
   auto rerun = RunCommand(Sssp("study run " + study.string() + " --db " + db.string()));
   EXPECT_EQ(rerun.exit_code, 0) << rerun.output;
   EXPECT_NE(rerun.output.find(std::to_string(before) + " already stored"), std::string::npos)
       << rerun.output;
-  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM cases"), std::to_string(kCases));
-  EXPECT_EQ(Query(db, "SELECT COUNT(DISTINCT identity) FROM cases WHERE status = 'converged'"),
-            std::to_string(kCases));
-  EXPECT_EQ(Query(db, "SELECT COUNT(DISTINCT identity) FROM metrics"), std::to_string(kCases));
   EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM study_gtsm_cli"), std::to_string(kCases));
-  // What was committed before the kill is kept as it was, not evaluated again.
-  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM cases WHERE instr(" + std::string("'") + stamp_before +
-                          "', identity || finished) > 0"),
+  EXPECT_EQ(Query(db, "SELECT COUNT(DISTINCT identity) FROM study_gtsm_cli WHERE status ="
+                      " 'converged' AND final_time_s IS NOT NULL"),
+            std::to_string(kCases));
+  // What was committed before the kill is kept as it was (its measured wall
+  // time too), not evaluated again.
+  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE instr(" + std::string("'") +
+                          stamp_before + "', identity || wall_s) > 0"),
             std::to_string(before));
 }
 
@@ -202,11 +202,11 @@ TEST(StudyCli, AnInterruptedRunCommitsAndSaysSo) {
   ASSERT_TRUE(WIFEXITED(status)) << "the run did not exit by itself after SIGINT";
   EXPECT_EQ(WEXITSTATUS(status), 4);
   EXPECT_EQ(Query(db, "SELECT status FROM studies"), "interrupted");
-  const int stored = std::stoi(Query(db, "SELECT COUNT(*) FROM cases WHERE status != 'pending'"));
+  const int stored = std::stoi(Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE status != 'pending'"));
   EXPECT_LT(stored, kCases);
   auto rerun = RunCommand(Sssp("study run " + study.string() + " --db " + db.string()));
   EXPECT_EQ(rerun.exit_code, 0) << rerun.output;
-  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM cases WHERE status = 'converged'"),
+  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE status = 'converged'"),
             std::to_string(kCases));
   EXPECT_EQ(Query(db, "SELECT status FROM studies"), "complete");
 }
@@ -255,6 +255,59 @@ TEST(StudyCli, ASignalAtAnyMomentExitsFourAndNeverLeavesTheStudyRunning) {
       EXPECT_NE(Query(db, "SELECT status FROM studies"), "running");
     }
   }
+}
+
+// The number after `word` in a run's output ("evaluated 123 in ...").
+long NumberAfter(const std::string& output, const std::string& word) {
+  const size_t at = output.find(word);
+  return at == std::string::npos ? -1 : std::stol(output.substr(at + word.size()));
+}
+
+TEST(StudyCli, TwoRunsOnOneStudySplitTheWork) {
+  constexpr int kCases = 600;
+  const auto dir = testing::ScratchDir();
+  const auto study = WriteStudy(dir, kCases, SlowCases());
+  const auto db = dir / "two.sqlite";
+  const std::string one = Sssp("study run " + study.string() + " --db " + db.string() +
+                               " --threads 1 --commit-every 5 --progress-seconds 0");
+  testing::CommandResult a, b;
+  std::thread first([&] { a = RunCommand(one); });
+  std::thread second([&] { b = RunCommand(one); });
+  first.join();
+  second.join();
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const long done_a = NumberAfter(a.output, "evaluated "), done_b = NumberAfter(b.output, "evaluated ");
+  EXPECT_EQ(done_a + done_b, kCases) << a.output << b.output;
+  EXPECT_GT(done_a, 0) << a.output;
+  EXPECT_GT(done_b, 0) << b.output;
+  // No case was evaluated by both: none found its outcome stored already.
+  EXPECT_EQ(a.output.find("stored first by another run"), std::string::npos) << a.output;
+  EXPECT_EQ(b.output.find("stored first by another run"), std::string::npos) << b.output;
+  EXPECT_EQ(Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE status = 'converged'"),
+            std::to_string(kCases));
+  EXPECT_EQ(Query(db, "SELECT status FROM studies"), "complete");
+}
+
+TEST(StudyCli, AWalDatabaseInAReadOnlyPlaceCanBeRead) {
+  const auto dir = testing::ScratchDir() / "ro";
+  std::filesystem::create_directories(dir);
+  const auto study = WriteStudy(dir, 3);
+  const auto db = dir / "ro.sqlite";
+  ASSERT_EQ(RunCommand(Sssp("study run " + study.string() + " --db " + db.string())).exit_code, 0);
+  ASSERT_FALSE(std::filesystem::exists(db.string() + "-shm"));  // a clean close leaves none
+  // A private mount namespace where the directory is a read-only bind mount:
+  // no -shm can be made beside the WAL database.
+  const std::string d = dir.string();
+  const std::string script = "mount --bind " + d + " " + d + " && mount -o remount,ro,bind " + d +
+                             " " + d + " && ! touch " + d + "/probe 2>/dev/null && " +
+                             CliPath().string() + " study status --db " + db.string() + " && " +
+                             CliPath().string() + " export --db " + db.string() + " --format jsonl";
+  const auto result = RunCommand("unshare -rm sh -c '" + script + "' 2>&1");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("read-only place"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("cases 3: 3 converged"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("\"case_index\":2"), std::string::npos) << result.output;
 }
 
 }  // namespace

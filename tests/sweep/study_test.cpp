@@ -62,7 +62,7 @@ TEST(StudyExpansion, IdentityIsStable) {
   const auto cases = ExpandStudy(study);
   ASSERT_EQ(cases.size(), 1u);
   EXPECT_EQ(cases[0].identity, "2f9dffe58d16bfbe");
-  EXPECT_EQ(StudyDigest(study, cases), StudyDigest(study, ExpandStudy(study)));
+  EXPECT_EQ(StudyDigest(study, Expansion(study)), StudyDigest(study, Expansion(study)));
 }
 
 TEST(StudyExpansion, IdenticalCasesCollapse) {

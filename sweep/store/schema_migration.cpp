@@ -1,0 +1,276 @@
+#include "sweep/store/schema_migration.h"
+
+#include <cctype>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "engine/input/json_case.h"
+#include "sweep/store/results_store.h"
+#include "sweep/study/expansion.h"
+
+namespace sssp::sweep {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+bool HasTable(Connection& db, const std::string& name) {
+  Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1");
+  find.Bind(1, name);
+  return find.Step();
+}
+
+std::string SqlLiteral(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+model::CaseInput ReadOne(const std::string& text, const std::string& where) {
+  input::JsonCases read = input::ReadJsonCases(text, where);
+  if (read.cases.size() != 1) throw StoreError(where + ": not one JSON case");
+  return std::move(read.cases.front());
+}
+
+// One schema-1 study into its schema-2 table.
+void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& canonical_taken) {
+  std::string name, definition, digest, mode, variables_text, created, updated, status;
+  {
+    Statement s(db, "SELECT name, definition, definition_hash, mode, variables, created, updated,"
+                    " status FROM schema1_studies WHERE study_id = ?1");
+    s.Bind(1, old_id);
+    s.Step();
+    name = s.Text(0);
+    definition = s.Text(1);
+    digest = s.Text(2);
+    mode = s.Text(3);
+    variables_text = s.Text(4);
+    created = s.Text(5);
+    updated = s.Text(6);
+    status = s.Text(7);
+  }
+  std::vector<std::string> variables;
+  for (const json& v : json::parse(variables_text, nullptr, false)) {
+    if (v.is_string()) variables.push_back(v.get<std::string>());
+  }
+  std::string canonical = ResultsStore::CanonicalName(name);
+  for (int n = 2; canonical_taken.count(canonical); ++n)
+    canonical = ResultsStore::CanonicalName(name) + "_" + std::to_string(n);
+  canonical_taken.insert(canonical);
+  const std::string table = "study_" + canonical;
+  const std::string where = db.path().string() + ": schema-1 study '" + name + "'";
+
+  // The base: the one-at-a-time base case, else the first case.
+  std::string base_text;
+  {
+    Statement s(db, "SELECT inputs FROM cases WHERE study_id = ?1"
+                    " ORDER BY role = 'base' DESC, case_index LIMIT 1");
+    s.Bind(1, old_id);
+    if (s.Step()) base_text = s.Text(0);
+  }
+  if (base_text.empty()) base_text = input::CaseToJson(model::CaseInput{}).dump();
+  const model::CaseInput base = ReadOne(base_text, where + " base");
+
+  Statement insert_study(db, "INSERT INTO studies (name, canonical_name, table_name, definition,"
+                             " definition_hash, mode, variables, base_input, base_identity,"
+                             " engine_version, created, updated, status)"
+                             " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, '', '0.1.0', ?9, ?10, ?11)");
+  insert_study.Bind(1, name).Bind(2, canonical).Bind(3, table).Bind(4, definition).Bind(5, digest);
+  insert_study.Bind(6, mode).Bind(7, variables_text).Bind(8, base_text).Bind(9, created);
+  insert_study.Bind(10, updated).Bind(11, status == "running" ? "interrupted" : status);
+  insert_study.Run();
+  const std::int64_t study_id = db.LastInsertRowId();
+  CreateStudyTable(db, table, variables);
+
+  std::string sql = "INSERT INTO " + QuotedIdentifier(table) +
+                    " (case_index, identity, role, role_variable, status, failure_code,"
+                    " failure_message, iterations, rhs_evaluations, integration_steps, wall_s,"
+                    " inputs";
+  std::string values = "?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12";
+  for (size_t k = 0; k < variables.size(); ++k) {
+    sql += ", " + QuotedIdentifier(variables[k]);
+    values += ", ?" + std::to_string(13 + k);
+  }
+  Statement insert(db, sql + ") VALUES (" + values + ")");
+  Statement cases(db, "SELECT case_index, identity, role, role_variable, status, failure_code,"
+                      " failure_message, iterations, rhs_evaluations, integration_steps, wall_s,"
+                      " inputs, variables FROM cases WHERE study_id = ?1 ORDER BY case_index");
+  cases.Bind(1, old_id);
+  while (cases.Step()) {
+    insert.Bind(1, cases.Int(0)).Bind(2, cases.Text(1));
+    for (int c = 2; c <= 6; ++c) {
+      if (cases.IsNull(c))
+        insert.BindNull(c + 1);
+      else
+        insert.Bind(c + 1, cases.Text(c));
+    }
+    for (int c = 7; c <= 9; ++c) {
+      if (cases.IsNull(c))
+        insert.BindNull(c + 1);
+      else
+        insert.Bind(c + 1, cases.Int(c));
+    }
+    insert.Bind(11, cases.OptionalDouble(10));
+    const json delta = InputDelta(ReadOne(cases.Text(11), where + " case " + cases.Text(1)), base);
+    if (delta.empty())
+      insert.BindNull(12);
+    else
+      insert.Bind(12, delta.dump());
+    const json stored = json::parse(cases.Text(12), nullptr, false);
+    for (size_t k = 0; k < variables.size(); ++k) {
+      const int slot = static_cast<int>(13 + k);
+      if (stored.is_object() && stored.contains(variables[k]) && stored[variables[k]].is_number())
+        insert.Bind(slot, stored[variables[k]].get<double>());
+      else
+        insert.BindNull(slot);
+    }
+    insert.Run();
+  }
+
+  std::set<std::string> taken;
+  for (const std::string& c : StudyTableFixedColumns()) taken.insert(c);
+  for (const std::string& v : variables) taken.insert(LowerAscii(v));
+  Statement metrics(db, "SELECT name FROM metrics WHERE study_id = ?1 GROUP BY name"
+                        " ORDER BY MIN(ordinal), name");
+  metrics.Bind(1, old_id);
+  std::int64_t position = 0;
+  while (metrics.Step()) {
+    const std::string metric = metrics.Text(0);
+    const std::string column = MetricColumnName(metric, taken);
+    taken.insert(LowerAscii(column));
+    db.Exec("ALTER TABLE " + QuotedIdentifier(table) + " ADD COLUMN " + QuotedIdentifier(column) +
+            " REAL");
+    Statement record(db, "INSERT INTO metric_columns (study_id, position, metric, column_name)"
+                         " VALUES (?1, ?2, ?3, ?4)");
+    record.Bind(1, study_id).Bind(2, position++).Bind(3, metric).Bind(4, column).Run();
+    db.Exec("UPDATE " + QuotedIdentifier(table) + " SET " + QuotedIdentifier(column) +
+            " = (SELECT m.value FROM metrics m WHERE m.study_id = " + std::to_string(old_id) +
+            " AND m.identity = " + QuotedIdentifier(table) + ".identity AND m.name = " +
+            SqlLiteral(metric) + ")");
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& StudyTableFixedColumns() {
+  static const std::vector<std::string> columns = {
+      "case_index",      "identity",        "role",       "role_variable",   "status",
+      "failure_code",    "failure_message", "iterations", "rhs_evaluations", "integration_steps",
+      "wall_s",          "inputs",          "claim"};
+  return columns;
+}
+
+std::string LowerAscii(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+int StoredSchemaVersion(Connection& db) {
+  Statement version(db, "PRAGMA user_version");
+  version.Step();
+  const int user_version = static_cast<int>(version.Int(0));
+  if (user_version != 0) return user_version;
+  // Reading sqlite_master is what tells a file that is not SQLite (or is
+  // damaged) apart: SQLite opens such a file lazily.
+  return HasTable(db, "cases") && HasTable(db, "metrics") ? 1 : 0;
+}
+
+std::string StoredWriterVersion(Connection& db) {
+  try {
+    if (HasTable(db, "database_info")) {
+      Statement s(db, "SELECT value FROM database_info WHERE key = 'written_by'");
+      if (s.Step()) return "sssp " + s.Text(0);
+    }
+  } catch (const StoreError&) {
+  }
+  return "a newer sssp";
+}
+
+void RecordWriterVersion(Connection& db, std::string_view version) {
+  Statement s(db, "INSERT OR REPLACE INTO database_info (key, value) VALUES ('written_by', ?1)");
+  s.Bind(1, version).Run();
+}
+
+void CreateStudyTable(Connection& db, const std::string& table,
+                      const std::vector<std::string>& variables) {
+  std::string sql = "CREATE TABLE " + QuotedIdentifier(table) +
+                    " (case_index INTEGER PRIMARY KEY, identity TEXT NOT NULL UNIQUE,"
+                    " role TEXT, role_variable TEXT";
+  for (const std::string& v : variables) sql += ", " + QuotedIdentifier(v) + " REAL";
+  sql +=
+      ", status TEXT NOT NULL DEFAULT 'pending', failure_code TEXT, failure_message TEXT,"
+      " iterations INTEGER, rhs_evaluations INTEGER, integration_steps INTEGER, wall_s REAL,"
+      " inputs TEXT, claim INTEGER)";
+  db.Exec(sql);
+  // Status counts and the pending cursor; the one-at-a-time roles for sensitivity.
+  db.Exec("CREATE INDEX " + QuotedIdentifier(table + "_by_status") + " ON " +
+          QuotedIdentifier(table) + " (status, failure_code)");
+  db.Exec("CREATE INDEX " + QuotedIdentifier(table + "_by_role") + " ON " +
+          QuotedIdentifier(table) + " (role, role_variable) WHERE role IS NOT NULL");
+}
+
+std::string MetricColumnName(const std::string& metric, const std::set<std::string>& taken_lower) {
+  std::string column = metric;
+  if (taken_lower.count(LowerAscii(column))) column = "metric_" + metric;
+  for (int n = 2; taken_lower.count(LowerAscii(column)); ++n)
+    column = "metric_" + metric + "_" + std::to_string(n);
+  return column;
+}
+
+void ResetForRerun(Connection& db, std::int64_t study_id, const std::string& table,
+                   const std::string& engine_version) {
+  std::string sql = "UPDATE " + QuotedIdentifier(table) +
+                    " SET status = 'pending', failure_code = NULL, failure_message = NULL,"
+                    " iterations = NULL, rhs_evaluations = NULL, integration_steps = NULL,"
+                    " wall_s = NULL, claim = NULL";
+  Statement metrics(db, "SELECT column_name FROM metric_columns WHERE study_id = ?1");
+  metrics.Bind(1, study_id);
+  while (metrics.Step()) sql += ", " + QuotedIdentifier(metrics.Text(0)) + " = NULL";
+  db.Exec(sql);
+  Statement update(db, "UPDATE studies SET engine_version = ?2 WHERE study_id = ?1");
+  update.Bind(1, study_id).Bind(2, engine_version).Run();
+}
+
+void ConvertSchema1(Connection& db) {
+  const std::string path = db.path().string();
+  std::string backup = path + ".schema1.bak";
+  for (int n = 2; std::filesystem::exists(backup); ++n)
+    backup = path + ".schema1.bak." + std::to_string(n);
+  db.Exec("VACUUM INTO " + SqlLiteral(backup));
+  db.Exec("BEGIN IMMEDIATE");
+  try {
+    std::vector<std::string> views;
+    {
+      Statement s(db, "SELECT name FROM sqlite_master WHERE type = 'view' AND name LIKE 'study\\_%'"
+                      " ESCAPE '\\'");
+      while (s.Step()) views.push_back(s.Text(0));
+    }
+    for (const std::string& v : views) db.Exec("DROP VIEW " + QuotedIdentifier(v));
+    db.Exec("PRAGMA foreign_keys = OFF");
+    db.Exec("ALTER TABLE studies RENAME TO schema1_studies");
+    db.Exec(std::string(ResultsSchemaSql()));
+    std::vector<std::int64_t> ids;
+    {
+      Statement s(db, "SELECT study_id FROM schema1_studies ORDER BY study_id");
+      while (s.Step()) ids.push_back(s.Int(0));
+    }
+    std::set<std::string> canonical_taken;
+    for (std::int64_t id : ids) ConvertStudy(db, id, canonical_taken);
+    db.Exec("DROP TABLE metrics");
+    db.Exec("DROP TABLE cases");
+    db.Exec("DROP TABLE schema1_studies");
+    db.Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
+    db.Exec("COMMIT");
+  } catch (...) {
+    try {
+      db.Exec("ROLLBACK");
+    } catch (const StoreError&) {
+    }
+    throw;
+  }
+  std::cerr << "note: " << path << ": converted from results schema 1 to "
+            << kResultsSchemaVersion << "; the original is kept as " << backup << '\n';
+}
+
+}  // namespace sssp::sweep

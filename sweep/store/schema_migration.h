@@ -1,0 +1,41 @@
+// The results schema's versions and the conversion of a schema-1 database
+// (sssp 0.1.0: a `cases` table holding every case's whole input and a long
+// `metrics` table) into schema 2, in place, after a backup copy beside it.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sweep/store/sqlite.h"
+
+namespace sssp::sweep {
+
+/// ASCII lower case (SQLite compares identifiers so).
+std::string LowerAscii(std::string text);
+
+/// 0 for a file without tables (new), 1 for a schema-1 database, else its
+/// PRAGMA user_version. A file that is not SQLite throws StoreError.
+int StoredSchemaVersion(Connection& db);
+/// "sssp X" as database_info records it, or "a newer sssp" where it does not.
+std::string StoredWriterVersion(Connection& db);
+void RecordWriterVersion(Connection& db, std::string_view version);
+
+/// The fixed columns of a study table, in lower case; no variable takes these names.
+const std::vector<std::string>& StudyTableFixedColumns();
+
+/// Creates a study's table (docs/sweep.md) with one REAL column per variable.
+void CreateStudyTable(Connection& db, const std::string& table,
+                      const std::vector<std::string>& variables);
+/// The column a metric takes: its name, or metric_<name> where that is taken
+/// (compared in lower case, as SQLite compares column names).
+std::string MetricColumnName(const std::string& metric, const std::set<std::string>& taken_lower);
+/// Every case of the study pending again, its outcome cleared, under `engine_version`.
+void ResetForRerun(Connection& db, std::int64_t study_id, const std::string& table,
+                   const std::string& engine_version);
+
+/// Converts a schema-1 database in place; first writes `<file>.schema1.bak`
+/// (or .schema1.bak.2, ...) and says so on stderr. Leaves user_version to the caller.
+void ConvertSchema1(Connection& db);
+
+}  // namespace sssp::sweep

@@ -1,0 +1,111 @@
+// The one way the project talks to SQLite: a connection and its prepared
+// statements, each finalized on scope exit, every failure a StoreError that
+// names what was being done and SQLite's own message. The store, the
+// analysis commands and the merge all go through it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace sssp::sweep {
+
+/// The database cannot be opened, read or written (a disk or file problem,
+/// or a file that is not a results database; exit 5).
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// How a connection opens its file.
+enum class OpenMode {
+  kReadWrite,  ///< create when absent; WAL
+  kReadOnly,   ///< an existing file; where its directory cannot be written (no -shm can
+               ///< be made beside a WAL database), opened immutable (see read_only_note)
+};
+
+class Connection {
+ public:
+  Connection(const std::filesystem::path& path, OpenMode mode, int busy_timeout_ms = 10000);
+  ~Connection();
+  Connection(const Connection&) = delete;
+  Connection& operator=(const Connection&) = delete;
+
+  sqlite3* handle() const { return db_; }
+  const std::filesystem::path& path() const { return path_; }
+  /// Non-empty when the file was opened immutable because its place is read-only.
+  const std::string& read_only_note() const { return read_only_note_; }
+
+  /// Runs statements without results.
+  void Exec(const std::string& sql);
+  std::int64_t LastInsertRowId() const;
+  int Changes() const;
+  /// The message of the last failure on this connection.
+  std::string ErrorMessage() const;
+  [[noreturn]] void Fail(const std::string& what) const;
+
+ private:
+  sqlite3* db_ = nullptr;
+  std::filesystem::path path_;
+  std::string read_only_note_;
+};
+
+class Statement {
+ public:
+  Statement(Connection& db, const std::string& sql);
+  ~Statement();
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& Bind(int index, std::string_view text);
+  Statement& Bind(int index, std::int64_t value);
+  Statement& Bind(int index, int value) { return Bind(index, static_cast<std::int64_t>(value)); }
+  Statement& Bind(int index, double value);  ///< a non-finite value binds NULL
+  Statement& Bind(int index, std::optional<double> value);
+  Statement& BindNull(int index);
+  /// Ready to step again from the first row, bindings kept.
+  void Reset();
+  /// True while a row is ready, false when done; throws on failure.
+  bool Step();
+  /// Steps a statement without results to its end, then resets it for new bindings.
+  void Run();
+
+  std::string Text(int column) const;
+  std::int64_t Int(int column) const;
+  double Double(int column) const;
+  bool IsNull(int column) const;
+  std::optional<double> OptionalDouble(int column) const;
+  int ColumnCount() const;
+  std::string ColumnName(int column) const;
+
+ private:
+  Connection& db_;
+  sqlite3_stmt* stmt_ = nullptr;
+  std::string sql_;
+};
+
+/// A BEGIN IMMEDIATE transaction that rolls back unless Commit() was called
+/// (a failure between the two leaves nothing half written).
+class Transaction {
+ public:
+  explicit Transaction(Connection& db);
+  ~Transaction();
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void Commit();
+
+ private:
+  Connection& db_;
+  bool open_ = true;
+};
+
+/// "name" with embedded quotes doubled: an SQL identifier.
+std::string QuotedIdentifier(std::string_view identifier);
+
+}  // namespace sssp::sweep
