@@ -5,6 +5,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,7 +42,7 @@ struct PlotPoint {
   std::vector<double> x;
   std::optional<double> y;
   std::string outcome;
-  int case_index = 0;
+  std::int64_t case_index = 0;
 };
 
 /// Metric against one variable: the converged points joined, failed points

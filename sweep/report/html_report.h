@@ -20,7 +20,7 @@ namespace sssp::sweep {
 struct ReportOptions {
   std::vector<std::string> studies;  ///< empty: every stored study
   std::vector<std::string> metrics;  ///< empty: GLOW, stage gross weights, staging point
-  std::optional<int> case_index;     ///< the case re-flown (default: base or first converged)
+  std::optional<std::int64_t> case_index;  ///< the case re-flown (default: base or first converged)
   /// Thinning of large studies, each said in the report where it applies:
   int max_points = 2000;  ///< points of a scatter, line or failure plot (every k-th case)
   int max_lines = 15;     ///< lines of each family of a carpet plot (every k-th level)
