@@ -116,13 +116,20 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
   std::thread writer([&] {
     ProgressLine progress(options, summary.to_run);
     std::deque<CaseOutcome> batch;
-    std::int64_t in_transaction = 0, pending_converged = 0;
+    // Outcomes wait here, not in an open transaction, so that the write lock
+    // is held only while a batch is written: another run on the same study
+    // (and this run's own claims) never wait for a batch to fill.
+    std::vector<CaseOutcome> unwritten;
+    std::int64_t pending_converged = 0;
     std::map<std::string, std::int64_t> pending_failures;
-    Clock::time_point transaction_start{}, last_heartbeat = Clock::now();
+    Clock::time_point first_unwritten{}, last_heartbeat = Clock::now();
     const auto commit_age = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(std::max(0.0, options.commit_seconds)));
     auto commit = [&] {
+      store.Begin();
+      for (const CaseOutcome& outcome : unwritten) store.Write(study_id, outcome);
       store.Commit(writer_id);
+      unwritten.clear();
       last_heartbeat = Clock::now();
       summary.evaluated = store.committed_cases() - committed_before;
       summary.converged += pending_converged;
@@ -130,32 +137,27 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
         summary.failed += n;
         summary.failures[code] += n;
       }
-      in_transaction = pending_converged = 0;
+      pending_converged = 0;
       pending_failures.clear();
     };
     try {
       for (bool open = true; open;) {
         open = queue.PopAll(batch, std::chrono::milliseconds(100));
         for (CaseOutcome& outcome : batch) {
-          if (in_transaction == 0) {
-            store.Begin();
-            transaction_start = Clock::now();
-          }
-          store.Write(study_id, outcome);
-          ++in_transaction;
+          if (unwritten.empty()) first_unwritten = Clock::now();
           if (outcome.result.succeeded())
             ++pending_converged;
           else
             ++pending_failures[outcome.result.failure_code];
-          if (in_transaction >= std::max(1, options.commit_every)) commit();
+          unwritten.push_back(std::move(outcome));
+          if (static_cast<int>(unwritten.size()) >= std::max(1, options.commit_every)) commit();
         }
         batch.clear();
-        if (in_transaction > 0 && (!open || Clock::now() - transaction_start >= commit_age)) {
+        if (!unwritten.empty() && (!open || Clock::now() - first_unwritten >= commit_age)) {
           commit();
-        } else if (in_transaction == 0 && writer_id > 0 &&
+        } else if (unwritten.empty() && writer_id > 0 &&
                    Clock::now() - last_heartbeat > std::chrono::seconds(10)) {
-          // Long cases: the lease on this run's study stays fresh without a commit.
-          store.Begin();
+          // Long cases: the lease on this run's study stays fresh without a result.
           commit();
         }
         progress.Update(summary.evaluated, summary.failed, false);
