@@ -36,6 +36,8 @@ CREATE TABLE IF NOT EXISTS studies (
   base_input      TEXT NOT NULL,  -- the base case as a JSON case
   base_identity   TEXT NOT NULL,  -- CaseIdentity of the base case
   engine_version  TEXT NOT NULL,  -- the sssp version whose engine evaluated every stored case
+  shard_index     INTEGER,        -- I of `--shard I/N`: this database holds that shard's cases only;
+  shard_count     INTEGER,        -- N; both NULL for the whole study (docs/sweep.md, Shards)
   -- Provenance of the latest run.
   sssp_version    TEXT,
   sssp_commit     TEXT,
@@ -57,6 +59,29 @@ CREATE TABLE IF NOT EXISTS metric_columns (
   metric      TEXT NOT NULL,     -- carries its unit: glow_lb, final_altitude_ft
   column_name TEXT NOT NULL,     -- the metric, or metric_<metric> where a variable has its name
   PRIMARY KEY (study_id, metric)
+) WITHOUT ROWID;
+
+-- The shard databases `sssp db merge` copied into this study, with the
+-- provenance of each shard's latest run (the merged study's own provenance
+-- columns are those of the first shard).
+CREATE TABLE IF NOT EXISTS merged_shards (
+  study_id       INTEGER NOT NULL REFERENCES studies (study_id),
+  source         TEXT NOT NULL,     -- the shard database as the merge was given it
+  shard_index    INTEGER,           -- NULL: a whole-study database
+  shard_count    INTEGER,
+  cases          INTEGER NOT NULL,  -- its finished cases
+  copied         INTEGER NOT NULL,  -- of them, copied by the latest merge (the others were here)
+  engine_version TEXT NOT NULL,
+  sssp_commit    TEXT,
+  build_type     TEXT,
+  compiler       TEXT,
+  host           TEXT,
+  threads        INTEGER,
+  ranks          INTEGER,
+  started        TEXT,
+  finished       TEXT,
+  merged         TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  PRIMARY KEY (study_id, source)
 ) WITHOUT ROWID;
 
 -- Every process that wrote a study: its lease on the cases it claimed lives

@@ -15,9 +15,11 @@ add_library(sssp_sweep
   study/study.cpp
   study/sampling.cpp
   study/expansion.cpp
+  study/shard.cpp
   store/sqlite.cpp
   store/schema_migration.cpp
   store/results_store.cpp
+  store/merge.cpp
   runner/study_runner.cpp
   runner/progress_line.cpp
   distributed/outcome_wire.cpp
@@ -38,7 +40,7 @@ target_link_libraries(sssp_sweep PUBLIC sssp_engine TBB::tbb SQLite::SQLite3)
 
 add_executable(sssp cli/main.cpp cli/study_command.cpp cli/run_command.cpp
   cli/analysis_command.cpp cli/stop_signals.cpp cli/export_command.cpp
-  cli/report_command.cpp)
+  cli/report_command.cpp cli/db_command.cpp)
 target_link_libraries(sssp PRIVATE sssp_sweep CLI11::CLI11)
 # The CLI is built where the README says: build/sssp.
 set_target_properties(sssp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,6 +1,7 @@
 add_library(sssp_test_support STATIC support/expect_close.cpp support/test_paths.cpp
   support/original_listing.cpp
-  support/allocation_counter.cpp support/schema_agreement.cpp support/child_process.cpp)
+  support/allocation_counter.cpp support/schema_agreement.cpp support/child_process.cpp
+  support/stored_rows.cpp)
 target_include_directories(sssp_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sssp_test_support PUBLIC GTest::gtest sssp_engine SQLite::SQLite3)
 target_compile_definitions(sssp_test_support PUBLIC
@@ -22,7 +23,7 @@ sssp_test(sweep_test
           sweep/store_schema_test.cpp
   LIBS sssp_sweep LABELS unit)
 sssp_test(sweep_cli_test
-  SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp
+  SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp sweep/shard_test.cpp
   LIBS sssp_sweep LABELS cli)
 sssp_test(analysis_test
   SOURCES sweep/analysis_sensitivity_test.cpp sweep/analysis_trade_test.cpp

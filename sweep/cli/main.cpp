@@ -15,6 +15,7 @@
 #include "engine/version/build_info.h"
 #include "sweep/cli/analysis_command.h"
 #include "sweep/cli/csv_recorder.h"
+#include "sweep/cli/db_command.h"
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/input_limits.h"
 #include "sweep/cli/report_command.h"
@@ -283,6 +284,7 @@ int main(int argc, char** argv) {
   const sssp::sweep::AnalysisCommand analysis_command(app);
   const sssp::sweep::ReportCommand report_command(app);
   const sssp::sweep::ExportCommand export_command(app);
+  const sssp::sweep::DbCommand db_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -302,6 +304,7 @@ int main(int argc, char** argv) {
     if (analysis_command.parsed()) return analysis_command.Run();
     if (report_command.parsed()) return report_command.Run();
     if (export_command.parsed()) return export_command.Run();
+    if (db_command.parsed()) return db_command.Run();
     if (to_json->parsed()) return DeckToJson(file, output, limits.max_file_bytes());
     if (punch->parsed()) return DeckPunch(file, output, limits.max_file_bytes());
     if (check->parsed()) return DeckCheck(file, limits.max_file_bytes());

@@ -40,8 +40,10 @@ void PrintReport(const StudyReport& r, bool definition) {
               << Plural(r.ranks, "rank") << " (commit " << r.sssp_commit << ", " << r.build_type
               << ", " << r.compiler << ")";
   }
-  std::cout << '\n'
-            << "  cases " << r.total << ": " << r.converged << " converged, " << r.failed
+  std::cout << '\n';
+  if (r.shard.count > 1)
+    std::cout << "  shard " << r.shard.Name() << ": this database holds that shard's cases\n";
+  std::cout << "  cases " << r.total << ": " << r.converged << " converged, " << r.failed
             << " failed, " << r.pending << " pending\n";
   for (const auto& [code, n] : r.failures) std::cout << "    failed " << code << ": " << n << '\n';
   std::cout << "  table " << r.table << '\n';
@@ -68,6 +70,13 @@ StudyCommand::StudyCommand(CLI::App& app) {
                  "Accept a changed study of the same name: add its new cases, keep stored ones");
   run_->add_flag("--rerun", rerun_,
                  "Evaluate every stored case again under this sssp (after an engine change)");
+  run_->add_option("--shard", shard_,
+                   "Evaluate only shard I of N into this database: the cases whose case index i "
+                   "has i mod N = I-1 (join the shards with `sssp db merge`)")
+      ->check([](const std::string& text) {
+        std::string error;
+        return ParseShard(text, &error) ? std::string() : error;
+      });
   run_->add_option("--commit-every", commit_every_, "Commit after this many cases (default 64)")
       ->check(CLI::PositiveNumber);
   run_->add_option("--commit-seconds", commit_seconds_,
@@ -202,6 +211,10 @@ int StudyCommand::RunStudy() const {
   registration.extend = extend_;
   registration.rerun = rerun_;
   registration.engine_version = std::string(GetBuildInfo().version);
+  if (!shard_.empty()) {
+    std::string error;
+    registration.shard = *ParseShard(shard_, &error);  // checked by the option
+  }
 
   ResultsStore store(db_);
   StudyRunOutcome run;
@@ -212,7 +225,10 @@ int StudyCommand::RunStudy() const {
           std::cout << "study " << study.name << " ("
                     << synthesis::EvaluationModeName(study.mode) << ", "
                     << DesignTypeName(study.design.type)
-                    << "): " << Plural(registered.total_cases, "case") << ", "
+                    << "): " << Plural(registered.total_cases, "case")
+                    << (registration.shard.count > 1 ? " (shard " + registration.shard.Name() + ")"
+                                                     : std::string())
+                    << ", "
                     << registered.total_cases - to_run << " already stored, " << to_run
                     << " to run";
           if (registered.outcome == Registration::kExtended)

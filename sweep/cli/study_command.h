@@ -35,6 +35,7 @@ class StudyCommand {
   long long case_index_ = -1;
   int threads_ = 0;
   bool extend_ = false;
+  std::string shard_;  ///< --shard I/N; empty: the whole study
   bool rerun_ = false;
   int commit_every_ = 64;
   double commit_seconds_ = 2.0;

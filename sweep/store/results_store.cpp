@@ -301,6 +301,10 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
                       "' (column names do not tell case apart)");
     }
   }
+  if (options.extend && options.shard.count > 1) {
+    return refuse("--extend cannot be combined with --shard: extend the whole study, then shard "
+                  "it into new databases");
+  }
   const std::string canonical = CanonicalName(study.name);
   const std::string table = TableName(study.name);
   json variable_names = json::array();
@@ -313,10 +317,12 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
   try {
     std::string stored_name, stored_digest, stored_variables, stored_base, stored_engine,
         stored_key;
+    Shard stored_shard;
     {
       Statement find(*db_,
                      "SELECT study_id, name, definition_hash, variables, base_identity,"
-                     " engine_version, definition_key FROM studies WHERE canonical_name = ?1");
+                     " engine_version, definition_key, COALESCE(shard_index, 1),"
+                     " COALESCE(shard_count, 1) FROM studies WHERE canonical_name = ?1");
       find.Bind(1, canonical);
       if (find.Step()) {
         out.study_id = find.Int(0);
@@ -326,6 +332,7 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
         stored_base = find.Text(4);
         stored_engine = find.Text(5);
         stored_key = find.Text(6);
+        stored_shard = {static_cast<int>(find.Int(7)), static_cast<int>(find.Int(8))};
       }
     }
     if (out.study_id != 0 && stored_name != study.name) {
@@ -335,12 +342,24 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
                     "' (names are compared in lower case, with every character outside "
                     "[a-z0-9] as '_'): give it another name or database");
     }
+    if (out.study_id != 0 && !(stored_shard == options.shard)) {
+      Rollback();
+      auto as = [](const Shard& s) {
+        return s.count > 1 ? "as shard " + s.Name() : std::string("as the whole study");
+      };
+      auto with = [](const Shard& s) {
+        return s.count > 1 ? "with --shard " + s.Name() : std::string("without --shard");
+      };
+      return refuse("study '" + study.name + "' is stored here " + as(stored_shard) +
+                    ", not " + as(options.shard) + ": run it " + with(stored_shard) +
+                    ", or into another database");
+    }
     if (out.study_id == 0) {
       Statement insert(*db_,
                        "INSERT INTO studies (name, canonical_name, table_name, definition,"
                        " definition_hash, mode, variables, base_input, base_identity,"
-                       " engine_version, definition_key)"
-                       " VALUES (?1, ?2, ?3, ?4, '', ?6, ?7, ?8, ?9, ?10, ?5)");
+                       " engine_version, definition_key, shard_index, shard_count)"
+                       " VALUES (?1, ?2, ?3, ?4, '', ?6, ?7, ?8, ?9, ?10, ?5, ?11, ?12)");
       insert.Bind(1, study.name)
           .Bind(2, canonical)
           .Bind(3, table)
@@ -351,6 +370,10 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
           .Bind(8, input::CaseToJson(study.base).dump())
           .Bind(9, base_identity)
           .Bind(10, options.engine_version);
+      if (options.shard.count > 1)
+        insert.Bind(11, options.shard.index).Bind(12, options.shard.count);
+      else
+        insert.BindNull(11).BindNull(12);
       insert.Run();
       out.study_id = db_->LastInsertRowId();
       std::vector<std::string> names;
@@ -358,6 +381,14 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
       CreateStudyTable(*db_, table, names);
       std::string digest;
       out.added_cases = InsertCases(table, study, expansion, 0, &digest);
+      if (options.shard.count > 1) {
+        // Every placement was inserted, so that a repeated identity keeps its
+        // first index as in the whole study; the other shards' rows go.
+        Statement others(*db_, "DELETE FROM " + QuotedIdentifier(table) +
+                                   " WHERE case_index % ?1 != ?2");
+        others.Bind(1, options.shard.count).Bind(2, options.shard.index - 1).Run();
+        out.added_cases -= db_->Changes();
+      }
       Statement set_digest(*db_, "UPDATE studies SET definition_hash = ?2 WHERE study_id = ?1");
       set_digest.Bind(1, out.study_id).Bind(2, digest).Run();
       out.outcome = Registration::kNew;
@@ -617,6 +648,51 @@ std::optional<StudyInfo> ResultsStore::InfoById(std::int64_t study_id) {
   return Info(find.Text(0));
 }
 
+void ResultsStore::RecordMerge(std::int64_t study_id, const std::vector<MergedSource>& sources) {
+  Transaction transaction(*db_);
+  Statement row(*db_,
+                "INSERT OR REPLACE INTO merged_shards (study_id, source, shard_index,"
+                " shard_count, cases, copied, engine_version, sssp_commit, build_type, compiler,"
+                " host, threads, ranks, started, finished) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7,"
+                " ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
+  for (const MergedSource& m : sources) {
+    const StudyReport& r = m.report;
+    row.Bind(1, study_id).Bind(2, m.source);
+    if (m.shard.count > 1)
+      row.Bind(3, m.shard.index).Bind(4, m.shard.count);
+    else
+      row.BindNull(3).BindNull(4);
+    row.Bind(5, m.cases).Bind(6, m.copied).Bind(7, r.engine_version).Bind(8, r.sssp_commit)
+        .Bind(9, r.build_type).Bind(10, r.compiler).Bind(11, r.host).Bind(12, r.threads)
+        .Bind(13, r.ranks).Bind(14, r.started).Bind(15, r.finished)
+        .Run();
+  }
+  const std::optional<StudyInfo> info = InfoById(study_id);
+  Statement pending(*db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(info->table) +
+                              " WHERE status = 'pending'");
+  pending.Step();
+  const bool complete = pending.Int(0) == 0;
+  Statement update(*db_, std::string("UPDATE studies SET status = ?2, sssp_version = ?3,"
+                                     " sssp_commit = ?4, build_type = ?5, compiler = ?6,"
+                                     " host = ?7, threads = ?8, ranks = ?9, started = ?10,"
+                                     " finished = ?11, updated = ") +
+                             kNow + " WHERE study_id = ?1");
+  const StudyReport& first = sources.front().report;
+  update.Bind(1, study_id)
+      .Bind(2, std::string_view(complete ? "complete" : "interrupted"))
+      .Bind(3, first.engine_version)
+      .Bind(4, first.sssp_commit)
+      .Bind(5, first.build_type)
+      .Bind(6, first.compiler)
+      .Bind(7, first.host)
+      .Bind(8, first.threads)
+      .Bind(9, first.ranks)
+      .Bind(10, first.started)
+      .Bind(11, first.finished)
+      .Run();
+  transaction.Commit();
+}
+
 std::vector<std::string> ResultsStore::StudyNames() {
   Statement select(*db_, "SELECT name FROM studies ORDER BY study_id");
   std::vector<std::string> out;
@@ -628,7 +704,8 @@ std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
   StudyInfo info;
   {
     Statement find(*db_, "SELECT study_id, name, table_name, mode, status, definition,"
-                         " base_input, engine_version, variables FROM studies WHERE name = ?1");
+                         " base_input, engine_version, variables, COALESCE(shard_index, 1),"
+                         " COALESCE(shard_count, 1) FROM studies WHERE name = ?1");
     find.Bind(1, name);
     if (!find.Step()) return std::nullopt;
     info.study_id = find.Int(0);
@@ -640,6 +717,7 @@ std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
     info.base_input = find.Text(6);
     info.engine_version = find.Text(7);
     info.variables = JsonStrings(find.Text(8));
+    info.shard = {static_cast<int>(find.Int(9)), static_cast<int>(find.Int(10))};
   }
   Statement metrics(*db_, "SELECT metric, column_name FROM metric_columns WHERE study_id = ?1"
                           " ORDER BY position");
@@ -740,6 +818,7 @@ std::optional<StudyReport> ResultsStore::Report(const std::string& name) {
     report.threads = find.Int(15);
     report.ranks = find.Int(16);
   }
+  report.shard = info->shard;
   report.writer_alive = WriterAlive(info->study_id);
   if (report.status == "running" && !report.writer_alive) report.status = "interrupted";
   Statement counts(*db_, "SELECT status, COALESCE(failure_code, ''), COUNT(*) FROM " +

@@ -21,6 +21,7 @@
 
 #include "engine/synthesis/case_evaluation.h"
 #include "sweep/store/sqlite.h"
+#include "sweep/study/shard.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
 
@@ -57,6 +58,10 @@ struct RegisterOptions {
   bool extend = false;  ///< accept a changed design with the same variables and base
   bool rerun = false;   ///< accept another engine version: every case is evaluated again
   std::string engine_version;  ///< the version that will evaluate (Provenance::sssp_version)
+  /// The cases this database holds: a shard (count > 1) registers only the
+  /// placements whose index it holds; a stored study registered as another
+  /// shard, or as the whole study, is refused. extend cannot be combined with it.
+  Shard shard;
 };
 
 struct RegisterResult {
@@ -89,6 +94,7 @@ struct StudyReport {
   std::string name, table, mode, status, created, updated, digest, definition;
   std::string engine_version, sssp_commit, build_type, compiler, host, started, finished;
   std::int64_t threads = 0, ranks = 0;
+  Shard shard;  ///< {1, 1}: the whole study
   std::int64_t total = 0, converged = 0, failed = 0, pending = 0;
   std::map<std::string, std::int64_t> failures;  ///< failure code -> cases
   bool writer_alive = false;  ///< a live process holds the study (status running)
@@ -98,6 +104,7 @@ struct StudyReport {
 struct StudyInfo {
   std::int64_t study_id = 0;
   std::string name, table, mode, status, definition, base_input, engine_version;
+  Shard shard;  ///< the cases this database holds; {1, 1}: the whole study
   std::vector<std::string> variables;  ///< = their column names, in study order
   /// metric -> column, in the engine's order.
   std::vector<std::pair<std::string, std::string>> metric_columns;
@@ -155,6 +162,17 @@ class ResultsStore {
   /// Cases committed by Commit() so far, and outcomes Write() found stored already.
   std::int64_t committed_cases() const { return committed_cases_; }
   std::int64_t already_stored() const { return already_stored_; }
+
+  /// A merge has written the study: records its sources (merged_shards, one
+  /// row per source, replaced on a later merge), sets the study's provenance
+  /// to the first source's and its status to complete when no case is pending.
+  struct MergedSource {
+    std::string source;
+    Shard shard;  ///< {1, 1}: a whole-study database
+    std::int64_t cases = 0, copied = 0;
+    StudyReport report;  ///< the source's study, for its provenance
+  };
+  void RecordMerge(std::int64_t study_id, const std::vector<MergedSource>& sources);
 
   std::vector<std::string> StudyNames();
   std::optional<StudyInfo> Info(const std::string& name);

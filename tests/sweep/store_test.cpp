@@ -13,6 +13,7 @@
 #include "sweep/store/results_store.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
+#include "tests/support/stored_rows.h"
 #include "tests/support/test_paths.h"
 
 namespace sssp::sweep {
@@ -42,9 +43,6 @@ RunSummary RunInto(const std::filesystem::path& db, const Study& study, RunOptio
   EXPECT_NE(run.registered.outcome, Registration::kRefused) << run.registered.message;
   return run.summary;
 }
-
-// Every column of a study's table but the measured wall time.
-std::string ResultColumns(const std::filesystem::path& db, const std::string& table);
 
 // Query helper on a separate connection.
 class Reader {
@@ -87,15 +85,6 @@ class Reader {
   sqlite3* db_ = nullptr;
 };
 
-std::string ResultColumns(const std::filesystem::path& db, const std::string& table) {
-  std::string columns;
-  for (const auto& row : Reader(db).Rows("SELECT name FROM pragma_table_info('" + table + "')")) {
-    if (row[0] == "wall_s") continue;
-    columns += (columns.empty() ? "\"" : ", \"") + row[0] + "\"";
-  }
-  return columns;
-}
-
 TEST(ResultsStore, SchemaIsEmbedded) {
   EXPECT_NE(ResultsSchemaSql().find("CREATE TABLE IF NOT EXISTS studies"), std::string::npos);
 }
@@ -109,11 +98,10 @@ TEST(StudyRunner, OneAndTwoThreadsStoreBitIdenticalMetrics) {
   two.commit_every = 3;
   EXPECT_EQ(RunInto(dir / "one.sqlite", study, one).converged, 24);
   EXPECT_EQ(RunInto(dir / "two.sqlite", study, two).converged, 24);
-  const std::string columns = ResultColumns(dir / "one.sqlite", "study_gtsm");
-  EXPECT_EQ(columns, ResultColumns(dir / "two.sqlite", "study_gtsm"));
-  const std::string sql = "SELECT " + columns + " FROM study_gtsm ORDER BY case_index";
-  const auto a = Reader(dir / "one.sqlite").Rows(sql);
-  const auto b = Reader(dir / "two.sqlite").Rows(sql);
+  EXPECT_EQ(testing::ComparedColumns(dir / "one.sqlite", "study_gtsm"),
+            testing::ComparedColumns(dir / "two.sqlite", "study_gtsm"));
+  const auto a = testing::StoredRows(dir / "one.sqlite", "study_gtsm");
+  const auto b = testing::StoredRows(dir / "two.sqlite", "study_gtsm");
   ASSERT_EQ(a.size(), 24u);
   EXPECT_GT(a[0].size(), 5u + 10u);
   EXPECT_EQ(a, b);

@@ -1,0 +1,198 @@
+#include "sweep/store/merge.h"
+
+#include <limits>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <tuple>
+
+#include "sweep/store/results_store.h"
+#include "sweep/store/sqlite.h"
+#include "sweep/study/expansion.h"
+#include "sweep/study/study.h"
+
+namespace sssp::sweep {
+namespace {
+
+// What identifies a shard's study: two inputs merge only when these agree.
+struct StudyKey {
+  std::string study, digest, engine_version;
+  bool operator<(const StudyKey& o) const {
+    return std::tie(study, digest, engine_version) < std::tie(o.study, o.digest, o.engine_version);
+  }
+  bool operator==(const StudyKey& o) const = default;
+  std::string Describe() const {
+    return "study " + study + " (digest " + digest + ", engine sssp " + engine_version + ")";
+  }
+};
+
+struct Input {
+  std::filesystem::path path;
+  std::unique_ptr<ResultsStore> store;
+  StudyInfo info;
+  StudyReport report;
+  StudyKey key;
+};
+
+Input Open(const std::filesystem::path& path) {
+  if (!std::filesystem::is_regular_file(path))
+    throw MergeRefused(path.string() + ": no such database");
+  Input in;
+  in.path = path;
+  in.store = ResultsStore::OpenReadOnly(path);
+  const std::vector<std::string> names = in.store->StudyNames();
+  if (names.size() != 1) {
+    throw MergeRefused(path.string() + ": holds " + std::to_string(names.size()) +
+                       " studies; a shard database holds one");
+  }
+  in.info = *in.store->Info(names[0]);
+  in.report = *in.store->Report(names[0]);
+  in.key = {in.report.name, in.report.digest, in.report.engine_version};
+  return in;
+}
+
+// Every input must hold the study most of them hold; the others are named.
+void CheckSameStudy(const std::vector<Input>& inputs) {
+  std::map<StudyKey, int> votes;
+  for (const Input& in : inputs) ++votes[in.key];
+  if (votes.size() == 1) return;
+  const StudyKey* common = &inputs.front().key;
+  for (const auto& [key, n] : votes) {
+    if (n > votes.at(*common)) common = &key;
+  }
+  std::string odd, holder;
+  for (const Input& in : inputs) {
+    if (!(in.key == *common)) {
+      odd += (odd.empty() ? "" : "; ") + in.path.string() + " holds " + in.key.Describe();
+    } else if (holder.empty()) {
+      holder = in.path.string();
+    }
+  }
+  throw MergeRefused(odd + ", not " + common->Describe() + " as " + holder +
+                     (votes.at(*common) > 1 ? " and the others do" : " does") +
+                     ": every shard must be the same study evaluated by the same engine version;"
+                     " nothing was merged");
+}
+
+// The study as its shards stored it: the definition with its base case inline.
+Study StoredStudy(const Input& in) {
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(in.info.definition);
+  doc["base"] = nlohmann::ordered_json::parse(in.info.base_input);
+  doc.erase("base_case");  // it picks a case of a base file; the base is inline now
+  return ReadStudy(doc.dump(), in.path);
+}
+
+// Writes the finished cases of `in` that are pending in `out`; returns how many.
+std::int64_t CopyFinished(Input& in, ResultsStore& out, std::int64_t study_id) {
+  std::string sql =
+      "SELECT case_index, identity, status, COALESCE(failure_code, ''),"
+      " COALESCE(failure_message, ''), iterations, rhs_evaluations, integration_steps, wall_s";
+  for (const auto& [metric, column] : in.info.metric_columns)
+    sql += ", " + QuotedIdentifier(column);
+  sql += " FROM " + QuotedIdentifier(in.info.table) +
+         " WHERE status != 'pending' ORDER BY case_index";
+  Statement select(in.store->connection(), sql);
+  constexpr int kBatch = 1000;
+  const std::int64_t before = out.committed_cases();
+  int in_batch = 0;
+  while (select.Step()) {
+    if (in_batch == 0) out.Begin();
+    CaseOutcome o;
+    o.case_index = select.Int(0);
+    o.identity = select.Text(1);
+    if (select.Text(2) != "converged") {
+      o.result.failure_code = select.Text(3);
+      o.result.message = select.Text(4);
+    }
+    o.result.iterations = static_cast<int>(select.Int(5));
+    o.result.rhs_evaluations = select.Int(6);
+    o.result.integration_steps = select.Int(7);
+    o.wall_s = select.Double(8);
+    // Every metric column; a NULL (a non-finite number) as NaN, which is
+    // stored as NULL again: the merged table has a one-machine run's columns.
+    for (size_t k = 0; k < in.info.metric_columns.size(); ++k) {
+      const int column = static_cast<int>(9 + k);
+      o.result.metrics.push_back({in.info.metric_columns[k].first,
+                                  select.IsNull(column) ? std::numeric_limits<double>::quiet_NaN()
+                                                        : select.Double(column)});
+    }
+    out.Write(study_id, o);
+    if (++in_batch == kBatch) {
+      out.Commit();
+      in_batch = 0;
+    }
+  }
+  if (in_batch > 0) out.Commit();
+  return out.committed_cases() - before;
+}
+
+}  // namespace
+
+MergeResult MergeShards(const std::filesystem::path& out_path,
+                        const std::vector<std::filesystem::path>& paths) {
+  if (paths.empty()) throw MergeRefused("no shard databases to merge");
+  std::vector<Input> inputs;
+  for (const auto& path : paths) {
+    if (std::filesystem::exists(out_path) && std::filesystem::equivalent(path, out_path))
+      throw MergeRefused(path.string() + ": is the output database itself");
+    inputs.push_back(Open(path));
+  }
+  CheckSameStudy(inputs);
+
+  MergeResult result;
+  result.study = inputs.front().key.study;
+  const Study study = StoredStudy(inputs.front());
+  const Expansion expansion(study);
+  ResultsStore out(out_path);
+  RegisterOptions options;
+  options.engine_version = inputs.front().key.engine_version;
+  const RegisterResult registered = out.RegisterStudy(study, expansion, options);
+  if (registered.outcome == Registration::kRefused)
+    throw MergeRefused(out_path.string() + ": " + registered.message);
+  const std::optional<StudyReport> before = out.Report(study.name);
+  if (before->digest != inputs.front().key.digest) {
+    throw MergeRefused(out_path.string() + ": the study read back from " +
+                       inputs.front().path.string() + " has digest " + before->digest +
+                       ", not the stored " + inputs.front().key.digest);
+  }
+  result.total = before->total;
+  result.already = before->converged + before->failed;
+
+  std::vector<ResultsStore::MergedSource> sources;
+  for (Input& in : inputs) {
+    ResultsStore::MergedSource source;
+    source.source = in.path.string();
+    source.shard = in.info.shard;
+    source.cases = in.report.converged + in.report.failed;
+    source.copied = CopyFinished(in, out, registered.study_id);
+    source.report = in.report;
+    result.copied += source.copied;
+    sources.push_back(std::move(source));
+  }
+  out.RecordMerge(registered.study_id, sources);
+
+  const std::optional<StudyReport> after = out.Report(study.name);
+  result.failed = after->failed;
+  result.already = after->converged + after->failed - result.copied;
+  for (std::int64_t after_index = -1;;) {
+    const std::vector<PendingCase> piece = out.PendingCases(registered.study_id, after_index, 4096);
+    if (piece.empty()) break;
+    for (const PendingCase& c : piece) result.missing.push_back(c.case_index);
+    after_index = piece.back().case_index;
+  }
+  std::set<int> present;
+  for (const Input& in : inputs) {
+    if (in.info.shard.count == 1) continue;
+    if (!result.shard_count) result.shard_count = in.info.shard.count;
+    if (*result.shard_count == in.info.shard.count) present.insert(in.info.shard.index);
+  }
+  if (result.shard_count) {
+    for (int i = 1; i <= *result.shard_count; ++i) {
+      if (!present.count(i)) result.absent_shards.push_back(i);
+    }
+  }
+  return result;
+}
+
+}  // namespace sssp::sweep
