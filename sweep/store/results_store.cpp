@@ -7,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 #include <set>
+#include <thread>
 #include <unordered_map>
 
 #include <tbb/parallel_for.h>
@@ -79,6 +80,31 @@ std::vector<PendingCase> ReadPending(Statement& select, const StudyInfo& info) {
     out.push_back(std::move(c));
   }
   return out;
+}
+
+// WAL is a property of the file, set once. Converting takes an exclusive
+// lock and SQLite does not run the busy handler for it, so two processes
+// opening a new database at once would see "database is locked" at once:
+// read the mode first, and retry the switch for up to 10 s.
+void SwitchToWal(Connection& db) {
+  auto mode = [&] {
+    Statement read(db, "PRAGMA journal_mode");
+    return read.Step() ? read.Text(0) : std::string();
+  };
+  auto pause = std::chrono::milliseconds(1);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (mode() != "wal") {
+    try {
+      Statement set(db, "PRAGMA journal_mode = WAL");
+      if (set.Step() && set.Text(0) == "wal") return;
+    } catch (const StoreError&) {
+      if (std::chrono::steady_clock::now() > deadline) throw;
+    }
+    if (std::chrono::steady_clock::now() > deadline)
+      throw StoreError(db.path().string() + ": cannot switch the database to WAL mode");
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::milliseconds(50));
+  }
 }
 
 }  // namespace
@@ -189,7 +215,7 @@ void ResultsStore::Open(bool writable) {
     }
     return;
   }
-  db_->Exec("PRAGMA journal_mode = WAL");
+  SwitchToWal(*db_);
   // WAL with synchronous NORMAL: a commit survives a crash of the process
   // (the tests kill it with SIGKILL); only a power loss may drop the last ones.
   db_->Exec("PRAGMA synchronous = NORMAL");
