@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
                  "Cases handed to a rank at a time (0, the default: twice its threads, at least 8)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--extend", options.extend, "Add new cases to a changed study of the same name");
+  app.add_flag("--rerun", options.rerun,
+               "Evaluate every stored case again under this sssp (after an engine change)");
   app.add_option("--progress-seconds", options.progress_seconds,
                  "Seconds between progress lines when not on a terminal (default 10; 0: none)")
       ->check(CLI::NonNegativeNumber);

@@ -110,6 +110,9 @@ StudyCommand::StudyCommand(CLI::App& app) {
   case_->add_option("--study", name_, "The study")->required();
   case_->add_option("--case", case_index_, "The case_index")->required()->check(
       CLI::NonNegativeNumber);
+  case_->footer(cli::HelpFooter(
+      "sssp study case --db results.sqlite --study payload_sweep --case 3 > case3.json",
+      {kExitBadInput, kExitDatabase}));
 }
 
 bool StudyCommand::parsed() const { return study_->parsed(); }

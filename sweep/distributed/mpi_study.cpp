@@ -198,6 +198,7 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
     store = std::make_unique<ResultsStore>(options.db);
     RegisterOptions registration;
     registration.extend = options.extend;
+    registration.rerun = options.rerun;
     registration.engine_version = std::string(GetBuildInfo().version);
     const RegisterResult registered = store->RegisterStudy(study, Expansion(study), registration);
     if (registered.outcome == Registration::kRefused) {

@@ -22,6 +22,7 @@ struct MpiStudyOptions {
   int threads = 0;      ///< worker threads per evaluating rank; <= 0: every core
   int chunk_cases = 0;  ///< cases handed to a rank at a time; <= 0: max(8, twice its threads)
   bool extend = false;  ///< as `sssp study run --extend`
+  bool rerun = false;   ///< as `sssp study run --rerun`
   /// Per-case budget overrides (<= 0, < 0 for wall: the study's own).
   long long max_steps = 0, max_rhs = 0;
   double max_wall_s = -1.0;

@@ -44,7 +44,8 @@ TEST(Cli, UsageErrorsExitOne) {
 TEST(Cli, EveryHelpHasAnExampleAndTheExitCodes) {
   for (const char* command : {"", "deck", "deck to-json", "deck punch", "deck check", "trajectory",
                               "params", "schema", "run", "study", "study run", "study status",
-                              "study expand", "sensitivity", "trade", "check"}) {
+                              "study expand", "study case", "sensitivity", "trade", "check",
+                              "export", "report", "db", "db merge"}) {
     SCOPED_TRACE(command);
     const auto help = Sssp(std::string(command) + " --help");
     EXPECT_EQ(help.exit_code, 0) << help.output;
