@@ -12,7 +12,9 @@
 // removed (the original pads its title to 60 columns). The header and title
 // lines are compared too: we print the deck's title as the original does.
 // The only lines left out are those named below for their case, each with
-// the reason: still open differences in the last printed digits.
+// the reason: still open differences in the last printed digits. Where we
+// print otherwise on purpose (docs/weights.md), the line is compared up to the
+// figure that differs, and a line we add to say so is checked, then left out.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,11 +33,23 @@
 namespace sssp::synthesis {
 namespace {
 
+/// A line of the original's sheet compared only in its first `columns`
+/// characters: where we print otherwise on purpose (docs/weights.md, "Where we
+/// part from the original, on purpose"), by the start of the line.
+struct DeliberateLine {
+  std::string start;
+  size_t columns;
+};
+
 struct OriginalCase {
   const char* name;  ///< the folder under tests/data/original
   /// Lines of the original's sheet that ours does not yet print alike, each
   /// by the start of the line as the original prints it.
   std::vector<std::string> differing = {};
+  std::vector<DeliberateLine> deliberate = {};
+  /// Lines our first page adds to the original's, saying where we part from
+  /// it: each must be there, and is left out before the pages are compared.
+  std::vector<std::string> ours_only = {};
 };
 
 std::ostream& operator<<(std::ostream& out, const OriginalCase& c) { return out << c.name; }
@@ -72,7 +86,17 @@ const std::vector<OriginalCase>& Cases() {
       {"tolmu5e-5"},        // TOLMU = 5e-5
       // The option decks of studies/decks, as the original read them.
       {"option-fbfuel3"},
+      // option-fire1-nxfob with section 1 ended on time, STGC(1) = 0, as we
+      // read the deck's STGC(1) = 1 (docs/synthesis.md): the original fails
+      // that termination at t = 0 and its sheet is another vehicle's.
+      {"fire1-nxfob-stgc0"},
       {"option-fire1"},
+      // The solids are counted in the vehicle total (the original's SUMOUT
+      // prints booster + orbiter only), and the sheet says so.
+      {"option-solids",
+       {},
+       {{"     TOTAL                          ", 62}},
+       {"            (the vehicle total weight above includes the solids)"}},
       // The integrated return's maximum loading differs (8.619 vs 8.702 g,
       // 12.330 vs 12.436 g), and with blocks 3 and 4 the end altitude and the
       // cruise fuel's last digit (open).
@@ -95,14 +119,34 @@ bool Differing(const OriginalCase& c, const std::string& line) {
                      [&line](const std::string& start) { return line.rfind(start, 0) == 0; });
 }
 
+/// How many leading characters of the original's `line` are compared.
+size_t ComparedColumns(const OriginalCase& c, const std::string& line) {
+  for (const DeliberateLine& d : c.deliberate) {
+    if (line.rfind(d.start, 0) == 0) return d.columns;
+  }
+  return std::string::npos;
+}
+
 void ExpectPageAgrees(const OriginalCase& c, const char* page,
                       const std::vector<std::string>& original,
                       const std::vector<std::string>& ours) {
   EXPECT_EQ(ours.size(), original.size()) << c.name << ": lines on the " << page << " page";
   for (size_t i = 0; i < std::min(ours.size(), original.size()); ++i) {
     if (Differing(c, original[i])) continue;
-    EXPECT_EQ(ours[i], original[i]) << c.name << ": " << page << " page, line " << i + 1;
+    const size_t columns = ComparedColumns(c, original[i]);
+    EXPECT_EQ(ours[i].substr(0, columns), original[i].substr(0, columns))
+        << c.name << ": " << page << " page, line " << i + 1;
   }
+}
+
+/// `page` without the lines of `c.ours_only`, each of which must be on it.
+std::vector<std::string> WithoutOursOnly(const OriginalCase& c, std::vector<std::string> page) {
+  for (const std::string& extra : c.ours_only) {
+    const auto at = std::find(page.begin(), page.end(), extra);
+    EXPECT_NE(at, page.end()) << c.name << ": our sheet lacks \"" << extra << "\"";
+    if (at != page.end()) page.erase(at);
+  }
+  return page;
 }
 
 class OriginalVariantsTest : public ::testing::TestWithParam<OriginalCase> {};
@@ -118,7 +162,7 @@ TEST_P(OriginalVariantsTest, SheetPrintsTheOriginalsPages) {
       testing::OriginalSummaryPages(CaseFile(c, "original-listing.txt"));
   const testing::SummaryPages ours =
       testing::SheetPages(report::FormatSummarySheet(r, cases.front().title, 1));
-  ExpectPageAgrees(c, "first", original.first, ours.first);
+  ExpectPageAgrees(c, "first", original.first, WithoutOursOnly(c, ours.first));
   ExpectPageAgrees(c, "last", original.last, ours.last);
 }
 
@@ -154,7 +198,7 @@ TEST(OriginalVariants, OptionDecksAreTheShippedOnes) {
         << name;
     ++compared;
   }
-  EXPECT_EQ(compared, 6);
+  EXPECT_EQ(compared, 7);
 }
 
 }  // namespace
