@@ -18,6 +18,15 @@ namespace {
 
 bool IsLinearCotangent(int alpc) { return alpc >= 18 && alpc <= 21; }
 
+/// Output 35, the total load in g: the yaw, axial (thrust + axial aerodynamic)
+/// and normal forces over the weight, root-summed (EQTNL 2431, 2446-2448).
+double TotalLoad_g(const AppliedForces& f, double weight_lb) {
+  const double yaw = f.yaw_aero_lb / weight_lb;
+  const double axial = (f.thrust_lb + f.axial_aero_lb) / weight_lb;
+  const double normal = f.normal_aero_lb / weight_lb;
+  return std::sqrt(yaw * yaw + axial * axial + normal * normal);
+}
+
 }  // namespace
 
 namespace {
@@ -353,6 +362,10 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   m_.previous_thrust_lb = forces.thrust_lb;
   m_.latest = angles;
   m_.last_mach = now_.mach;
+  // The largest total load of the booster return (EQTNL 2448-2451, SV(42)): at
+  // every evaluation, the integrator's intermediate stages and rejected steps too.
+  const double load_g = TotalLoad_g(forces, y[state::kWeight]);
+  if (in_.return_flight && load_g > m_.max_load_g) m_.max_load_g = load_g;
   if (!end_of_step) return true;
 
   // Table arguments out of range end the case only here, at the end of a step.
@@ -397,7 +410,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   z[32] = forces.thrust_lb / w;
   z[33] = z[28] / w;
   z[34] = std::sqrt(z[29] * z[29] + z[30] * z[30] + z[31] * z[31]);
-  z[35] = std::sqrt(z[29] * z[29] + z[33] * z[33] + z[31] * z[31]);
+  z[35] = load_g;
   z[36] = now_.air.pressure_psia;
   z[37] = now_.air.speed_of_sound_ft_per_s;
   z[38] = y[state::kVelocity] * now_.q_psf;
@@ -427,8 +440,6 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
       if (east < 0.0) z[65] = 360.0 - z[65];
     }
   }
-  // The largest total load of the booster return (EQTNL 2449-2451, SV(42)).
-  if (in_.return_flight && z[35] > m_.max_load_g) m_.max_load_g = z[35];
   z[92] = atmosphere::LogDynamicPressure(now_.q_psf, altitude, y[state::kVelocity]);
   // The optional groups: orbital elements, impact point, orbit targeting (ORB,
   // HANM); downrange, cross range, radar, vectors, target site (CRGF, WOUT, ZOUT).

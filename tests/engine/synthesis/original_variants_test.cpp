@@ -97,13 +97,11 @@ const std::vector<OriginalCase>& Cases() {
        {},
        {{"     TOTAL                          ", 62}},
        {"            (the vehicle total weight above includes the solids)"}},
-      // The integrated return's maximum loading differs (8.619 vs 8.702 g,
-      // 12.330 vs 12.436 g), and with blocks 3 and 4 the end altitude and the
-      // cruise fuel's last digit (open).
-      {"option-flyback5", {" NUMERICAL INTEGRATION, MAX. LOADING"}},
+      {"option-flyback5"},
+      // With blocks 3 and 4 the end altitude and the cruise fuel's last digit
+      // (open).
       {"option-flyback5-blocks34",
-       {" NUMERICAL INTEGRATION, MAX. LOADING",
-        "     ALTITUDE =", "     CRUISE FUEL =", "     FLYBACK FUEL ="}},
+       {"     ALTITUDE =", "     CRUISE FUEL =", "     FLYBACK FUEL ="}},
       // SALP(5) and PSIDT(5) differ in their 6th and 7th digits (open).
       {"option-orbit-target", {" SALP(5)  =", " PSIDT(5) ="}},
   };
