@@ -77,8 +77,14 @@ const std::vector<OriginalCase>& Cases() {
       {"booster-isp455-395"},     // booster IVACB/ISLB(1-2) = 455/395 s
       {"gis1-gamma6"},            // GIS 1 targets the staging flight-path angle, 6 deg
       // staging q 15 psf (EC1(1) = log10 15); the orbiter's entry and landing
-      // weights print 149202. where the original prints 149201. (open)
+      // weights print 149202. where the original prints 149201. (open): the
+      // original's WENTRY is 149201.49996, ours 149201.50006, 7e-10 apart. It
+      // comes from the angle conversions: the original divides by its input
+      // CNV2 = 57.29578 (8.5e-9 from 180/pi), we convert with pi/180
+      // (docs/equations-of-motion.md). Fed CNV1 = pi and CNV2 = 180/pi, the
+      // original prints our sheet to the character (staging-q15-exact-pi).
       {"staging-q15", {"     ENTRY   ", "     LANDING   "}},
+      {"staging-q15-exact-pi"},
       {"twd14-7-2g5"},      // orbiter axial-load limit 2.5 g in section 7
       {"lat34-azm100"},     // launch latitude 34.6 deg, azimuth 100 deg
       {"idvel29500"},       // IDVEL = 29,500 ft/s (four passes)
@@ -98,11 +104,27 @@ const std::vector<OriginalCase>& Cases() {
        {{"     TOTAL                          ", 62}},
        {"            (the vehicle total weight above includes the solids)"}},
       {"option-flyback5"},
-      // With blocks 3 and 4 the end altitude and the cruise fuel's last digit
-      // (open).
+      // With blocks 3 and 4 the end altitude (19954.2 vs 19953.1 ft) and the
+      // cruise fuel's last digit (open): block 4 extrapolates its glide-end
+      // altitude STGV(10) 40,000 ft from 60,000 ft with the slope of a 10 ft
+      // secant step, which magnifies the 1.6e-4 n.mi. (3e-7) by which the
+      // return's range differs at the same controls into 1 ft (19,959.8 vs
+      // 19,958.8 ft), within the block's tolerance. The range differs
+      // by the angle conversions (CNV2, as staging-q15 above): fed CNV1 = pi
+      // and CNV2 = 180/pi, the original prints our sheet to the character
+      // (flyback5-blocks34-exact-pi).
       {"option-flyback5-blocks34",
        {"     ALTITUDE =", "     CRUISE FUEL =", "     FLYBACK FUEL ="}},
-      // SALP(5) and PSIDT(5) differ in their 6th and 7th digits (open).
+      {"flyback5-blocks34-exact-pi"},
+      // SALP(5) and PSIDT(5) differ in their 6th and 7th digits (open). At
+      // block 2's first trajectory (the same controls) the ascent ends 0.015 ft
+      // lower and 4e-7 deg flatter than the original's (5e-8 relative, the size
+      // of the CNV2 differences), so outputs 101/102 differ by 0.018 ft and
+      // 4e-7 deg; the block's 2x2 steps, each stopping within the end-condition
+      // tolerances, carry that to 1.6e-6 in the converged SALP(5). The cause is
+      // not pinned down: our conversions switched to CNV2 = 57.29578 leave it,
+      // and the original fed CNV1 = pi, CNV2 = 180/pi fails this deck (NaN
+      // controls in block 2 of pass 1, no summary).
       {"option-orbit-target", {" SALP(5)  =", " PSIDT(5) ="}},
   };
   return cases;
