@@ -116,15 +116,17 @@ const std::vector<OriginalCase>& Cases() {
       {"option-flyback5-blocks34",
        {"     ALTITUDE =", "     CRUISE FUEL =", "     FLYBACK FUEL ="}},
       {"flyback5-blocks34-exact-pi"},
-      // SALP(5) and PSIDT(5) differ in their 6th and 7th digits (open). At
-      // block 2's first trajectory (the same controls) the ascent ends 0.015 ft
-      // lower and 4e-7 deg flatter than the original's (5e-8 relative, the size
-      // of the CNV2 differences), so outputs 101/102 differ by 0.018 ft and
-      // 4e-7 deg; the block's 2x2 steps, each stopping within the end-condition
-      // tolerances, carry that to 1.6e-6 in the converged SALP(5). The cause is
-      // not pinned down: our conversions switched to CNV2 = 57.29578 leave it,
-      // and the original fed CNV1 = pi, CNV2 = 180/pi fails this deck (NaN
-      // controls in block 2 of pass 1, no summary).
+      // SALP(5) and PSIDT(5) differ in their 6th and 7th digits (open), from
+      // rounding that cannot be reproduced: with TRANOM = 0 the target
+      // flight-path angle is acos(v_aT r_aT / (v_T r_T)) of a ratio that is 1
+      // in exact arithmetic. Rounding leaves it 1 or 1 -+ 2.2e-16, and
+      // acos(1 - 2.2e-16) is 1.2e-6 deg: on some of block 2's trajectories the
+      // original's ratio is 1 - 2.2e-16 where ours is 1, so output 102 carries
+      // up to 1.2e-6 deg of rounding noise, which the block's 2x2 steps pass
+      // into the converged controls. With the same pi in both (the original
+      // fed CNV1 = pi, CNV2 = 180/pi, QARG's constants exact and our clamp on
+      // that ACOS, without which it fails this deck) SALP(5) still differs in
+      // its 7th digit (-8.037747 vs -8.037749) and PSIDT(5) agrees.
       {"option-orbit-target", {" SALP(5)  =", " PSIDT(5) ="}},
   };
   return cases;
