@@ -1,6 +1,7 @@
 #include "engine/model/parameter_registry.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cctype>
 #include <charconv>
 #include <stdexcept>
@@ -115,19 +116,24 @@ std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::str
             c_default = table.Column("default"), c_unit = table.Column("unit"),
             c_use = table.Column("use"), c_desc = table.Column("description");
   std::vector<ParameterSpec> specs;
+  specs.reserve(table.rows.size());
   bool needs_atmosphere = false;
+  // Read at every start of the program: the table's strings are moved, not
+  // copied, into the specs.
   for (size_t r = 0; r < table.rows.size(); ++r) {
-    const auto& row = table.rows[r];
-    auto cell = [&](int c) -> const std::string& { return row[static_cast<size_t>(c)]; };
+    auto& row = table.rows[r];
+    auto cell = [&](int c) -> std::string& { return row[static_cast<size_t>(c)]; };
     const std::string context = std::string(file) + " row " + std::to_string(r + 2);
     const std::string& name = cell(c_name);
     size_t paren = name.find('(');
     if (paren != std::string::npos) {
       // Element row: "C(103)" refines one element of an array declared above.
       std::string base = name.substr(0, paren);
-      auto it = std::find_if(specs.begin(), specs.end(),
-                             [&](const ParameterSpec& s) { return s.name == base; });
-      if (it == specs.end()) throw std::runtime_error(context + ": element before its array");
+      // Its array is nearly always the row just above: search from the back.
+      auto back = std::find_if(specs.rbegin(), specs.rend(),
+                               [&](const ParameterSpec& s) { return s.name == base; });
+      if (back == specs.rend()) throw std::runtime_error(context + ": element before its array");
+      auto it = std::prev(back.base());
       std::vector<int> subs;
       std::string_view inner(name);
       inner = inner.substr(paren + 1, inner.size() - paren - 2);
@@ -143,8 +149,8 @@ std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::str
       ElementNote note;
       note.flat_index = *flat;
       note.use = ParseUse(cell(c_use), context);
-      note.unit = cell(c_unit).empty() ? it->unit : cell(c_unit);
-      note.description = cell(c_desc);
+      note.unit = cell(c_unit).empty() ? it->unit : std::move(cell(c_unit));
+      note.description = std::move(cell(c_desc));
       it->element_notes.push_back(std::move(note));
       continue;
     }
@@ -158,13 +164,13 @@ std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::str
       pos = end + 1;
     }
     spec.extents = ParseExtents(cell(c_dims), context);
-    spec.subscripts = cell(c_subs);
+    spec.subscripts = std::move(cell(c_subs));
     if (!cell(c_code).empty() && cell(c_code) != "none")
       spec.code = ParseInt(cell(c_code), context);
-    spec.internal = cell(c_internal);
-    spec.unit = cell(c_unit);
+    spec.internal = std::move(cell(c_internal));
+    spec.unit = std::move(cell(c_unit));
     spec.use = ParseUse(cell(c_use), context);
-    spec.description = cell(c_desc);
+    spec.description = std::move(cell(c_desc));
     if (cell(c_default).rfind("see atmosphere", 0) == 0) {
       spec.defaults.assign(static_cast<size_t>(spec.element_count()), 0.0);
       needs_atmosphere = true;

@@ -1,5 +1,6 @@
 #include "engine/model/text_table.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace sssp::model {
@@ -13,12 +14,16 @@ int TextTable::Column(std::string_view name) const {
 
 TextTable ParseCsv(std::string_view text, std::string_view source) {
   TextTable table;
+  const auto lines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+  table.rows.reserve(lines);
+  table.row_lines.reserve(lines);
   size_t pos = 0;
   int line = 0;
   while (pos < text.size()) {
     ++line;
     const int row_line = line;
     std::vector<std::string> cells;
+    cells.reserve(table.header.empty() ? 16 : table.header.size());
     std::string cell;
     bool quoted = false;
     bool any = false;
@@ -33,12 +38,26 @@ TextTable ParseCsv(std::string_view text, std::string_view source) {
             quoted = false;
           }
         } else {
-          if (c == '\n') ++line;
-          cell += c;
+          const size_t end = text.find('"', pos);
+          const size_t stop = end == std::string_view::npos ? text.size() : end;
+          const std::string_view run = text.substr(pos, stop - pos);
+          for (char r : run) line += r == '\n' ? 1 : 0;
+          cell += run;
+          pos = stop - 1;
         }
         continue;
       }
-      if (c == '"') {
+      if (c != '"' && c != ',' && c != '\n' && c != '\r') {
+        // A run of plain characters is appended at once (the tables are
+        // read at every start, so this loop is the program's start-up).
+        size_t stop = pos + 1;
+        while (stop < text.size() && text[stop] != ',' && text[stop] != '\n' &&
+               text[stop] != '\r' && text[stop] != '"')
+          ++stop;
+        cell.append(text.data() + pos, stop - pos);
+        pos = stop - 1;
+        any = true;
+      } else if (c == '"') {
         quoted = true;
         any = true;
       } else if (c == ',') {
@@ -48,9 +67,6 @@ TextTable ParseCsv(std::string_view text, std::string_view source) {
       } else if (c == '\n') {
         ++pos;
         break;
-      } else if (c != '\r') {
-        cell += c;
-        any = true;
       }
     }
     if (quoted) {
