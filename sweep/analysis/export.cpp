@@ -23,7 +23,7 @@ std::vector<Column> ExportColumns(const StudyInfo& info) {
                                  {"role", "role", Kind::kText},
                                  {"role_variable", "role_variable", Kind::kText}};
   for (const std::string& v : info.variables) columns.push_back({v, v, Kind::kReal});
-  for (const char* text : {"status", "failure_code", "failure_message"})
+  for (const char* text : {"status", "failure_code", "failure_message", "notes"})
     columns.push_back({text, text, Kind::kText});
   for (const char* counter : {"iterations", "rhs_evaluations", "integration_steps"})
     columns.push_back({counter, counter, Kind::kInteger});

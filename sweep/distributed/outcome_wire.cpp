@@ -39,6 +39,7 @@ std::string EncodeReport(const WorkerReport& report) {
                    {"rhs_evaluations", o.result.rhs_evaluations},
                    {"integration_steps", o.result.integration_steps},
                    {"wall_s", EncodeNumber(o.wall_s)},
+                   {"notes", o.result.notes},
                    {"metrics", metrics}});
   }
   return nlohmann::json{{"wants_chunk", report.wants_chunk},
@@ -68,6 +69,7 @@ WorkerReport DecodeReport(std::string_view text) {
       o.result.rhs_evaluations = j.at("rhs_evaluations").get<std::int64_t>();
       o.result.integration_steps = j.at("integration_steps").get<std::int64_t>();
       o.wall_s = DecodeNumber(j.at("wall_s"));
+      o.result.notes = j.at("notes").get<std::vector<std::string>>();
       for (const auto& m : j.at("metrics")) {
         if (!m.is_array() || m.size() != 2) throw WireError("report: a metric is not [name, value]");
         o.result.metrics.push_back({m.at(0).get<std::string>(), DecodeNumber(m.at(1))});

@@ -87,7 +87,8 @@ Study StoredStudy(const Input& in) {
 std::int64_t CopyFinished(Input& in, ResultsStore& out, std::int64_t study_id) {
   std::string sql =
       "SELECT case_index, identity, status, COALESCE(failure_code, ''),"
-      " COALESCE(failure_message, ''), iterations, rhs_evaluations, integration_steps, wall_s";
+      " COALESCE(failure_message, ''), iterations, rhs_evaluations, integration_steps, wall_s,"
+      " COALESCE(notes, '')";
   for (const auto& [metric, column] : in.info.metric_columns)
     sql += ", " + QuotedIdentifier(column);
   sql += " FROM " + QuotedIdentifier(in.info.table) +
@@ -109,10 +110,18 @@ std::int64_t CopyFinished(Input& in, ResultsStore& out, std::int64_t study_id) {
     o.result.rhs_evaluations = select.Int(6);
     o.result.integration_steps = select.Int(7);
     o.wall_s = select.Double(8);
+    // The notes are stored one per line.
+    const std::string notes = select.Text(9);
+    for (size_t at = 0; at < notes.size();) {
+      size_t next = notes.find('\n', at);
+      if (next == std::string::npos) next = notes.size();
+      o.result.notes.push_back(notes.substr(at, next - at));
+      at = next + 1;
+    }
     // Every metric column; a NULL (a non-finite number) as NaN, which is
     // stored as NULL again: the merged table has a one-machine run's columns.
     for (size_t k = 0; k < in.info.metric_columns.size(); ++k) {
-      const int column = static_cast<int>(9 + k);
+      const int column = static_cast<int>(10 + k);
       o.result.metrics.push_back({in.info.metric_columns[k].first,
                                   select.IsNull(column) ? std::numeric_limits<double>::quiet_NaN()
                                                         : select.Double(column)});

@@ -219,6 +219,9 @@ void ResultsStore::Open(bool writable) {
   // WAL with synchronous NORMAL: a commit survives a crash of the process
   // (the tests kill it with SIGKILL); only a power loss may drop the last ones.
   db_->Exec("PRAGMA synchronous = NORMAL");
+  // After a checkpoint the WAL file is cut back to 64 MiB: a registration of
+  // a million cases writes its whole table through the WAL in one transaction.
+  db_->Exec("PRAGMA journal_size_limit = 67108864");
   db_->Exec("PRAGMA foreign_keys = ON");
   if (version == 1) ConvertSchema1(*db_);
   db_->Exec(std::string(ResultsSchemaSql()));
@@ -641,9 +644,9 @@ void ResultsStore::Write(std::int64_t study_id, const CaseOutcome& outcome) {
     std::string sql = "UPDATE " + QuotedIdentifier(w.table) +
                       " SET status = ?3, failure_code = ?4, failure_message = ?5,"
                       " iterations = ?6, rhs_evaluations = ?7, integration_steps = ?8,"
-                      " wall_s = ?9, claim = NULL";
+                      " wall_s = ?9, notes = ?10, claim = NULL";
     for (size_t i = 0; i < w.metric_columns.size(); ++i)
-      sql += ", " + QuotedIdentifier(w.metric_columns[i]) + " = ?" + std::to_string(10 + i);
+      sql += ", " + QuotedIdentifier(w.metric_columns[i]) + " = ?" + std::to_string(11 + i);
     sql += " WHERE case_index = ?1 AND identity = ?2 AND status = 'pending'";
     w.update = std::make_unique<Statement>(*db_, sql);
   }
@@ -659,7 +662,14 @@ void ResultsStore::Write(std::int64_t study_id, const CaseOutcome& outcome) {
   }
   u.Bind(6, r.iterations).Bind(7, r.rhs_evaluations).Bind(8, r.integration_steps);
   u.Bind(9, outcome.wall_s);
-  for (size_t i = 0; i < w.values.size(); ++i) u.Bind(static_cast<int>(10 + i), w.values[i]);
+  if (r.notes.empty()) {
+    u.BindNull(10);
+  } else {
+    std::string notes;
+    for (const std::string& note : r.notes) notes += (notes.empty() ? "" : "\n") + note;
+    u.Bind(10, notes);
+  }
+  for (size_t i = 0; i < w.values.size(); ++i) u.Bind(static_cast<int>(11 + i), w.values[i]);
   u.Run();
   if (db_->Changes() > 0)
     ++in_transaction_cases_;

@@ -156,8 +156,8 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
 const std::vector<std::string>& StudyTableFixedColumns() {
   static const std::vector<std::string> columns = {
       "case_index",      "identity",        "role",       "role_variable",   "status",
-      "failure_code",    "failure_message", "iterations", "rhs_evaluations", "integration_steps",
-      "wall_s",          "inputs",          "claim"};
+      "failure_code",    "failure_message", "notes",      "iterations",      "rhs_evaluations",
+      "integration_steps", "wall_s",        "inputs",     "claim"};
   return columns;
 }
 
@@ -200,6 +200,7 @@ void CreateStudyTable(Connection& db, const std::string& table,
   for (const std::string& v : variables) sql += ", " + QuotedIdentifier(v) + " REAL";
   sql +=
       ", status TEXT NOT NULL DEFAULT 'pending', failure_code TEXT, failure_message TEXT,"
+      " notes TEXT,"
       " iterations INTEGER, rhs_evaluations INTEGER, integration_steps INTEGER, wall_s REAL,"
       " inputs TEXT, claim INTEGER)";
   db.Exec(sql);

@@ -34,6 +34,7 @@ TEST(OutcomeWire, EveryFieldAndEveryNumberReadsBackExactly) {
                            {"tiny", std::numeric_limits<double>::denorm_min()},
                            {"negative_zero", -0.0}};
   failed.wall_s = 0.1 + 0.2;
+  failed.result.notes = {"first booster sizing: no flyback fuel term", "a \"quoted\", second note"};
   CaseOutcome converged;
   converged.identity = "1";
   report.outcomes = {failed, converged};
@@ -52,6 +53,7 @@ TEST(OutcomeWire, EveryFieldAndEveryNumberReadsBackExactly) {
   EXPECT_EQ(o.result.rhs_evaluations, 123456789012);
   EXPECT_EQ(o.result.integration_steps, 98765);
   EXPECT_EQ(Bits(o.wall_s), Bits(failed.wall_s));
+  EXPECT_EQ(o.result.notes, failed.result.notes);
   ASSERT_EQ(o.result.metrics.size(), failed.result.metrics.size());
   for (size_t i = 0; i < o.result.metrics.size(); ++i) {
     EXPECT_EQ(o.result.metrics[i].name, failed.result.metrics[i].name);
@@ -72,7 +74,7 @@ TEST(OutcomeWire, AnythingElseIsAWireError) {
   EXPECT_THROW(DecodeReport(R"({"wants_chunk":true,"stopping":false,"done":false,"threads":1,)"
                             R"("outcomes":[{"identity":"a","failure_code":"","message":"",)"
                             R"("iterations":0,"rhs_evaluations":0,"integration_steps":0,)"
-                            R"("wall_s":0,"metrics":[["x",null]]}]})"),
+                            R"("wall_s":0,"notes":[],"metrics":[["x",null]]}]})"),
                WireError);
   EXPECT_THROW(DecodeReport(R"({"wants_chunk":true,"stopping":false,"done":false,"threads":1,)"
                             R"("outcomes":{}})"),

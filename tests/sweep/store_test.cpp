@@ -125,6 +125,7 @@ TEST(StudyRunner, FailuresAndExceptionsAreStoredWithTheirCodes) {
       synthesis::CaseResult r;
       r.failure_code = "synthesis_iterations_exhausted";
       r.message = "no";
+      r.notes = {"a note", "and a second"};
       r.metrics.push_back({"partial_lb", 1.0});
       return r;
     }
@@ -140,6 +141,9 @@ TEST(StudyRunner, FailuresAndExceptionsAreStoredWithTheirCodes) {
   EXPECT_EQ(r.One("SELECT COUNT(*) FROM study_gtsm WHERE status = 'converged'"), "7");
   EXPECT_EQ(r.One("SELECT status FROM study_gtsm WHERE case_index = 8"), "failed");
   EXPECT_NE(r.One("SELECT partial_lb FROM study_gtsm WHERE case_index = 8"), "NULL");
+  // A result's notes (where the engine parts from the original) are stored, one per line.
+  EXPECT_EQ(r.One("SELECT notes FROM study_gtsm WHERE case_index = 8"), "a note\nand a second");
+  EXPECT_EQ(r.One("SELECT COUNT(*) FROM study_gtsm WHERE notes IS NOT NULL"), "1");
 }
 
 TEST(StudyRunner, AStudyWhoseEveryCaseFailsFinishes) {
