@@ -13,9 +13,15 @@ namespace sssp::sweep {
 
 class OutcomeQueue {
  public:
+  /// At most `capacity` outcomes wait: a worker that finds it full waits for
+  /// the reader, so that a writer slower than the evaluation (a fast
+  /// evaluator on many cores) bounds the memory instead of growing it.
+  explicit OutcomeQueue(size_t capacity = 4096) : capacity_(capacity) {}
+
   void Push(CaseOutcome outcome) {
     {
-      std::lock_guard<std::mutex> lock(mutex_);
+      std::unique_lock<std::mutex> lock(mutex_);
+      room_.wait(lock, [&] { return closed_ || queue_.size() < capacity_; });
       queue_.push_back(std::move(outcome));
     }
     ready_.notify_one();
@@ -26,6 +32,7 @@ class OutcomeQueue {
       closed_ = true;
     }
     ready_.notify_one();
+    room_.notify_all();
   }
   /// Waits up to `wait` for outcomes and moves them all into `out` (which it
   /// replaces); returns false once closed and drained.
@@ -34,13 +41,17 @@ class OutcomeQueue {
     ready_.wait_for(lock, wait, [&] { return closed_ || !queue_.empty(); });
     out.clear();
     out.swap(queue_);
-    return !(closed_ && out.empty());
+    const bool open = !(closed_ && out.empty());
+    lock.unlock();
+    room_.notify_all();
+    return open;
   }
 
  private:
   std::mutex mutex_;
-  std::condition_variable ready_;
+  std::condition_variable ready_, room_;
   std::deque<CaseOutcome> queue_;
+  size_t capacity_;
   bool closed_ = false;
 };
 
