@@ -20,7 +20,7 @@ sssp_test(input_test
 sssp_test(sweep_test
   SOURCES sweep/case_identity_test.cpp sweep/study_test.cpp sweep/store_test.cpp
           sweep/outcome_wire_test.cpp
-          sweep/store_schema_test.cpp
+          sweep/store_schema_test.cpp sweep/thread_sanitizer_scope.cpp
   LIBS sssp_sweep LABELS unit)
 sssp_test(sweep_cli_test
   SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp sweep/shard_test.cpp
