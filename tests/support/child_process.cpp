@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/test_paths.h"
+
 extern char** environ;
 
 namespace sssp::testing {
@@ -86,6 +88,20 @@ std::string EnvironmentOf(pid_t pid, const std::string& name) {
     if (entry.compare(0, name.size() + 1, name + "=") == 0) return entry.substr(name.size() + 1);
   }
   return "";
+}
+
+std::filesystem::path WriteSlowStudy(const std::filesystem::path& dir, const std::string& file,
+                                     int count, const std::string& name) {
+  const auto path = dir / file;
+  std::ofstream(path) << R"j({"name": ")j" << name << R"j(", "base": ")j"
+                      << (SourceDir() / "studies" / "decks" / "gtsm-single-stage.deck").string()
+                      << R"j(", "mode": "trajectory",
+      "fixed": {"trajectory.HMIN(1..4)": 0.0001, "trajectory.TOL3(1..4)": 0.00001,
+                "trajectory.HTL3(1..4)": 0.000001, "trajectory.XOUT(1..4)": 1000},
+      "variables": [{"name": "rate", "parameter": "trajectory.PSIDT(2)",
+                     "range": {"from": 0.3, "to": 0.7, "count": )j"
+                      << count << R"j(}}], "design": {"type": "grid"}})j";
+  return path;
 }
 
 }  // namespace sssp::testing

@@ -25,6 +25,12 @@ bool WaitUntilStored(pid_t pid, const std::filesystem::path& db, int stored, int
 /// The children of `parent` (from /proc).
 std::vector<pid_t> ChildrenOf(pid_t parent);
 
+/// Writes `dir`/`file`: a trajectory-mode grid study named `name` of `count`
+/// cases on the single-stage deck, with tolerances tight enough that a run
+/// of it lasts long enough to be killed or signalled mid-way.
+std::filesystem::path WriteSlowStudy(const std::filesystem::path& dir, const std::string& file,
+                                     int count, const std::string& name);
+
 /// The value of `name` in the environment of process `pid` ("" when absent).
 std::string EnvironmentOf(pid_t pid, const std::string& name);
 

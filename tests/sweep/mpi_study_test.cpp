@@ -81,20 +81,9 @@ std::string StoredWithoutMetrics(const std::filesystem::path& db) {
   return Count(db, "status = 'converged' AND \"" + column + "\" IS NULL");
 }
 
-// A trajectory-mode study of `count` cases on the single-stage deck, with
-// tight tolerances so that each case takes long enough for a run to be cut.
 std::filesystem::path WriteSlowStudy(const std::filesystem::path& dir, const std::string& file,
-                                     int count, const std::string& name = "gtsm-mpi") {
-  const auto path = dir / file;
-  std::ofstream(path) << R"j({"name": ")j" << name << R"j(", "base": ")j"
-                      << (SourceDir() / "studies" / "decks" / "gtsm-single-stage.deck").string()
-                      << R"j(", "mode": "trajectory",
-      "fixed": {"trajectory.HMIN(1..4)": 0.0001, "trajectory.TOL3(1..4)": 0.00001,
-                "trajectory.HTL3(1..4)": 0.000001, "trajectory.XOUT(1..4)": 1000},
-      "variables": [{"name": "rate", "parameter": "trajectory.PSIDT(2)",
-                     "range": {"from": 0.3, "to": 0.7, "count": )j"
-                      << count << R"j(}}], "design": {"type": "grid"}})j";
-  return path;
+                                     int count) {
+  return testing::WriteSlowStudy(dir, file, count, "gtsm-mpi");
 }
 
 // Starts mpirun with `ranks` ranks of sssp-mpi on `study` and `db`.

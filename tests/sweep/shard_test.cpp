@@ -51,20 +51,9 @@ TEST(Shard, ParsesIOfNAndPartitionsByCaseIndex) {
   EXPECT_TRUE((Shard{1, 1}.Holds(12345)));
 }
 
-// A trajectory study of `count` cases with tight tolerances, so that a run
-// lasts long enough to be killed.
 std::filesystem::path WriteStudy(const std::filesystem::path& dir, const std::string& file,
                                  int count) {
-  const auto path = dir / file;
-  std::ofstream(path) << R"j({"name": "gtsm-shards", "base": ")j"
-                      << (SourceDir() / "studies" / "decks" / "gtsm-single-stage.deck").string()
-                      << R"j(", "mode": "trajectory",
-      "fixed": {"trajectory.HMIN(1..4)": 0.0001, "trajectory.TOL3(1..4)": 0.00001,
-                "trajectory.HTL3(1..4)": 0.000001, "trajectory.XOUT(1..4)": 1000},
-      "variables": [{"name": "rate", "parameter": "trajectory.PSIDT(2)",
-                     "range": {"from": 0.3, "to": 0.7, "count": )j"
-                      << count << R"j(}}], "design": {"type": "grid"}})j";
-  return path;
+  return testing::WriteSlowStudy(dir, file, count, "gtsm-shards");
 }
 
 std::string Sssp(const std::string& args) { return CliPath().string() + " " + args + " 2>&1"; }
