@@ -556,7 +556,10 @@ std::vector<PendingCase> ResultsStore::PendingCases(std::int64_t study_id,
   Statement select(*db_, "SELECT case_index, identity, COALESCE(role, ''), role_variable,"
                          " COALESCE(inputs, '') FROM " +
                              QuotedIdentifier(w.table) +
-                             " WHERE status = 'pending' AND case_index > ?1"
+                             // "+status": walk the table in case_index order from
+                             // the cursor (the status index would sort every pending
+                             // row for each piece: quadratic in the study's size).
+                             " WHERE +status = 'pending' AND case_index > ?1"
                              " ORDER BY case_index LIMIT ?2");
   select.Bind(1, after_index).Bind(2, max_cases);
   return ReadPending(select, *InfoById(study_id));
@@ -808,7 +811,9 @@ std::vector<PendingCase> ResultsStore::ClaimPending(std::int64_t study_id, std::
     Statement select(*db_, "SELECT case_index, identity, COALESCE(role, ''), role_variable,"
                            " COALESCE(inputs, '') FROM " +
                                QuotedIdentifier(w.table) +
-                               " WHERE status = 'pending' AND case_index > ?1 AND (" + held +
+                               // "+status": in case_index order from the cursor, as in
+                               // PendingCases.
+                               " WHERE +status = 'pending' AND case_index > ?1 AND (" + held +
                                ") ORDER BY case_index LIMIT ?2");
     select.Bind(1, after_index).Bind(2, max_cases);
     Statement claim(*db_, "UPDATE " + QuotedIdentifier(w.table) +
