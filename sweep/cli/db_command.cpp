@@ -20,24 +20,25 @@ std::string FirstFew(const std::vector<std::int64_t>& indexes) {
   return out;
 }
 
+std::string MergeFooter() {
+  return cli::HelpFooter(
+      "sssp db merge results.sqlite shard-*.sqlite",
+      {cli::kExitBadInput, cli::kExitNotConverged, cli::kExitInterrupted, cli::kExitDatabase},
+      "some case is in no shard (a shard died): rerun that shard, then merge again");
+}
+
 }  // namespace
 
 DbCommand::DbCommand(CLI::App& app) {
   db_ = app.add_subcommand("db", "Work on results databases");
   db_->require_subcommand(1);
-  db_->footer(cli::HelpFooter(
-      "sssp db merge results.sqlite shard-*.sqlite",
-      {cli::kExitBadInput, cli::kExitNotConverged, cli::kExitInterrupted, cli::kExitDatabase},
-      "some case is in no shard (a shard died): rerun that shard, then merge again"));
+  db_->footer(MergeFooter());
   merge_ = db_->add_subcommand(
       "merge", "Join the shard databases of one study (sssp study run --shard I/N) into OUT");
   merge_->add_option("OUT", out_, "Merged database (created when absent; merging again is safe)")
       ->required();
   merge_->add_option("SHARDS", shards_, "Shard databases")->required();
-  merge_->footer(cli::HelpFooter(
-      "sssp db merge results.sqlite shard-*.sqlite",
-      {cli::kExitBadInput, cli::kExitNotConverged, cli::kExitInterrupted, cli::kExitDatabase},
-      "some case is in no shard (a shard died): rerun that shard, then merge again"));
+  merge_->footer(MergeFooter());
 }
 
 bool DbCommand::parsed() const { return db_->parsed(); }
