@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(sssp VERSION 0.1.0 LANGUAGES CXX)
+project(sssp VERSION 0.2.0 LANGUAGES CXX)
 
 # Space Shuttle Synthesis Program, rebuilt as a design-space sweep service.
 # Every dependency comes from Debian packages through find_package: nothing is
