@@ -166,7 +166,6 @@ MergeResult MergeShards(const std::filesystem::path& out_path,
                        ", not the stored " + inputs.front().key.digest);
   }
   result.total = before->total;
-  result.already = before->converged + before->failed;
 
   std::vector<ResultsStore::MergedSource> sources;
   for (Input& in : inputs) {

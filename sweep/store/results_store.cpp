@@ -63,6 +63,16 @@ model::CaseInput ParseStoredCase(const std::string& text, const std::string& whe
 
 // The rows of a pending-case query: case_index, identity, role,
 // role_variable, inputs.
+// Up to ?2 pending cases after case_index ?1 that satisfy `also`, in
+// case_index order. "+status" keeps SQLite walking the table from the cursor:
+// with the status index it would sort every pending row for each piece,
+// quadratic in the study's size.
+std::string PendingSql(const std::string& table, const std::string& also) {
+  return "SELECT case_index, identity, COALESCE(role, ''), role_variable, COALESCE(inputs, '')"
+         " FROM " + QuotedIdentifier(table) + " WHERE +status = 'pending' AND case_index > ?1"
+         " AND (" + also + ") ORDER BY case_index LIMIT ?2";
+}
+
 std::vector<PendingCase> ReadPending(Statement& select, const StudyInfo& info) {
   std::vector<PendingCase> out;
   while (select.Step()) {
@@ -553,14 +563,7 @@ void ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool
 std::vector<PendingCase> ResultsStore::PendingCases(std::int64_t study_id,
                                                     std::int64_t after_index, int max_cases) {
   StudyWriter& w = WriterFor(study_id);
-  Statement select(*db_, "SELECT case_index, identity, COALESCE(role, ''), role_variable,"
-                         " COALESCE(inputs, '') FROM " +
-                             QuotedIdentifier(w.table) +
-                             // "+status": walk the table in case_index order from
-                             // the cursor (the status index would sort every pending
-                             // row for each piece: quadratic in the study's size).
-                             " WHERE +status = 'pending' AND case_index > ?1"
-                             " ORDER BY case_index LIMIT ?2");
+  Statement select(*db_, PendingSql(w.table, "1"));
   select.Bind(1, after_index).Bind(2, max_cases);
   return ReadPending(select, *InfoById(study_id));
 }
@@ -808,13 +811,7 @@ std::vector<PendingCase> ResultsStore::ClaimPending(std::int64_t study_id, std::
       if (id != writer_id) live += ", " + std::to_string(id);
     }
     const std::string held = "claim IS NULL OR claim NOT IN (" + live + ")";
-    Statement select(*db_, "SELECT case_index, identity, COALESCE(role, ''), role_variable,"
-                           " COALESCE(inputs, '') FROM " +
-                               QuotedIdentifier(w.table) +
-                               // "+status": in case_index order from the cursor, as in
-                               // PendingCases.
-                               " WHERE +status = 'pending' AND case_index > ?1 AND (" + held +
-                               ") ORDER BY case_index LIMIT ?2");
+    Statement select(*db_, PendingSql(w.table, held));
     select.Bind(1, after_index).Bind(2, max_cases);
     Statement claim(*db_, "UPDATE " + QuotedIdentifier(w.table) +
                               " SET claim = ?2 WHERE case_index = ?1");

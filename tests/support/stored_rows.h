@@ -8,7 +8,15 @@
 #include <string>
 #include <vector>
 
+struct sqlite3;
+
 namespace sssp::testing {
+
+/// The rows of `sql` on an open connection, NULL as "NULL" and a REAL as the
+/// decimal of its 64 bits (so that comparisons are bit for bit). A statement
+/// that does not prepare gives no rows and SQLite's message in *error.
+std::vector<std::vector<std::string>> RowsOf(sqlite3* db, const std::string& sql,
+                                             std::string* error);
 
 /// The compared columns of `table`, in the table's order (every column but wall_s).
 std::vector<std::string> ComparedColumns(const std::filesystem::path& db, const std::string& table);

@@ -5,7 +5,6 @@
 #include <sqlite3.h>
 
 #include <atomic>
-#include <cstring>
 #include <map>
 #include <thread>
 
@@ -53,27 +52,9 @@ class Reader {
   }
   ~Reader() { sqlite3_close(db_); }
   std::vector<std::vector<std::string>> Rows(const std::string& sql) {
-    std::vector<std::vector<std::string>> rows;
-    sqlite3_stmt* stmt = nullptr;
-    EXPECT_EQ(sqlite3_prepare_v2(db_, sql.c_str(), -1, &stmt, nullptr), SQLITE_OK)
-        << sqlite3_errmsg(db_);
-    while (stmt && sqlite3_step(stmt) == SQLITE_ROW) {
-      std::vector<std::string> row;
-      for (int i = 0; i < sqlite3_column_count(stmt); ++i) {
-        const unsigned char* t = sqlite3_column_text(stmt, i);
-        if (sqlite3_column_type(stmt, i) == SQLITE_FLOAT) {
-          // Exact bits, so that comparisons are bit for bit.
-          const double v = sqlite3_column_double(stmt, i);
-          std::uint64_t bits;
-          std::memcpy(&bits, &v, sizeof bits);
-          row.push_back(std::to_string(bits));
-        } else {
-          row.push_back(t ? reinterpret_cast<const char*>(t) : "NULL");
-        }
-      }
-      rows.push_back(std::move(row));
-    }
-    sqlite3_finalize(stmt);
+    std::string error;
+    auto rows = testing::RowsOf(db_, sql, &error);
+    EXPECT_EQ(error, "") << sql;
     return rows;
   }
   std::string One(const std::string& sql) {
