@@ -1,17 +1,37 @@
 # sssp_engine: the SSSP engine library (input, case model, and the physics as it lands).
 sssp_embed_text(SSSP_EMBEDDED_TABLES sssp::model
+  ${CMAKE_CURRENT_SOURCE_DIR}/synthesis/flyback-range-tables.csv)
+
+# The parameter tables are parsed when the engine is built, by a generator
+# that uses the engine's own table reader, and compiled in as constant arrays
+# (engine/model/compiled_parameters.h): a start of the program parses nothing.
+set(SSSP_PARAMETER_TABLES
   ${CMAKE_CURRENT_SOURCE_DIR}/model/parameters_data1.csv
   ${CMAKE_CURRENT_SOURCE_DIR}/model/parameters_data2.csv
   ${CMAKE_CURRENT_SOURCE_DIR}/model/parameters_data3.csv
-  ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere/patrick-1963-atmosphere.csv
-  ${CMAKE_CURRENT_SOURCE_DIR}/synthesis/flyback-range-tables.csv)
+  ${CMAKE_CURRENT_SOURCE_DIR}/atmosphere/patrick-1963-atmosphere.csv)
+set(SSSP_PARAMETER_READER_SOURCES
+  model/text_table.cpp
+  model/parameter_spec.cpp
+  model/parameter_table_reader.cpp)
+add_executable(sssp_parameter_table_gen model/parameter_table_gen.cpp
+                                        ${SSSP_PARAMETER_READER_SOURCES})
+target_include_directories(sssp_parameter_table_gen PRIVATE ${PROJECT_SOURCE_DIR})
+set(SSSP_COMPILED_PARAMETERS ${CMAKE_CURRENT_BINARY_DIR}/sssp_compiled_parameters.cpp)
+add_custom_command(
+  OUTPUT ${SSSP_COMPILED_PARAMETERS}
+  COMMAND sssp_parameter_table_gen ${SSSP_COMPILED_PARAMETERS} ${SSSP_PARAMETER_TABLES}
+  DEPENDS sssp_parameter_table_gen ${SSSP_PARAMETER_TABLES}
+  COMMENT "Compiling the parameter tables"
+  VERBATIM)
 
 # sssp_engine_input: the case model and its input formats (the parameter
 # table, decks, NAMELIST, JSON). sssp_engine: that and the physics. The
 # readers, and their fuzz targets, need only the first.
 add_library(sssp_engine_input
   ${SSSP_EMBEDDED_TABLES}
-  model/text_table.cpp
+  ${SSSP_COMPILED_PARAMETERS}
+  ${SSSP_PARAMETER_READER_SOURCES}
   model/parameter_registry.cpp
   model/case_input.cpp
   model/validation.cpp

@@ -9,9 +9,16 @@ target_compile_definitions(sssp_test_support PUBLIC
   SSSP_CLI_PATH="$<TARGET_FILE:sssp>")
 add_dependencies(sssp_test_support sssp)
 
+# The parameter tables as text, for the test that holds the compiled tables
+# equal to a parse of them.
+sssp_embed_text(SSSP_TEST_PARAMETER_TABLES sssp::testing::tables
+  ${PROJECT_SOURCE_DIR}/engine/model/parameters_data1.csv
+  ${PROJECT_SOURCE_DIR}/engine/model/parameters_data2.csv
+  ${PROJECT_SOURCE_DIR}/engine/model/parameters_data3.csv
+  ${PROJECT_SOURCE_DIR}/engine/atmosphere/patrick-1963-atmosphere.csv)
 sssp_test(model_test
   SOURCES engine/model/parameter_registry_test.cpp engine/model/case_input_test.cpp
-          engine/model/validation_test.cpp
+          engine/model/validation_test.cpp ${SSSP_TEST_PARAMETER_TABLES}
   LIBS sssp_engine LABELS unit)
 sssp_test(input_test
   SOURCES engine/input/namelist_test.cpp engine/input/deck_test.cpp

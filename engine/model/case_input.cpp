@@ -2,16 +2,16 @@
 
 #include <stdexcept>
 
+#include "engine/model/compiled_parameters.h"
+
 namespace sssp::model {
 
 ParameterSet::ParameterSet(Block block) : block_(block) { ResetToDefaults(); }
 
 void ParameterSet::ResetToDefaults() {
-  const ParameterRegistry& registry = ParameterRegistry::Get();
-  values_.assign(static_cast<size_t>(registry.StorageSize(block_)), 0.0);
-  for (const ParameterSpec& spec : registry.Parameters(block_)) {
-    std::copy(spec.defaults.begin(), spec.defaults.end(), values_.begin() + spec.offset);
-  }
+  // The block's compiled values in storage order: no registry needed.
+  const std::span<const double> defaults = compiled::Defaults(block_);
+  values_.assign(defaults.begin(), defaults.end());
 }
 
 std::span<const double> ParameterSet::Values(const ParameterSpec& spec) const {

@@ -5,10 +5,8 @@
 
 namespace sssp::model {
 
-std::string_view parameters_data1();  ///< engine/model/parameters_data1.csv
-std::string_view parameters_data2();  ///< engine/model/parameters_data2.csv
-std::string_view parameters_data3();  ///< engine/model/parameters_data3.csv
-std::string_view patrick_1963_atmosphere();  ///< engine/atmosphere/patrick-1963-atmosphere.csv
+// The parameter tables and the stored atmosphere are compiled, not embedded
+// as text: compiled_parameters.h.
 std::string_view flyback_range_tables();     ///< engine/synthesis/flyback-range-tables.csv
 
 }  // namespace sssp::model

@@ -1,194 +1,19 @@
 #include "engine/model/parameter_registry.h"
 
 #include <algorithm>
-#include <iterator>
-#include <cctype>
-#include <charconv>
+#include <bit>
 #include <stdexcept>
 #include <tuple>
 
-#include "engine/model/embedded_tables.h"
-#include "engine/model/text_table.h"
+#include "engine/model/compiled_parameters.h"
 
 namespace sssp::model {
 namespace {
 
-double ParseNumber(std::string_view text, std::string_view context) {
-  double value = 0.0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || ptr != text.data() + text.size()) {
-    throw std::runtime_error("parameter table: bad number '" + std::string(text) + "' in " +
-                             std::string(context));
-  }
-  return value;
-}
-
-int ParseInt(std::string_view text, std::string_view context) {
-  int value = 0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || ptr != text.data() + text.size()) {
-    throw std::runtime_error("parameter table: bad integer '" + std::string(text) + "' in " +
-                             std::string(context));
-  }
-  return value;
-}
-
-Use ParseUse(std::string_view text, std::string_view context) {
-  if (text == "user" || text.empty()) return Use::kUser;
-  if (text == "required") return Use::kRequired;
-  if (text == "internal") return Use::kInternal;
-  if (text == "unused") return Use::kUnused;
-  if (text == "orbiter") return Use::kOrbiterOnly;
-  if (text == "booster") return Use::kBoosterOnly;
-  if (text == "synthesis") return Use::kSynthesis;
-  throw std::runtime_error("parameter table: unknown use '" + std::string(text) + "' in " +
-                           std::string(context));
-}
-
-// "2.0 14*5.0" -> 15 values; one value is broadcast to every element.
-std::vector<double> ParseDefaults(std::string_view text, int count, std::string_view context) {
-  std::vector<double> values;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    while (pos < text.size() && text[pos] == ' ') ++pos;
-    if (pos >= text.size()) break;
-    size_t end = text.find(' ', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view item = text.substr(pos, end - pos);
-    size_t star = item.find('*');
-    if (star == std::string_view::npos) {
-      values.push_back(ParseNumber(item, context));
-    } else {
-      int repeat = ParseInt(item.substr(0, star), context);
-      double value = ParseNumber(item.substr(star + 1), context);
-      values.insert(values.end(), static_cast<size_t>(repeat), value);
-    }
-    pos = end;
-  }
-  if (values.empty()) return std::vector<double>(static_cast<size_t>(count), 0.0);
-  if (values.size() == 1) return std::vector<double>(static_cast<size_t>(count), values[0]);
-  if (static_cast<int>(values.size()) != count) {
-    throw std::runtime_error("parameter table: " + std::to_string(values.size()) +
-                             " default values for " + std::to_string(count) + " elements in " +
-                             std::string(context));
-  }
-  return values;
-}
-
-std::vector<int> ParseExtents(std::string_view text, std::string_view context) {
-  std::vector<int> extents;
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('x', pos);
-    if (end == std::string_view::npos) end = text.size();
-    extents.push_back(ParseInt(text.substr(pos, end - pos), context));
-    pos = end + 1;
-  }
-  return extents;
-}
-
-// The stored reference atmosphere fills ALT, PRS and VLS (manual Appendix III).
-void FillAtmosphereDefaults(std::vector<ParameterSpec>& specs) {
-  TextTable table = ParseCsv(patrick_1963_atmosphere(), "patrick-1963-atmosphere.csv");
-  const std::array<std::pair<const char*, const char*>, 3> columns = {
-      {{"ALT", "altitude_ft"}, {"PRS", "pressure_psia"}, {"VLS", "speed_of_sound_fps"}}};
-  for (const auto& entry : columns) {
-    const std::string name = entry.first;
-    const char* column = entry.second;
-    auto it = std::find_if(specs.begin(), specs.end(),
-                           [&](const ParameterSpec& s) { return s.name == name; });
-    if (it == specs.end()) throw std::runtime_error("no " + name + " row");
-    int col = table.Column(column);
-    if (static_cast<int>(table.rows.size()) > it->element_count()) {
-      throw std::runtime_error("stored atmosphere longer than its array");
-    }
-    for (size_t i = 0; i < table.rows.size(); ++i) {
-      it->defaults[i] = ParseNumber(table.rows[i][static_cast<size_t>(col)], column);
-    }
-  }
-}
-
-std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::string_view file) {
-  TextTable table = ParseCsv(csv, file);
-  const int c_name = table.Column("name"), c_alias = table.Column("aliases"),
-            c_dims = table.Column("dims"), c_subs = table.Column("subscripts"),
-            c_code = table.Column("code"), c_internal = table.Column("internal"),
-            c_default = table.Column("default"), c_unit = table.Column("unit"),
-            c_use = table.Column("use"), c_desc = table.Column("description");
-  std::vector<ParameterSpec> specs;
-  specs.reserve(table.rows.size());
-  bool needs_atmosphere = false;
-  // Read at every start of the program: the table's strings are moved, not
-  // copied, into the specs.
-  for (size_t r = 0; r < table.rows.size(); ++r) {
-    auto& row = table.rows[r];
-    auto cell = [&](int c) -> std::string& { return row[static_cast<size_t>(c)]; };
-    const std::string context = std::string(file) + " row " + std::to_string(r + 2);
-    const std::string& name = cell(c_name);
-    size_t paren = name.find('(');
-    if (paren != std::string::npos) {
-      // Element row: "C(103)" refines one element of an array declared above.
-      std::string base = name.substr(0, paren);
-      // Its array is nearly always the row just above: search from the back.
-      auto back = std::find_if(specs.rbegin(), specs.rend(),
-                               [&](const ParameterSpec& s) { return s.name == base; });
-      if (back == specs.rend()) throw std::runtime_error(context + ": element before its array");
-      auto it = std::prev(back.base());
-      std::vector<int> subs;
-      std::string_view inner(name);
-      inner = inner.substr(paren + 1, inner.size() - paren - 2);
-      size_t pos = 0;
-      while (pos <= inner.size()) {
-        size_t end = inner.find(',', pos);
-        if (end == std::string_view::npos) end = inner.size();
-        subs.push_back(ParseInt(inner.substr(pos, end - pos), context));
-        pos = end + 1;
-      }
-      auto flat = it->FlatIndex(subs);
-      if (!flat) throw std::runtime_error(context + ": element outside its array");
-      ElementNote note;
-      note.flat_index = *flat;
-      note.use = ParseUse(cell(c_use), context);
-      note.unit = cell(c_unit).empty() ? it->unit : std::move(cell(c_unit));
-      note.description = std::move(cell(c_desc));
-      it->element_notes.push_back(std::move(note));
-      continue;
-    }
-    ParameterSpec spec;
-    spec.block = block;
-    spec.name = name;
-    for (size_t pos = 0; pos < cell(c_alias).size();) {
-      size_t end = cell(c_alias).find('|', pos);
-      if (end == std::string::npos) end = cell(c_alias).size();
-      spec.aliases.push_back(cell(c_alias).substr(pos, end - pos));
-      pos = end + 1;
-    }
-    spec.extents = ParseExtents(cell(c_dims), context);
-    spec.subscripts = std::move(cell(c_subs));
-    if (!cell(c_code).empty() && cell(c_code) != "none")
-      spec.code = ParseInt(cell(c_code), context);
-    spec.internal = std::move(cell(c_internal));
-    spec.unit = std::move(cell(c_unit));
-    spec.use = ParseUse(cell(c_use), context);
-    spec.description = std::move(cell(c_desc));
-    if (cell(c_default).rfind("see atmosphere", 0) == 0) {
-      spec.defaults.assign(static_cast<size_t>(spec.element_count()), 0.0);
-      needs_atmosphere = true;
-    } else {
-      spec.defaults = ParseDefaults(cell(c_default), spec.element_count(), context);
-    }
-    specs.push_back(std::move(spec));
-  }
-  if (needs_atmosphere) FillAtmosphereDefaults(specs);
-  int offset = 0;
-  for (ParameterSpec& spec : specs) {
-    std::sort(
-        spec.element_notes.begin(), spec.element_notes.end(),
-        [](const ElementNote& a, const ElementNote& b) { return a.flat_index < b.flat_index; });
-    spec.offset = offset;
-    offset += spec.element_count();
-  }
-  return specs;
+// The home slot of a name key in a table of `size` (a power of two) slots:
+// the high bits of the key times 2^64 / golden ratio (Fibonacci hashing).
+size_t Slot(std::uint64_t key, size_t size) {
+  return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - std::countr_zero(size)));
 }
 
 size_t Levenshtein(std::string_view a, std::string_view b) {
@@ -208,112 +33,35 @@ size_t Levenshtein(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-std::string_view BlockName(Block block) {
-  switch (block) {
-    case Block::kData3:
-      return "DATA3";
-    case Block::kData2:
-      return "DATA2";
-    case Block::kData1:
-      return "DATA1";
-  }
-  return "?";
-}
-
-std::string_view UseName(Use use) {
-  switch (use) {
-    case Use::kUser:
-      return "user";
-    case Use::kRequired:
-      return "required";
-    case Use::kInternal:
-      return "internal";
-    case Use::kUnused:
-      return "unused";
-    case Use::kOrbiterOnly:
-      return "orbiter";
-    case Use::kBoosterOnly:
-      return "booster";
-    case Use::kSynthesis:
-      return "synthesis";
-  }
-  return "?";
-}
-
-int ParameterSpec::element_count() const {
-  int count = 1;
-  for (int extent : extents) count *= extent;
-  return count;
-}
-
-std::optional<int> ParameterSpec::FlatIndex(std::span<const int> subs) const {
-  if (subs.size() != extents.size()) return std::nullopt;
-  int flat = 0;
-  int stride = 1;
-  for (size_t i = 0; i < subs.size(); ++i) {
-    if (subs[i] < 1 || subs[i] > extents[i]) return std::nullopt;
-    flat += (subs[i] - 1) * stride;
-    stride *= extents[i];
-  }
-  return flat;
-}
-
-std::vector<int> ParameterSpec::Subscripts(int flat_index) const {
-  std::vector<int> subs;
-  for (int extent : extents) {
-    subs.push_back(flat_index % extent + 1);
-    flat_index /= extent;
-  }
-  return subs;
-}
-
-std::string ParameterSpec::ElementName(int flat_index) const {
-  if (is_scalar()) return name;
-  std::string out = name + "(";
-  std::vector<int> subs = Subscripts(flat_index);
-  for (size_t i = 0; i < subs.size(); ++i) {
-    if (i) out += ',';
-    out += std::to_string(subs[i]);
-  }
-  return out + ")";
-}
-
-std::string ParameterSpec::DeclaredName() const {
-  if (is_scalar()) return name;
-  std::string out = name + "(";
-  for (size_t i = 0; i < extents.size(); ++i) {
-    if (i) out += ',';
-    out += std::to_string(extents[i]);
-  }
-  return out + ")";
-}
-
-const ElementNote* ParameterSpec::Note(int flat_index) const {
-  auto it =
-      std::lower_bound(element_notes.begin(), element_notes.end(), flat_index,
-                       [](const ElementNote& note, int index) { return note.flat_index < index; });
-  if (it == element_notes.end() || it->flat_index != flat_index) return nullptr;
-  return &*it;
-}
-
-Use ParameterSpec::ElementUse(int flat_index) const {
-  const ElementNote* note = Note(flat_index);
-  return note ? note->use : use;
-}
-
-std::string UpperCase(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
-
 ParameterRegistry::ParameterRegistry() {
-  blocks_[static_cast<size_t>(Block::kData3)] =
-      LoadBlock(Block::kData3, parameters_data3(), "parameters_data3.csv");
-  blocks_[static_cast<size_t>(Block::kData2)] =
-      LoadBlock(Block::kData2, parameters_data2(), "parameters_data2.csv");
-  blocks_[static_cast<size_t>(Block::kData1)] =
-      LoadBlock(Block::kData1, parameters_data1(), "parameters_data1.csv");
+  // The rows were parsed when the engine was built (compiled_parameters.h):
+  // here they are only copied into the specs.
+  for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
+    const std::span<const double> defaults = compiled::Defaults(block);
+    auto& specs = blocks_[static_cast<size_t>(block)];
+    specs.reserve(compiled::Parameters(block).size());
+    for (const compiled::Parameter& row : compiled::Parameters(block)) {
+      ParameterSpec& spec = specs.emplace_back();
+      spec.block = block;
+      spec.name = row.name;
+      spec.aliases.assign(row.aliases.begin(), row.aliases.end());
+      spec.extents.assign(row.extents.begin(), row.extents.end());
+      spec.subscripts = row.subscripts;
+      if (row.has_code) spec.code = row.code;
+      spec.internal = row.internal;
+      const auto first = defaults.begin() + row.offset;
+      spec.defaults.assign(first, first + spec.element_count());
+      spec.unit = row.unit;
+      spec.use = row.use;
+      spec.description = row.description;
+      spec.element_notes.reserve(row.notes.size());
+      for (const compiled::Note& note : row.notes) {
+        spec.element_notes.push_back(
+            {note.flat_index, note.use, std::string(note.unit), std::string(note.description)});
+      }
+      spec.offset = row.offset;
+    }
+  }
   for (size_t b = 0; b < blocks_.size(); ++b) {
     // (key, order added, spec): canonical names first, so that (the first of
     // equal keys kept) an alias never shadows a name. Sorting on the order as
@@ -331,22 +79,42 @@ ParameterRegistry::ParameterRegistry() {
       for (const std::string& alias : spec.aliases) add(alias, spec);
     }
     std::sort(keyed.begin(), keyed.end());
+    // An open-addressed table of the keys (key 0, which no name has, marks a
+    // free slot), at most a quarter full: a look-up is one multiply and, as a
+    // rule, one probe. Equal keys follow each other and the first is kept.
     auto& index = by_name_[b];
-    for (const auto& [key, order, spec] : keyed) {
-      if (index.empty() || index.back().first != key) index.emplace_back(key, spec);
+    index.assign(std::bit_ceil(std::max<size_t>(16, 4 * keyed.size())), {NameKey{0}, nullptr});
+    const size_t mask = index.size() - 1;
+    for (size_t i = 0; i < keyed.size(); ++i) {
+      const auto& [key, order, spec] = keyed[i];
+      if (i > 0 && std::get<0>(keyed[i - 1]) == key) continue;
+      size_t slot = Slot(key, index.size());
+      while (index[slot].first != 0) slot = (slot + 1) & mask;
+      index[slot] = {key, spec};
     }
   }
 }
 
 std::optional<ParameterRegistry::NameKey> ParameterRegistry::KeyOf(std::string_view name) {
   if (name.empty() || name.size() > kMaxNameLength) return std::nullopt;
+  // The name's bytes, first lowest, upper-cased eight at a time: a byte
+  // gets 0x20 taken off where it lies in 'a'..'z'. Bytes past the name are 0;
+  // a NUL inside it makes no key.
   NameKey key = 0;
   for (size_t i = 0; i < name.size(); ++i) {
-    const auto c = static_cast<unsigned char>(name[i]);
-    if (c == 0) return std::nullopt;
-    key |= static_cast<NameKey>(c >= 'a' && c <= 'z' ? c - ('a' - 'A') : c) << (8 * i);
+    key |= NameKey{static_cast<unsigned char>(name[i])} << (8 * i);
   }
-  return key;
+  constexpr NameKey kOnes = 0x0101010101010101ull, kHigh = 0x8080808080808080ull;
+  const NameKey used = name.size() == kMaxNameLength ? ~NameKey{0} : (NameKey{1} << (8 * name.size())) - 1;
+  // A zero byte inside the name (the classic has-zero test, on the used bytes).
+  if (((key | ~used) - kOnes) & ~(key | ~used) & kHigh) return std::nullopt;
+  // Bytes >= 0x80 are left as they are (toupper of the "C" locale).
+  const NameKey ascii = ~key & kHigh;  // high bit set where the byte is ASCII
+  const NameKey low7 = key & ~kHigh;
+  const NameKey at_least_a = (low7 + (0x80 - 'a') * kOnes) & kHigh;
+  const NameKey above_z = (low7 + (0x80 - 'z' - 1) * kOnes) & kHigh;
+  const NameKey lower = at_least_a & ~above_z & ascii;
+  return key - (lower >> 2);  // 0x80 >> 2 = 0x20 in each lower-case byte
 }
 
 const ParameterRegistry& ParameterRegistry::Get() {
@@ -358,9 +126,11 @@ const ParameterSpec* ParameterRegistry::Find(Block block, std::string_view name)
   const std::optional<NameKey> key = KeyOf(name);
   if (!key) return nullptr;
   const auto& index = by_name_[static_cast<size_t>(block)];
-  auto it = std::lower_bound(index.begin(), index.end(), *key,
-                             [](const auto& entry, NameKey k) { return entry.first < k; });
-  return it == index.end() || it->first != *key ? nullptr : it->second;
+  const size_t mask = index.size() - 1;
+  for (size_t slot = Slot(*key, index.size()); index[slot].first != 0; slot = (slot + 1) & mask) {
+    if (index[slot].first == *key) return index[slot].second;
+  }
+  return nullptr;
 }
 
 std::optional<Block> ParameterRegistry::BlockOf(std::string_view name) const {
@@ -390,9 +160,7 @@ std::span<const ParameterSpec> ParameterRegistry::Parameters(Block block) const 
 }
 
 int ParameterRegistry::StorageSize(Block block) const {
-  const auto& specs = blocks_[static_cast<size_t>(block)];
-  if (specs.empty()) return 0;
-  return specs.back().offset + specs.back().element_count();
+  return static_cast<int>(compiled::Defaults(block).size());
 }
 
 const ParameterSpec* ParameterRegistry::FindByCode(int code, bool section_parameter) const {

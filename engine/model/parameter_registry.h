@@ -4,8 +4,9 @@
 // punch writer, the schema generator and the GIS control-variable lookup all
 // read this one table, so a parameter is described once.
 //
-// Source of the rows: engine/model/parameters_data{1,2,3}.csv, embedded at
-// build time. See docs/inputs.md for how each column was decided.
+// Source of the rows: engine/model/parameters_data{1,2,3}.csv, parsed when
+// the engine is built and compiled in (compiled_parameters.h). See
+// docs/inputs.md for how each column was decided.
 #pragma once
 
 #include <array>
@@ -51,6 +52,7 @@ struct ElementNote {
   Use use = Use::kUser;
   std::string unit;
   std::string description;
+  bool operator==(const ElementNote& other) const = default;
 };
 
 /// One parameter of the manual.
@@ -86,10 +88,13 @@ struct ParameterSpec {
   /// The use and description that apply to one element.
   Use ElementUse(int flat_index) const;
   const ElementNote* Note(int flat_index) const;
+
+  bool operator==(const ParameterSpec& other) const = default;
 };
 
-/// All parameters of the three blocks. Built once from the embedded tables,
-/// immutable afterwards, safe to share between threads.
+/// All parameters of the three blocks. Built once, on first use, from the
+/// compiled tables (nothing is parsed), immutable afterwards, safe to share
+/// between threads.
 class ParameterRegistry {
  public:
   static const ParameterRegistry& Get();
@@ -109,8 +114,7 @@ class ParameterRegistry {
   /// (manual §4.2.3.2): `section_parameter` picks the Q/VQ table.
   const ParameterSpec* FindByCode(int code, bool section_parameter) const;
 
-  /// Parses the embedded tables; throws std::runtime_error on a malformed row
-  /// (a build defect, caught by the tests).
+  /// Copies the compiled rows into the specs and indexes their names.
   ParameterRegistry();
 
  private:

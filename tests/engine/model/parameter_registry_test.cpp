@@ -2,18 +2,57 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "engine/model/case_input.h"
+#include "engine/model/parameter_table_reader.h"
 #include "engine/model/text_table.h"
 #include "tests/support/test_paths.h"
+
+namespace sssp::testing::tables {
+// The tables' text, embedded into this test (tests/CMakeLists.txt).
+std::string_view parameters_data1();
+std::string_view parameters_data2();
+std::string_view parameters_data3();
+std::string_view patrick_1963_atmosphere();
+}  // namespace sssp::testing::tables
 
 namespace sssp::model {
 namespace {
 
 const ParameterRegistry& R() { return ParameterRegistry::Get(); }
+
+// The registry is built from tables compiled when the engine is built: they
+// are the CSV tables as the reader parses them, row for row, every compiled
+// value bit for bit, and a set of compiled values is the specs' defaults.
+TEST(ParameterRegistry, CompiledTablesAreTheParseOfTheCsvTables) {
+  namespace text = sssp::testing::tables;
+  const auto parsed = ReadParameterTables({text::parameters_data1(), text::parameters_data2(),
+                                           text::parameters_data3(),
+                                           text::patrick_1963_atmosphere()});
+  for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
+    const std::vector<ParameterSpec>& expected = parsed[static_cast<size_t>(block)];
+    const std::span<const ParameterSpec> compiled = R().Parameters(block);
+    ASSERT_EQ(compiled.size(), expected.size()) << BlockName(block);
+    const ParameterSet set(block);
+    ASSERT_EQ(set.storage().size(), static_cast<size_t>(R().StorageSize(block)));
+    for (size_t i = 0; i < expected.size(); ++i) {
+      EXPECT_TRUE(compiled[i] == expected[i]) << BlockName(block) << " " << expected[i].name;
+      const auto values = set.storage().subspan(static_cast<size_t>(expected[i].offset),
+                                                expected[i].defaults.size());
+      for (size_t e = 0; e < values.size(); ++e) {
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(values[e]),
+                  std::bit_cast<std::uint64_t>(expected[i].defaults[e]))
+            << expected[i].ElementName(static_cast<int>(e));
+      }
+    }
+    EXPECT_EQ(expected.back().offset + expected.back().element_count(), R().StorageSize(block));
+  }
+}
 
 TEST(ParameterRegistry, HoldsEveryNamelistNameOfTheOriginal) {
   // NAMELIST/DATA1/, /DATA2/ and /DATA3/ of the original program (TRAJA, VEHDF, READY),
