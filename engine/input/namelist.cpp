@@ -32,7 +32,10 @@ struct Token {
   std::string text;
   double number = 0.0;
   bool integral = false;  ///< digits only, no point or exponent
-  SourcePosition position;
+  // Where the token starts; a SourcePosition (which holds the file name) is
+  // made only for what is kept or reported.
+  int line = 0;
+  int column = 0;
 };
 
 // Splits the data cards of one block into tokens. Card boundaries act as blanks.
@@ -52,7 +55,8 @@ class Lexer {
       if (cards_.AtEnd()) {
         Token eof;
         eof.kind = TokenKind::kEof;
-        eof.position = cards_.Position(line_, static_cast<int>(text_->size()) + 1);
+        eof.line = line_;
+        eof.column = static_cast<int>(text_->size()) + 1;
         return eof;
       }
       text_ = &cards_.Peek();
@@ -63,7 +67,8 @@ class Lexer {
       }
     }
     Token token;
-    token.position = cards_.Position(line_, static_cast<int>(column0_) + 1);
+    token.line = line_;
+    token.column = static_cast<int>(column0_) + 1;
     const char c = (*text_)[column0_];
     switch (c) {
       case '(':
@@ -108,7 +113,7 @@ class Lexer {
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-') {
       return LexNumber(token);
     }
-    throw InputError({{Severity::kError, token.position, "",
+    throw InputError({{Severity::kError, cards_.Position(token.line, token.column), "",
                        std::string("unexpected character '") + c + "' in NAMELIST input"}});
   }
 
@@ -156,14 +161,14 @@ class Lexer {
     size_t end = i;
     while (!ok && end < t.size() && !IsSpace(t[end]) && !std::strchr(",$", t[end])) ++end;
     if (!ok) {
-      throw InputError({{Severity::kError, token.position, "",
+      throw InputError({{Severity::kError, cards_.Position(token.line, token.column), "",
                          "bad number '" + t.substr(column0_, std::max(end, i) - column0_) + "'"}});
     }
     const char* first = digits.data() + (digits[0] == '+' ? 1 : 0);
     double value = 0.0;
     auto [ptr, ec] = std::from_chars(first, digits.data() + digits.size(), value);
     if (ec != std::errc() || !std::isfinite(value)) {
-      throw InputError({{Severity::kError, token.position, "",
+      throw InputError({{Severity::kError, cards_.Position(token.line, token.column), "",
                          "bad number '" + t.substr(column0_, i - column0_) +
                              "' (outside the range of a double)"}});
     }
@@ -271,55 +276,56 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
   block.position = cards.Position(line, 2);
 
   Lexer lexer(cards, line, name_end);
+  auto where = [&](const Token& t) { return cards.Position(t.line, t.column); };
   try {
     Token token = lexer.Next();
     for (;;) {
       if (token.kind == TokenKind::kEnd) break;
       if (token.kind == TokenKind::kEof) {
-        Fail(token.position, "",
+        Fail(where(token), "",
              "missing terminator ($ or $END) for $" + name + " opened at line " +
                  std::to_string(line));
       }
       if (token.kind != TokenKind::kIdent) {
-        Fail(token.position, "", "expected a parameter name, found " + Describe(token));
+        Fail(where(token), "", "expected a parameter name, found " + Describe(token));
       }
       NamelistAssignment assignment;
       assignment.name = token.text;
-      assignment.position = token.position;
+      assignment.position = where(token);
       token = lexer.Next();
       if (token.kind == TokenKind::kLParen) {
         assignment.has_subscripts = true;
         for (;;) {
           token = lexer.Next();
           if (token.kind != TokenKind::kNumber || !token.integral) {
-            Fail(token.position, assignment.name,
+            Fail(where(token), assignment.name,
                  "expected a whole-number subscript, found " + Describe(token));
           }
           assignment.subscripts.push_back(
               static_cast<int>(std::max(-1e9, std::min(1e9, token.number))));
-          assignment.subscript_positions.push_back(token.position);
+          assignment.subscript_positions.push_back(where(token));
           token = lexer.Next();
           if (token.kind == TokenKind::kRParen) break;
           if (token.kind != TokenKind::kComma) {
-            Fail(token.position, assignment.name, "expected ',' or ')' in the subscripts");
+            Fail(where(token), assignment.name, "expected ',' or ')' in the subscripts");
           }
         }
         token = lexer.Next();
       }
       if (token.kind != TokenKind::kEquals) {
-        Fail(token.position, assignment.name,
+        Fail(where(token), assignment.name,
              "expected '=' after the name, found " + Describe(token));
       }
       token = lexer.Next();
       // Value list: items separated by commas or blanks, up to the next name or terminator.
       while (token.kind == TokenKind::kNumber) {
         NamelistItem item;
-        item.position = token.position;
+        item.position = where(token);
         Token number = token;
         token = lexer.Next();
         if (token.kind == TokenKind::kStar) {
           if (!number.integral || number.number < 1) {
-            Fail(number.position, assignment.name,
+            Fail(where(number), assignment.name,
                  "a repeat count before '*' must be a positive whole number, found " + number.text);
           }
           item.repeat = static_cast<int>(std::min(number.number, 1e6));
@@ -335,12 +341,12 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
         if (token.kind == TokenKind::kComma) token = lexer.Next();
       }
       if (assignment.items.empty()) {
-        Fail(token.position, assignment.name,
+        Fail(where(token), assignment.name,
              "expected a value after '=', found " + Describe(token));
       }
       if (token.kind == TokenKind::kLParen || token.kind == TokenKind::kEquals ||
           token.kind == TokenKind::kRParen || token.kind == TokenKind::kStar) {
-        Fail(token.position, assignment.name,
+        Fail(where(token), assignment.name,
              "unexpected " + Describe(token) + " after the values");
       }
       block.assignments.push_back(std::move(assignment));
@@ -445,19 +451,20 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
       for (int r = 0; r < item.repeat; ++r, ++flat) {
         if (!item.value) continue;
         const size_t slot = static_cast<size_t>(spec->offset + flat);
-        const std::string element = spec->ElementName(flat);
+        // The element's name only where a message needs it.
+        auto element = [&] { return spec->ElementName(flat); };
         if (set_here[slot]) {
-          warnings.Add({Severity::kWarning, item.position, element,
+          warnings.Add({Severity::kWarning, item.position, element(),
                         "set twice in this $" + block.name + " block (first at line " +
                             std::to_string(positions.by_offset[slot]->line) +
                             "); the later value is kept"});
         }
         if (spec->ElementUse(flat) == Use::kInternal) {
-          errors.push_back({Severity::kError, item.position, element, "not available to user"});
+          errors.push_back({Severity::kError, item.position, element(), "not available to user"});
           continue;
         }
         if (std::string advice = model::InputAdvice(*spec, flat, scope); !advice.empty()) {
-          warnings.Add({Severity::kWarning, item.position, element, advice});
+          warnings.Add({Severity::kWarning, item.position, element(), advice});
         }
         set.Set(*spec, flat, *item.value);
         set_here[slot] = 1;
