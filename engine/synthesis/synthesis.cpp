@@ -129,6 +129,11 @@ struct Run {
   double orbiter_burned_before_staging_lb = 0.0;                                    // SE(40)
   PitchPredictor predictor;
   std::optional<tr::ReturnStart> staging_start;  // the booster return's start
+  // The trajectory inputs of the ascent and of the return, carried from one
+  // pass to the next: a pass rebuilds only the pieces whose $DATA1 elements
+  // the sizing or the previous pass changed.
+  tr::TrajectoryInputsCache ascent_inputs{0, tr::SolidMotors{}, false};
+  tr::TrajectoryInputsCache return_inputs{0, tr::SolidMotors{}, true};
   // Last sizing and hand-off.
   StageSizing orbiter_sizing, booster_sizing;
   double liftoff_tw_vac = 0.0, liftoff_tw_sl = 0.0;  // SV(11), SV(13)
@@ -548,6 +553,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   tr::IterationOptions options;
   options.initial_slope = run.predictor.slope;
   options.solids = run.opt.solids;
+  options.inputs = &run.ascent_inputs;
   // The last pass's ascent, or every pass's with $DATA2 PRNTX(2) != 0 (the
   // original prints the ascent of each synthesis iteration then).
   const bool print_ascent = run.state == Run::PassState::kLast || run.opt.PRNTX[1] != 0;
@@ -616,8 +622,11 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
     return Fail(run, SynthesisFailure::kReturnFlight,
                 "booster return: the ascent has no staging state");
   }
+  tr::IterationOptions options;
+  options.initial_slope = run.predictor.slope;
+  options.inputs = &run.return_inputs;
   const tr::IteratedFlightResult flight = tr::FlyReturnWithIteration(
-      run.data1, run.opt.FSEC, *run.staging_start, flight_budget, run.predictor.slope, recorder);
+      run.data1, run.opt.FSEC, *run.staging_start, flight_budget, options, recorder);
   Account(run, flight, nullptr);
   const std::string problem = FlightProblem(flight);
   if (!problem.empty()) {

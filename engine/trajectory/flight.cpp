@@ -140,6 +140,14 @@ TrajectoryInputsCache::TrajectoryInputsCache(int fsec, const SolidMotors& solids
                                              bool return_flight)
     : fsec_(fsec), solids_(solids), return_flight_(return_flight) {}
 
+void TrajectoryInputsCache::Retarget(int fsec, const SolidMotors& solids, bool return_flight) {
+  if (fsec == fsec_ && solids == solids_ && return_flight == return_flight_) return;
+  fsec_ = fsec;
+  solids_ = solids;
+  return_flight_ = return_flight;
+  data1_.reset();
+}
+
 bool TrajectoryInputsCache::BuildPieces(std::uint32_t pieces, std::string* error) {
   if (pieces & kPiecesSectionsUse) pieces |= kSectionPieces;
   model::ParameterSet& d = *data1_;

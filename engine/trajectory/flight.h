@@ -69,6 +69,11 @@ class TrajectoryInputsCache final {
  public:
   TrajectoryInputsCache(int fsec, const SolidMotors& solids, bool return_flight);
 
+  /// The inputs of another FSEC, strap-on set or kind of flight: the next
+  /// call builds everything afresh unless all three are unchanged (then the
+  /// cache carries on, rebuilding only what changed).
+  void Retarget(int fsec, const SolidMotors& solids, bool return_flight);
+
   /// The inputs for `data1`, valid until the next call; null with the
   /// reason in *error (as BuildTrajectoryInputs gives it) when they cannot
   /// be built.

@@ -250,8 +250,16 @@ IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const P
             [](const auto& a, const auto& b) { return a.first_section < b.first_section; });
   std::optional<FlightCheckpoint> phase = pass.start;
   int phase_section = pass.first_section;
-  // Built once for the pass; each trial rebuilds only what its controls change.
-  TrajectoryInputsCache inputs(fsec, pass.solids, pass.return_flight);
+  // Built once for the pass (or carried from the caller's previous pass);
+  // each trial rebuilds only what its controls change.
+  std::optional<TrajectoryInputsCache> own_inputs;
+  TrajectoryInputsCache* carried = options.inputs;
+  if (carried) {
+    carried->Retarget(fsec, pass.solids, pass.return_flight);
+  } else {
+    carried = &own_inputs.emplace(fsec, pass.solids, pass.return_flight);
+  }
+  TrajectoryInputsCache& inputs = *carried;
   std::vector<LcsBlockContext> contexts;
   // One 1x1 slope for the whole pass (SV(24)): each 1x1 block starts from what
   // the previous one converged with.

@@ -69,6 +69,11 @@ struct IterationOptions {
   bool restart_at_block = true;
   /// The $DATA2 solid strap-ons the ascent flies with (the synthesis; none alone).
   SolidMotors solids;
+  /// The trajectory inputs the pass builds and brings up to date, kept by the
+  /// caller so that the next pass (the next synthesis iteration) rebuilds only
+  /// the pieces whose $DATA1 elements changed since (the synthesis keeps one
+  /// for the ascent and one for the return). Null: the pass builds its own.
+  TrajectoryInputsCache* inputs = nullptr;
 };
 
 /// Flies the ascent of $DATA1, sections 1..min(SEC, 7), with its active GIS

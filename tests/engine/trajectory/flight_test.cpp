@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -191,6 +192,74 @@ TEST(Flight, UpdatedInputsEqualRebuiltInputsForASynthesizedShuttle) {
   ASSERT_TRUE(r.succeeded()) << r.message;
   ExpectUpdatesEqualRebuilds(r.data1, 0, false);
   ExpectUpdatesEqualRebuilds(r.data1, 0, true);
+}
+
+// The synthesis carries one cache from pass to pass: between two passes many
+// elements change at once (the sizing's weights, flows and areas, the
+// converged controls), and a cache may be retargeted to another FSEC,
+// strap-on set or kind of flight. Whatever the sequence, the inputs it gives
+// equal the inputs built afresh; retargeted to what it already stands for,
+// or given the set it stands for, it builds nothing.
+TEST(Flight, ACarriedCacheEqualsRebuiltInputsFromPassToPass) {
+  auto synthesized = [](const std::filesystem::path& deck) {
+    const auto cases = input::ReadDeckFile(deck).cases;
+    EXPECT_FALSE(cases.empty()) << deck;
+    const synthesis::SynthesisResult r = synthesis::Synthesize(cases.at(0), {}, nullptr);
+    EXPECT_TRUE(r.succeeded()) << deck << ": " << r.message;
+    return std::pair{cases.at(0).trajectory, r.data1};
+  };
+  // Two vehicles: the flyback-5 shuttle (with its return) and the trial deck's.
+  const auto [flyback_deck, flyback] =
+      synthesized(testing::SourceDir() / "studies" / "decks" / "option-flyback5-blocks34.deck");
+  const auto [trial_deck, trial] = synthesized(testing::TrialDeck());
+  model::ParameterSet halfway = flyback;  // every other element the trial vehicle's
+  for (const model::ParameterSpec& spec :
+       model::ParameterRegistry::Get().Parameters(model::Block::kData1)) {
+    for (int flat = 0; flat < spec.element_count(); ++flat) {
+      if ((spec.offset + flat) % 2 == 0) halfway.Set(spec, flat, trial.storage()[spec.offset + flat]);
+    }
+  }
+  SolidMotors solids;
+  solids.count = 2.0;
+  solids.thrust_constant_lb = 1.2e6;
+  solids.thrust_slope_lb_per_s = -5000.0;
+  solids.vacuum_isp_s = 285.0;
+  solids.exit_area_in2 = 4000.0;
+  TrajectoryInputsCache cache(0, SolidMotors{}, false);
+  int compared = 0;
+  auto expect_rebuilt = [&](const model::ParameterSet& d, int fsec, const SolidMotors& motors,
+                            bool return_flight) {
+    cache.Retarget(fsec, motors, return_flight);
+    std::string rebuilt_error, updated_error;
+    std::optional<TrajectoryInputs> rebuilt = BuildTrajectoryInputs(d, fsec, motors, &rebuilt_error);
+    if (rebuilt) rebuilt->return_flight = return_flight;
+    const TrajectoryInputs* updated = cache.For(d, &updated_error);
+    ASSERT_EQ(rebuilt.has_value(), updated != nullptr) << rebuilt_error << " / " << updated_error;
+    if (!rebuilt) {
+      EXPECT_EQ(updated_error, rebuilt_error);
+      return;
+    }
+    EXPECT_TRUE(*updated == *rebuilt) << "fsec " << fsec << ", return " << return_flight;
+    ++compared;
+    const std::int64_t built = cache.pieces_built();
+    cache.Retarget(fsec, motors, return_flight);
+    ASSERT_NE(cache.For(d, &updated_error), nullptr);
+    EXPECT_EQ(cache.pieces_built(), built) << "a cache given what it stands for rebuilt";
+  };
+  for (bool return_flight : {false, true}) {
+    expect_rebuilt(flyback_deck, 0, SolidMotors{}, return_flight);
+    expect_rebuilt(flyback, 0, SolidMotors{}, return_flight);
+    expect_rebuilt(halfway, 0, SolidMotors{}, return_flight);
+    expect_rebuilt(trial, 0, SolidMotors{}, return_flight);
+    expect_rebuilt(flyback, 0, SolidMotors{}, return_flight);
+    expect_rebuilt(trial_deck, 1, SolidMotors{}, return_flight);
+    expect_rebuilt(trial, 1, solids, return_flight);
+    expect_rebuilt(flyback, 1, solids, return_flight);
+    expect_rebuilt(trial, 0, SolidMotors{}, return_flight);
+  }
+  // Every synthesized and mixed set builds (a deck's own $DATA1, before the
+  // synthesis supplies its weights, need not: both ways then fail alike).
+  EXPECT_GE(compared, 14);
 }
 
 TEST(Flight, SteppingDoesNotDependOnTheRecorder) {
