@@ -11,3 +11,8 @@ target_compile_definitions(sweep_benchmarks PRIVATE SSSP_SOURCE_DIR="${PROJECT_S
 add_executable(store_benchmark store_benchmark.cpp)
 target_link_libraries(store_benchmark PRIVATE sssp_sweep)
 target_compile_definitions(store_benchmark PRIVATE SSSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The start-up floor sssp --version is measured against (scripts/bench): a
+# bare program loading the same shared libraries.
+add_executable(startup_floor startup_floor.cpp)
+target_link_libraries(startup_floor PRIVATE TBB::tbb SQLite::SQLite3)

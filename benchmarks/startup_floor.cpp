@@ -1,0 +1,16 @@
+// The start-up floor of scripts/bench: a bare C++ program linked against the
+// shared libraries sssp loads (libstdc++, oneTBB, SQLite), which prints one
+// line naming the two libraries' versions and exits. What a process of sssp
+// costs above this program's is sssp's own start-up; what this program costs
+// is the dynamic loader's and the C++ runtime's, which no code of ours can
+// remove while those libraries are shared (docs/performance.md).
+#include <sqlite3.h>
+
+#include <iostream>
+#include <oneapi/tbb/version.h>
+
+int main() {
+  std::cout << "start-up floor: SQLite " << sqlite3_libversion() << ", oneTBB "
+            << TBB_runtime_version() << "\n";
+  return 0;
+}
