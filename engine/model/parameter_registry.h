@@ -125,9 +125,9 @@ class ParameterRegistry {
   static std::optional<NameKey> KeyOf(std::string_view name);
 
   std::array<std::vector<ParameterSpec>, 3> blocks_;
-  /// (key of a name or alias, parameter), sorted by key, per block (built
-  /// once). Lookups run in the flight's set-up for every trajectory, so they
-  /// neither allocate nor hash.
+  /// (key of a name or alias, parameter) per block: an open-addressed table
+  /// at most a quarter full, key 0 a free slot (built once). Look-ups run in
+  /// the flight's set-up for every trajectory, so they do not allocate.
   std::array<std::vector<std::pair<NameKey, const ParameterSpec*>>, 3> by_name_;
 };
 
