@@ -111,12 +111,12 @@ double CaseResult::MetricValue(std::string_view name, double missing) const {
 }
 
 CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
-                        EvaluationMode mode) {
+                        EvaluationMode mode, SynthesisWorkspace* workspace) {
   if (mode == EvaluationMode::kTrajectory) return EvaluateTrajectory(input, budget);
   SynthesisBudget synthesis_budget;
   synthesis_budget.max_integration_steps = budget.max_integration_steps;
   synthesis_budget.max_rhs_evaluations = budget.max_rhs_evaluations;
-  const SynthesisResult r = Synthesize(input, synthesis_budget);
+  const SynthesisResult r = Synthesize(input, synthesis_budget, nullptr, workspace);
   CaseResult out;
   if (!r.succeeded()) {
     out.failure_code = SynthesisFailureName(r.failure);

@@ -12,6 +12,8 @@
 
 namespace sssp::synthesis {
 
+struct SynthesisWorkspace;  // engine/synthesis/synthesis.h
+
 /// Limits one case may spend, so that one pathological case cannot stall a
 /// study. A case that reaches a limit fails with code "budget_exceeded".
 struct CaseBudget {
@@ -52,7 +54,9 @@ struct CaseResult {
 };
 
 /// Evaluates one case. Never throws for anything the input can do.
+/// `workspace` (may be null) is the worker's, carried from case to case
+/// (SynthesisWorkspace); the result does not depend on it.
 CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
-                        EvaluationMode mode);
+                        EvaluationMode mode, SynthesisWorkspace* workspace = nullptr);
 
 }  // namespace sssp::synthesis

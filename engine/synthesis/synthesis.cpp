@@ -130,10 +130,10 @@ struct Run {
   PitchPredictor predictor;
   std::optional<tr::ReturnStart> staging_start;  // the booster return's start
   // The trajectory inputs of the ascent and of the return, carried from one
-  // pass to the next: a pass rebuilds only the pieces whose $DATA1 elements
-  // the sizing or the previous pass changed.
-  tr::TrajectoryInputsCache ascent_inputs{0, tr::SolidMotors{}, false};
-  tr::TrajectoryInputsCache return_inputs{0, tr::SolidMotors{}, true};
+  // pass to the next (and from the worker's previous case): a pass rebuilds
+  // only the pieces whose $DATA1 elements the sizing or the previous pass
+  // changed.
+  SynthesisWorkspace* workspace = nullptr;
   // Last sizing and hand-off.
   StageSizing orbiter_sizing, booster_sizing;
   double liftoff_tw_vac = 0.0, liftoff_tw_sl = 0.0;  // SV(11), SV(13)
@@ -553,7 +553,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   tr::IterationOptions options;
   options.initial_slope = run.predictor.slope;
   options.solids = run.opt.solids;
-  options.inputs = &run.ascent_inputs;
+  options.inputs = &run.workspace->ascent;
   // The last pass's ascent, or every pass's with $DATA2 PRNTX(2) != 0 (the
   // original prints the ascent of each synthesis iteration then).
   const bool print_ascent = run.state == Run::PassState::kLast || run.opt.PRNTX[1] != 0;
@@ -624,7 +624,7 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   }
   tr::IterationOptions options;
   options.initial_slope = run.predictor.slope;
-  options.inputs = &run.return_inputs;
+  options.inputs = &run.workspace->return_flight;
   const tr::IteratedFlightResult flight = tr::FlyReturnWithIteration(
       run.data1, run.opt.FSEC, *run.staging_start, flight_budget, options, recorder);
   Account(run, flight, nullptr);
@@ -897,8 +897,10 @@ void ApplyAscentProfile(const SynthesisOptions& o, model::ParameterSet& d1) {
 }
 
 SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget& budget,
-                           tr::FlightRecorder* final_ascent) {
+                           tr::FlightRecorder* final_ascent, SynthesisWorkspace* workspace) {
   Run run(input, ReadSynthesisOptions(input.synthesis), budget);
+  std::optional<SynthesisWorkspace> own_workspace;
+  run.workspace = workspace ? workspace : &own_workspace.emplace();
   const SynthesisOptions& o = run.opt;
   if (const std::string why = ValidateOptions(input, o); !why.empty()) {
     Fail(run, SynthesisFailure::kInvalidInput, why);

@@ -144,14 +144,30 @@ struct SynthesisBudget {
   std::int64_t max_rhs_evaluations = 20'000'000;
 };
 
+/// What one worker keeps from one case to the next: the trajectory inputs of
+/// the ascent and of the return (their tables, section settings and the
+/// readers of every $DATA1 element), which the next case brings up to date,
+/// rebuilding only the pieces whose elements differ from the last pass of
+/// the case before, and whose storage it reuses. A result never depends on
+/// the workspace: the inputs it gives equal a fresh build
+/// (tests/engine/trajectory/flight_test.cpp), so a case gives the same
+/// result, bit for bit, whichever worker ran what before it
+/// (tests/engine/synthesis/synthesis_test.cpp). One case at a time uses it.
+struct SynthesisWorkspace {
+  trajectory::TrajectoryInputsCache ascent{0, trajectory::SolidMotors{}, false};
+  trajectory::TrajectoryInputsCache return_flight{0, trajectory::SolidMotors{}, true};
+};
+
 /// Runs the synthesis of one case. Never throws for anything the input can do.
 /// `final_ascent` (may be null) sees every printed point of the last pass's
 /// ascent, the one the summary sheet reports, followed with FLYBCK = 5 by its
 /// booster return (sections 8..SEC) — and with $DATA2 PRNTX(2) != 0 every
 /// pass's ascent (and return) before it, in order (each ascent starts at
-/// section 1).
+/// section 1). `workspace` (may be null: the case uses one of its own) is
+/// the worker's, carried from its previous case.
 SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget& budget,
-                           trajectory::FlightRecorder* final_ascent = nullptr);
+                           trajectory::FlightRecorder* final_ascent = nullptr,
+                           SynthesisWorkspace* workspace = nullptr);
 
 /// The compiled-in ascent profile (TRAJC): what the synthesis writes over the
 /// user's $DATA1 before the first pass. Exposed for tests and docs.

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 #include <sys/resource.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "engine/input/diagnostics.h"
+#include "engine/synthesis/synthesis.h"
 #include "engine/version/build_info.h"
 #include "sweep/cli/exit_codes.h"
 #include "sweep/distributed/outcome_wire.h"
@@ -363,6 +365,8 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
                                   static_cast<size_t>(threads) + 1);
   tbb::task_arena arena(threads, 0);
   tbb::task_group group;
+  // One engine workspace per worker thread, carried from case to case.
+  tbb::enumerable_thread_specific<synthesis::SynthesisWorkspace> workspaces;
   OutcomeQueue queue;
   const RunOptions run = CaseOptions(study, options);
 
@@ -385,13 +389,14 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
       chunk_size = std::max(chunk_size, chunk.size());
       for (int index : chunk) {
         ++unfinished;
-        arena.enqueue(group.defer([&queue, &run, &study, &c = cases[static_cast<size_t>(index)]] {
+        arena.enqueue(group.defer([&queue, &run, &study, &workspaces,
+                                   &c = cases[static_cast<size_t>(index)]] {
           PendingCase p;
           p.case_index = c.index;
           p.identity = c.identity;
           const nlohmann::ordered_json delta = InputDelta(c.input, study.base);
           if (!delta.empty()) p.inputs = delta.dump();
-          queue.Push(EvaluateContained(p, study.base, run));
+          queue.Push(EvaluateContained(p, study.base, run, &workspaces.local()));
         }));
       }
     }

@@ -1,6 +1,7 @@
 #include "sweep/runner/study_runner.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -11,6 +12,7 @@
 #include <mutex>
 #include <thread>
 
+#include "engine/synthesis/synthesis.h"
 #include "sweep/runner/outcome_queue.h"
 #include "sweep/runner/progress_line.h"
 
@@ -68,7 +70,8 @@ std::vector<PendingCase> ListCaseFeed::Next(int max_cases) {
 }
 
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
-                              const RunOptions& options) {
+                              const RunOptions& options,
+                              synthesis::SynthesisWorkspace* workspace) {
   CaseOutcome out;
   out.case_index = c.case_index;
   out.identity = c.identity;
@@ -80,7 +83,8 @@ CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base
                               "case " + std::to_string(c.case_index));
     }
     out.result = options.evaluator ? options.evaluator(input, options.budget, options.mode)
-                                   : synthesis::EvaluateCase(input, options.budget, options.mode);
+                                   : synthesis::EvaluateCase(input, options.budget, options.mode,
+                                                             workspace);
   } catch (const std::exception& e) {
     out.result = synthesis::CaseResult{};
     out.result.failure_code = "internal_error";
@@ -176,6 +180,8 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
     // Pieces of references; each worker builds the input of the case it takes.
     const int piece = std::max(256, 64 * threads);
     tbb::task_arena arena(threads);
+    // One engine workspace per worker thread, carried from case to case.
+    tbb::enumerable_thread_specific<synthesis::SynthesisWorkspace> workspaces;
     try {
       arena.execute([&] {
         while (!stopping()) {
@@ -188,7 +194,8 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
                             [&](const tbb::blocked_range<size_t>& range) {
                               for (size_t i = range.begin(); i != range.end(); ++i) {
                                 if (stopping()) return;
-                                queue.Push(EvaluateContained(cases[i], base, options));
+                                queue.Push(EvaluateContained(cases[i], base, options,
+                                                             &workspaces.local()));
                               }
                             });
         }

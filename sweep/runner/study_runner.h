@@ -106,8 +106,12 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
 
 /// Builds one case's input and evaluates it, containing anything either
 /// throws: an exception becomes the failure "internal_error" with its what().
+/// `workspace` (may be null) is the calling worker's, carried from its
+/// previous case (synthesis::SynthesisWorkspace; the default evaluator uses
+/// it, and no result depends on it).
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
-                              const RunOptions& options);
+                              const RunOptions& options,
+                              synthesis::SynthesisWorkspace* workspace = nullptr);
 
 /// What `sssp study run` and `sssp check` do with a study and a database:
 /// register, then (unless refused) run every pending case as one recorded run.
