@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <utility>
 
@@ -174,10 +175,17 @@ const TrajectoryInputs* TrajectoryInputsCache::For(const model::ParameterSet& da
     stale = kAllPieces;
   } else {
     const std::span<const double> was = data1_->storage(), now = data1.storage();
-    for (size_t e = 0; e < now.size(); ++e) {
-      // Compared as bits: a NaN that stays a NaN is no change, -0 and 0 are.
-      if (std::bit_cast<std::uint64_t>(was[e]) != std::bit_cast<std::uint64_t>(now[e])) {
-        stale |= readers_[e];
+    // Compared as bits: a NaN that stays a NaN is no change, -0 and 0 are. A
+    // trial changes a few elements of thousands: runs of 64 that compare equal
+    // as bytes are passed over whole.
+    constexpr size_t kRun = 64;
+    for (size_t first = 0; first < now.size(); first += kRun) {
+      const size_t end = std::min(now.size(), first + kRun);
+      if (std::memcmp(&was[first], &now[first], (end - first) * sizeof(double)) == 0) continue;
+      for (size_t e = first; e < end; ++e) {
+        if (std::bit_cast<std::uint64_t>(was[e]) != std::bit_cast<std::uint64_t>(now[e])) {
+          stale |= readers_[e];
+        }
       }
     }
     if (stale == 0) return &inputs_;
