@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #include <stdexcept>
 #include <tuple>
 
@@ -99,13 +100,23 @@ std::optional<ParameterRegistry::NameKey> ParameterRegistry::KeyOf(std::string_v
   if (name.empty() || name.size() > kMaxNameLength) return std::nullopt;
   // The name's bytes, first lowest, upper-cased eight at a time: a byte
   // gets 0x20 taken off where it lies in 'a'..'z'. Bytes past the name are 0;
-  // a NUL inside it makes no key.
+  // a NUL inside it makes no key. The bytes come in two loads that overlap
+  // (four from each end; of 1 to 3 bytes the first, middle and last), ORed
+  // at their places: overlapping bytes are the same bytes.
+  const auto* p = reinterpret_cast<const unsigned char*>(name.data());
+  const size_t n = name.size();
   NameKey key = 0;
-  for (size_t i = 0; i < name.size(); ++i) {
-    key |= NameKey{static_cast<unsigned char>(name[i])} << (8 * i);
+  if (n >= 4) {
+    std::uint32_t head = 0, tail = 0;
+    std::memcpy(&head, p, 4);
+    std::memcpy(&tail, p + n - 4, 4);
+    key = NameKey{head} | (NameKey{tail} << (8 * (n - 4)));
+  } else {
+    key = NameKey{p[0]} | (NameKey{p[n / 2]} << (8 * (n / 2))) |
+          (NameKey{p[n - 1]} << (8 * (n - 1)));
   }
   constexpr NameKey kOnes = 0x0101010101010101ull, kHigh = 0x8080808080808080ull;
-  const NameKey used = name.size() == kMaxNameLength ? ~NameKey{0} : (NameKey{1} << (8 * name.size())) - 1;
+  const NameKey used = n == kMaxNameLength ? ~NameKey{0} : (NameKey{1} << (8 * n)) - 1;
   // A zero byte inside the name (the classic has-zero test, on the used bytes).
   if (((key | ~used) - kOnes) & ~(key | ~used) & kHigh) return std::nullopt;
   // Bytes >= 0x80 are left as they are (toupper of the "C" locale).

@@ -174,22 +174,24 @@ const TrajectoryInputs* TrajectoryInputsCache::For(const model::ParameterSet& da
     inputs_.return_flight = return_flight_;
     stale = kAllPieces;
   } else {
-    const std::span<const double> was = data1_->storage(), now = data1.storage();
-    // Compared as bits: a NaN that stays a NaN is no change, -0 and 0 are. A
-    // trial changes a few elements of thousands: runs of 64 that compare equal
-    // as bytes are passed over whole.
-    constexpr size_t kRun = 64;
-    for (size_t first = 0; first < now.size(); first += kRun) {
-      const size_t end = std::min(now.size(), first + kRun);
-      if (std::memcmp(&was[first], &now[first], (end - first) * sizeof(double)) == 0) continue;
-      for (size_t e = first; e < end; ++e) {
-        if (std::bit_cast<std::uint64_t>(was[e]) != std::bit_cast<std::uint64_t>(now[e])) {
-          stale |= readers_[e];
+    // Compared as bits: a NaN that stays a NaN is no change, -0 and 0 are.
+    // What differs is copied into the set the inputs stand for, element by
+    // element; a trial changes a few elements of thousands, so a parameter
+    // whose elements compare equal as bytes is passed over whole.
+    const std::span<const double> now = data1.storage();
+    for (const model::ParameterSpec& spec :
+         model::ParameterRegistry::Get().Parameters(data1.block())) {
+      const std::span<double> mine = data1_->Values(spec);
+      const double* theirs = now.data() + spec.offset;
+      if (std::memcmp(mine.data(), theirs, mine.size_bytes()) == 0) continue;
+      for (size_t i = 0; i < mine.size(); ++i) {
+        if (std::bit_cast<std::uint64_t>(mine[i]) != std::bit_cast<std::uint64_t>(theirs[i])) {
+          stale |= readers_[static_cast<size_t>(spec.offset) + i];
+          mine[i] = theirs[i];
         }
       }
     }
     if (stale == 0) return &inputs_;
-    *data1_ = data1;
   }
   if (!BuildPieces(stale, error)) {
     data1_.reset();  // a piece is half-built: the next call starts afresh
