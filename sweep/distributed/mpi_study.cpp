@@ -363,10 +363,11 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
   // keeps no slot for it, and `threads` workers of the pool evaluate.
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<size_t>(threads) + 1);
+  // One engine workspace per worker thread, carried from case to case;
+  // declared first, so that it outlives the tasks that use it.
+  tbb::enumerable_thread_specific<synthesis::SynthesisWorkspace> workspaces;
   tbb::task_arena arena(threads, 0);
   tbb::task_group group;
-  // One engine workspace per worker thread, carried from case to case.
-  tbb::enumerable_thread_specific<synthesis::SynthesisWorkspace> workspaces;
   OutcomeQueue queue;
   const RunOptions run = CaseOptions(study, options);
 
