@@ -4,10 +4,10 @@
 // costs above this program's is sssp's own start-up; what this program costs
 // is the dynamic loader's and the C++ runtime's, which no code of ours can
 // remove while those libraries are shared (docs/performance.md).
+#include <oneapi/tbb/version.h>
 #include <sqlite3.h>
 
 #include <iostream>
-#include <oneapi/tbb/version.h>
 
 int main() {
   std::cout << "start-up floor: SQLite " << sqlite3_libversion() << ", oneTBB "

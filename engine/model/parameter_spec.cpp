@@ -1,9 +1,9 @@
 // ParameterSpec's own methods and the block and use names: shared by the
 // engine and the table generator that compiles the parameter tables.
-#include "engine/model/parameter_registry.h"
-
 #include <algorithm>
 #include <cctype>
+
+#include "engine/model/parameter_registry.h"
 
 namespace sssp::model {
 

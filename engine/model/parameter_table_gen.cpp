@@ -64,13 +64,20 @@ std::string Number(double value) {
 
 const char* UseEnumerator(Use use) {
   switch (use) {
-    case Use::kUser: return "Use::kUser";
-    case Use::kRequired: return "Use::kRequired";
-    case Use::kInternal: return "Use::kInternal";
-    case Use::kUnused: return "Use::kUnused";
-    case Use::kOrbiterOnly: return "Use::kOrbiterOnly";
-    case Use::kBoosterOnly: return "Use::kBoosterOnly";
-    case Use::kSynthesis: return "Use::kSynthesis";
+    case Use::kUser:
+      return "Use::kUser";
+    case Use::kRequired:
+      return "Use::kRequired";
+    case Use::kInternal:
+      return "Use::kInternal";
+    case Use::kUnused:
+      return "Use::kUnused";
+    case Use::kOrbiterOnly:
+      return "Use::kOrbiterOnly";
+    case Use::kBoosterOnly:
+      return "Use::kBoosterOnly";
+    case Use::kSynthesis:
+      return "Use::kSynthesis";
   }
   throw std::runtime_error("unknown use");
 }
@@ -109,8 +116,8 @@ void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>
         << Literal(spec.subscripts) << ", " << (spec.code ? "true" : "false") << ", "
         << spec.code.value_or(0) << ", " << Literal(spec.internal) << ", " << Literal(spec.unit)
         << ", " << UseEnumerator(spec.use) << ",\n     " << Literal(spec.description) << ",\n     "
-        << (spec.element_notes.empty() ? std::string("{}") : id + "_notes") << ", "
-        << spec.offset << "},\n";
+        << (spec.element_notes.empty() ? std::string("{}") : id + "_notes") << ", " << spec.offset
+        << "},\n";
   }
   out << "};\n";
   out << "constexpr double " << tag << "_defaults[] = {\n";
@@ -127,8 +134,7 @@ void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>
 
 int main(int argc, char** argv) {
   if (argc != 6) {
-    std::cerr << "usage: " << argv[0]
-              << " OUT.cpp DATA1.csv DATA2.csv DATA3.csv ATMOSPHERE.csv\n";
+    std::cerr << "usage: " << argv[0] << " OUT.cpp DATA1.csv DATA2.csv DATA3.csv ATMOSPHERE.csv\n";
     return 1;
   }
   try {
