@@ -45,15 +45,22 @@ class EndRecorder final : public tr::FlightRecorder {
 
 // $DATA1 flown as given with its GIS blocks; the 1x1 solver starts from the
 // original's fallback slope (100), as `sssp trajectory` does.
-CaseResult EvaluateTrajectory(const model::CaseInput& input, const CaseBudget& budget) {
+// A warm start seeds the GIS-iterated elements and the 1x1 slope from the base.
+CaseResult EvaluateTrajectory(const model::CaseInput& input, const CaseBudget& budget,
+                              const WarmStart* warm_start, WarmStart* converged_state) {
   CaseResult out;
   tr::FlightBudget flight_budget;
   flight_budget.max_steps = budget.max_integration_steps;
   flight_budget.max_derivative_evaluations = budget.max_rhs_evaluations;
   const int fsec = math::FlagValue(input.synthesis.Get("FSEC"));
   EndRecorder end;
-  const tr::IteratedFlightResult run =
-      tr::FlyWithIteration(input.trajectory, fsec, flight_budget, 100.0, &end);
+  const tr::IteratedFlightResult run = [&] {
+    if (warm_start == nullptr)
+      return tr::FlyWithIteration(input.trajectory, fsec, flight_budget, 100.0, &end);
+    model::ParameterSet data1 = input.trajectory;
+    SeedElements(warm_start->steering, input.trajectory, &data1);
+    return tr::FlyWithIteration(data1, fsec, flight_budget, warm_start->xnew1_slope, &end);
+  }();
   const tr::TrajectoryResult& flight = run.flight;
   out.rhs_evaluations = flight.derivative_evaluations;
   out.integration_steps = flight.steps;
@@ -95,6 +102,11 @@ CaseResult EvaluateTrajectory(const model::CaseInput& input, const CaseBudget& b
   out.metrics.push_back({"final_ideal_velocity_fps", end.ideal_velocity_fps_});
   out.metrics.push_back({"final_q_psf", end.q_psf_});
   out.metrics.push_back({"max_q_psf", flight.max_q_psf});
+  if (converged_state != nullptr && out.failure_code.empty()) {
+    *converged_state = WarmStart{};
+    converged_state->steering = GisSteering(input.trajectory, run.data1);
+    converged_state->xnew1_slope = run.xnew1_slope;
+  }
   return out;
 }
 
@@ -111,12 +123,15 @@ double CaseResult::MetricValue(std::string_view name, double missing) const {
 }
 
 CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
-                        EvaluationMode mode, SynthesisWorkspace* workspace) {
-  if (mode == EvaluationMode::kTrajectory) return EvaluateTrajectory(input, budget);
+                        EvaluationMode mode, SynthesisWorkspace* workspace,
+                        const WarmStart* warm_start, WarmStart* converged_state) {
+  if (mode == EvaluationMode::kTrajectory)
+    return EvaluateTrajectory(input, budget, warm_start, converged_state);
   SynthesisBudget synthesis_budget;
   synthesis_budget.max_integration_steps = budget.max_integration_steps;
   synthesis_budget.max_rhs_evaluations = budget.max_rhs_evaluations;
-  const SynthesisResult r = Synthesize(input, synthesis_budget, nullptr, workspace);
+  const SynthesisResult r =
+      Synthesize(input, synthesis_budget, nullptr, workspace, warm_start, converged_state);
   CaseResult out;
   if (!r.succeeded()) {
     out.failure_code = SynthesisFailureName(r.failure);

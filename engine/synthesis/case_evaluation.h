@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/model/case_input.h"
+#include "engine/synthesis/warm_start.h"
 
 namespace sssp::synthesis {
 
@@ -55,8 +56,13 @@ struct CaseResult {
 
 /// Evaluates one case. Never throws for anything the input can do.
 /// `workspace` (may be null) is the worker's, carried from case to case
-/// (SynthesisWorkspace); the result does not depend on it.
+/// (SynthesisWorkspace); the result does not depend on it. `warm_start`
+/// (null: cold, the default) seeds the case with a base case's converged
+/// state; a case that converges writes its own state into `converged_state`
+/// when given (docs/synthesis.md, "Warm starts").
 CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
-                        EvaluationMode mode, SynthesisWorkspace* workspace = nullptr);
+                        EvaluationMode mode, SynthesisWorkspace* workspace = nullptr,
+                        const WarmStart* warm_start = nullptr,
+                        WarmStart* converged_state = nullptr);
 
 }  // namespace sssp::synthesis

@@ -88,17 +88,6 @@ FlightPoint PointFrom(const SectionEndRecorder::End& e) {
   return p;
 }
 
-// The empirical PITX / GIS-1 slope predictor's memory (TAMPER 5728-5783;
-// the original's SV(14..17), SV(23), SV(24), SV(27), SV(28)).
-struct PitchPredictor {
-  double dlogq_dpitx_factor = 3.5;  // SV(17), MAIN's start value
-  double slope = 100.0;             // SV(24): the 1x1 solver's first slope
-  double y_previous = 0.0;          // SV(15)
-  double mu_b_previous = 0.0;       // SV(16)
-  double f_previous = 0.0;          // SV(27)
-  double c = 0.0;                   // SV(28)
-};
-
 // Everything the synthesis carries from one sizing to the next: the stage
 // data as ORBSTO/BOOSTO keep them, and the WTVOL/ITER8/RANGE memory.
 struct Run {
@@ -750,6 +739,54 @@ void NoteOverriddenInputs(const model::ParameterSet& given, const model::Paramet
   notes->push_back(text);
 }
 
+// The stage elements a warm start carries (WarmStart::orbiter_elements).
+std::vector<CarriedElement> OrbiterCarried(const model::ParameterSet& input,
+                                           const model::ParameterSet& converged) {
+  return NamedElements(input, converged, {{"WGROSS", 0}, {"VBODY", 0}, {"CTHRST", 0}, {"C", 103}});
+}
+std::vector<CarriedElement> BoosterCarried(const model::ParameterSet& input,
+                                           const model::ParameterSet& converged) {
+  return NamedElements(input, converged, {{"WGROSS", 0}, {"VBODY", 0}, {"C", 214}});
+}
+
+// Seeds the first pass with the base case's converged state (docs/synthesis.md,
+// "Warm starts"). Every seed is a start value only: the passes, the sizing
+// closures and the GIS blocks iterate from it to this case's own tolerances.
+void SeedFromBase(Run& run, const WarmStart& warm) {
+  const model::CaseInput& in = run.input;
+  SeedElements(warm.steering, in.trajectory, &run.data1);
+  SeedElements(warm.orbiter_elements, in.orbiter, &run.orbiter);
+  SeedElements(warm.booster_elements, in.booster, &run.booster);
+  run.orbiter_state = warm.orbiter_state;
+  run.booster_state = warm.booster_state;
+  if (run.opt.QMAX_psf == warm.qmax_input_psf) run.design_q_psf = warm.design_q_psf;
+  if (warm.orbiter_mass_ratio_estimate > 0.0 && warm.orbiter_mass_ratio > 0.0) {
+    run.mu_o = warm.orbiter_mass_ratio * (run.mu_o / warm.orbiter_mass_ratio_estimate);
+  }
+  // The seeded PITX(1) (> 0) is kept by the first pass's predictor, as the
+  // original's second case keeps the first's; the predictor's learnt
+  // d(log10 q)/d(PITX) factor SV(17), which MAIN sets once per run, carries too.
+  run.predictor.dlogq_dpitx_factor = warm.predictor.dlogq_dpitx_factor;
+}
+
+// The converged state of this case for others to start from.
+WarmStart ConvergedState(const Run& run, double mu_o_estimate) {
+  WarmStart w;
+  w.steering = GisSteering(run.input.trajectory, run.data1);
+  w.xnew1_slope = run.predictor.slope;
+  w.has_synthesis_state = true;
+  w.predictor = run.predictor;
+  if (run.orbiter_state) w.orbiter_state = *run.orbiter_state;
+  if (run.booster_state) w.booster_state = *run.booster_state;
+  w.orbiter_elements = OrbiterCarried(run.input.orbiter, run.orbiter);
+  w.booster_elements = BoosterCarried(run.input.booster, run.booster);
+  w.design_q_psf = run.design_q_psf;
+  w.qmax_input_psf = run.opt.QMAX_psf;
+  w.orbiter_mass_ratio = run.result.orbiter_mass_ratio;
+  w.orbiter_mass_ratio_estimate = mu_o_estimate;
+  return w;
+}
+
 }  // namespace
 
 const char* SynthesisFailureName(SynthesisFailure failure) {
@@ -897,7 +934,8 @@ void ApplyAscentProfile(const SynthesisOptions& o, model::ParameterSet& d1) {
 }
 
 SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget& budget,
-                           tr::FlightRecorder* final_ascent, SynthesisWorkspace* workspace) {
+                           tr::FlightRecorder* final_ascent, SynthesisWorkspace* workspace,
+                           const WarmStart* warm_start, WarmStart* converged_state) {
   Run run(input, ReadSynthesisOptions(input.synthesis), budget);
   std::optional<SynthesisWorkspace> own_workspace;
   run.workspace = workspace ? workspace : &own_workspace.emplace();
@@ -933,6 +971,8 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
   } else {
     run.range_factor_nmi = o.cruise.VFLY2_fps / 1.689 * o.cruise.ALD2 / o.cruise.SFC2;
   }
+  const double mu_o_estimate = run.mu_o;
+  if (warm_start != nullptr && warm_start->has_synthesis_state) SeedFromBase(run, *warm_start);
   const Solids solids = SolidConstants(o);
   run.result.options = o;
   run.result.solid_propellant_lb = solids.propellant_lb;
@@ -992,6 +1032,9 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
   run.result.flyback_range_nmi = run.range_nmi;
   run.result.orbiter_propellant_burned_before_staging_lb = run.orbiter_burned_before_staging_lb;
   run.result.data1 = run.data1;
+  if (converged && converged_state != nullptr) {
+    *converged_state = ConvergedState(run, mu_o_estimate);
+  }
   if (!converged) {
     const PassRecord& last = run.result.passes.back();
     Fail(run, SynthesisFailure::kNotConverged,

@@ -12,6 +12,7 @@
 
 #include "engine/model/case_input.h"
 #include "engine/synthesis/flyback.h"
+#include "engine/synthesis/warm_start.h"
 #include "engine/trajectory/gis_flight.h"
 #include "engine/weights/stage_sizing.h"
 
@@ -159,6 +160,10 @@ struct SynthesisWorkspace {
 };
 
 /// Runs the synthesis of one case. Never throws for anything the input can do.
+/// `warm_start` (may be null: a cold start, as the original's first case)
+/// seeds the first pass with a base case's converged state; a case that
+/// converges writes its own into `converged_state` (may be null). Every warm
+/// seed is a start value only (docs/synthesis.md, "Warm starts").
 /// `final_ascent` (may be null) sees every printed point of the last pass's
 /// ascent, the one the summary sheet reports, followed with FLYBCK = 5 by its
 /// booster return (sections 8..SEC) — and with $DATA2 PRNTX(2) != 0 every
@@ -167,7 +172,9 @@ struct SynthesisWorkspace {
 /// the worker's, carried from its previous case.
 SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget& budget,
                            trajectory::FlightRecorder* final_ascent = nullptr,
-                           SynthesisWorkspace* workspace = nullptr);
+                           SynthesisWorkspace* workspace = nullptr,
+                           const WarmStart* warm_start = nullptr,
+                           WarmStart* converged_state = nullptr);
 
 /// The compiled-in ascent profile (TRAJC): what the synthesis writes over the
 /// user's $DATA1 before the first pass. Exposed for tests and docs.
