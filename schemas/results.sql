@@ -38,6 +38,8 @@ CREATE TABLE IF NOT EXISTS studies (
   engine_version  TEXT NOT NULL,  -- the sssp version whose engine evaluated every stored case
   shard_index     INTEGER,        -- I of `--shard I/N`: this database holds that shard's cases only;
   shard_count     INTEGER,        -- N; both NULL for the whole study (docs/sweep.md, Shards)
+  warm_start      TEXT,           -- 'base': every case started from the base case's converged
+                                  -- state (docs/sweep.md, Warm starts); NULL: cold, the default
   -- Provenance of the latest run.
   sssp_version    TEXT,
   sssp_commit     TEXT,

@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
   app.add_flag("--extend", options.extend, "Add new cases to a changed study of the same name");
   app.add_flag("--rerun", options.rerun,
                "Evaluate every stored case again under this sssp (after an engine change)");
+  app.add_option("--warm-start", options.warm_start,
+                 "base: every rank evaluates the base case first and starts every case from its "
+                 "converged state; off: cold. Overrides the study's \"warm_start\"")
+      ->check(CLI::IsMember({"off", "base"}));
   app.add_option("--progress-seconds", options.progress_seconds,
                  "Seconds between progress lines when not on a terminal (default 10; 0: none)")
       ->check(CLI::NonNegativeNumber);

@@ -43,6 +43,8 @@ void PrintReport(const StudyReport& r, bool definition) {
   std::cout << '\n';
   if (r.shard.count > 1)
     std::cout << "  shard " << r.shard.Name() << ": this database holds that shard's cases\n";
+  if (r.warm_start == "base")
+    std::cout << "  warm start: every case started from the base case's converged state\n";
   std::cout << "  cases " << r.total << ": " << r.converged << " converged, " << r.failed
             << " failed, " << r.pending << " pending\n";
   for (const auto& [code, n] : r.failures) std::cout << "    failed " << code << ": " << n << '\n';
@@ -77,6 +79,11 @@ StudyCommand::StudyCommand(CLI::App& app) {
         std::string error;
         return ParseShard(text, &error) ? std::string() : error;
       });
+  run_->add_option("--warm-start", warm_start_,
+                   "base: evaluate the base case first and start every case from its converged "
+                   "state (steering, stage sizing, GIS slopes); off: every case starts cold. "
+                   "Overrides the study's \"warm_start\" (default off)")
+      ->check(CLI::IsMember({"off", "base"}));
   run_->add_option("--commit-every", commit_every_, "Commit after this many cases (default 64)")
       ->check(CLI::PositiveNumber);
   run_->add_option("--commit-seconds", commit_seconds_,
@@ -192,7 +199,8 @@ int StudyCommand::RunStudy() const {
   // From here a signal stops the run cleanly: before registration nothing
   // is written; after it, the study is marked interrupted, never left running.
   cli::EnableGracefulStop();
-  const Study study = ReadStudyFile(file_, limits_.study());
+  Study study = ReadStudyFile(file_, limits_.study());
+  if (!warm_start_.empty()) SetWarmStart(&study, *ParseWarmStartMode(warm_start_));
   if (cli::StopRequested()) {
     std::cerr << "interrupted before any case ran; run again to start\n";
     return kExitInterrupted;
@@ -239,6 +247,8 @@ int StudyCommand::RunStudy() const {
           if (registered.outcome == Registration::kRerun)
             std::cout << " (rerun: every case again under sssp " << registration.engine_version
                       << ")";
+          if (study.warm_start == WarmStartMode::kBase && to_run > 0)
+            std::cout << " (warm start: the base case first, then every case from it)";
           std::cout << '\n' << std::flush;
         });
   }
@@ -246,6 +256,7 @@ int StudyCommand::RunStudy() const {
     std::cerr << file_ << ": error: " << run.registered.message << '\n';
     return kExitBadInput;
   }
+  if (!run.warm_start_note.empty()) std::cerr << file_ << ": warning: " << run.warm_start_note << '\n';
   const RunSummary& summary = run.summary;
   char rate[64];
   std::snprintf(rate, sizeof rate, "%.1f",

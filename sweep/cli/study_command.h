@@ -36,6 +36,7 @@ class StudyCommand {
   int threads_ = 0;
   bool extend_ = false;
   std::string shard_;  ///< --shard I/N; empty: the whole study
+  std::string warm_start_;  ///< --warm-start off|base; empty: the study's own "warm_start"
   bool rerun_ = false;
   int commit_every_ = 64;
   double commit_seconds_ = 2.0;

@@ -369,7 +369,16 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
   tbb::task_arena arena(threads, 0);
   tbb::task_group group;
   OutcomeQueue queue;
-  const RunOptions run = CaseOptions(study, options);
+  RunOptions run = CaseOptions(study, options);
+  // Each rank seeds from the base itself: the same base, the same state.
+  std::string cold_because;
+  if (study.warm_start == WarmStartMode::kBase) {
+    run.warm_start = BaseWarmStart(study, run.budget, &cold_because);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (!run.warm_start && rank == 1)
+      std::cerr << options.study_file.string() << ": warning: " << cold_because << '\n';
+  }
 
   Outbox outbox;
   std::vector<CaseOutcome> finished;
@@ -446,6 +455,7 @@ int RunStudyOnRanks(const MpiStudyOptions& options) {
   std::vector<std::string> errors;
   try {
     study = ReadStudyFile(options.study_file);
+    if (!options.warm_start.empty()) SetWarmStart(&study, *ParseWarmStartMode(options.warm_start));
     cases = ExpandStudy(study);
     digest = StudyDigest(study, Expansion(study));
   } catch (const input::InputError& e) {

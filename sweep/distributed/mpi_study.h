@@ -26,6 +26,8 @@ struct MpiStudyOptions {
   /// Per-case budget overrides (<= 0, < 0 for wall: the study's own).
   long long max_steps = 0, max_rhs = 0;
   double max_wall_s = -1.0;
+  /// "off" or "base": as `sssp study run --warm-start`; empty: the study's own.
+  std::string warm_start;
   double progress_seconds = 10.0;  ///< rank 0's progress line, as `sssp study run`
   /// Set by SIGINT/SIGTERM on any rank: hand out nothing more, finish and
   /// commit the chunks in flight, exit 4.

@@ -84,7 +84,8 @@ CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base
     }
     out.result = options.evaluator ? options.evaluator(input, options.budget, options.mode)
                                    : synthesis::EvaluateCase(input, options.budget, options.mode,
-                                                             workspace);
+                                                             workspace,
+                                                             options.warm_start.get());
   } catch (const std::exception& e) {
     out.result = synthesis::CaseResult{};
     out.result.failure_code = "internal_error";
@@ -214,6 +215,18 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
   return summary;
 }
 
+std::shared_ptr<const synthesis::WarmStart> BaseWarmStart(const Study& study,
+                                                          const synthesis::CaseBudget& budget,
+                                                          std::string* why_not) {
+  auto state = std::make_shared<synthesis::WarmStart>();
+  const synthesis::CaseResult base =
+      synthesis::EvaluateCase(study.base, budget, study.mode, nullptr, nullptr, state.get());
+  if (base.succeeded()) return state;
+  *why_not = "the base case did not converge (" + base.failure_code + ": " + base.message +
+             "): every case starts cold";
+  return nullptr;
+}
+
 StudyRunOutcome RunStudyInStore(
     const Study& study, ResultsStore& store, const RegisterOptions& registration,
     const RunOptions& options,
@@ -231,6 +244,9 @@ StudyRunOutcome RunStudyInStore(
   if (on_start) on_start(out.registered, out.to_run);
   RunOptions run = options;
   run.mode = study.mode;
+  if (study.warm_start == WarmStartMode::kBase && out.to_run > 0 && !run.warm_start) {
+    run.warm_start = BaseWarmStart(study, run.budget, &out.warm_start_note);
+  }
   out.summary = RunCases(feed, study.base, study_id, store, run, writer_id);
   out.complete = !out.summary.interrupted && out.summary.store_error.empty() &&
                  store.PendingCount(study_id) == 0;

@@ -40,7 +40,19 @@ struct RunOptions {
   /// Set from outside (a signal handler) to stop: no case starts after it.
   const std::atomic<bool>* stop = nullptr;
   CaseEvaluator evaluator;  ///< empty: synthesis::EvaluateCase
+  /// Every case starts from this converged state of the study's base case
+  /// (BaseWarmStart); null: every case starts cold. Only synthesis::EvaluateCase
+  /// takes it: a replaced `evaluator` is given the case alone.
+  std::shared_ptr<const synthesis::WarmStart> warm_start;
 };
+
+/// The study's base case evaluated cold, as the seed of a warm-started study
+/// (WarmStartMode::kBase). Null, with the reason in *why_not, when the base
+/// case did not converge: every case then starts cold. The same on every
+/// thread, rank and shard: the base alone decides it.
+std::shared_ptr<const synthesis::WarmStart> BaseWarmStart(const Study& study,
+                                                          const synthesis::CaseBudget& budget,
+                                                          std::string* why_not);
 
 struct RunSummary {
   std::int64_t to_run = 0;     ///< pending cases when the run started
@@ -120,6 +132,8 @@ struct StudyRunOutcome {
   std::int64_t to_run = 0;  ///< pending when the run started
   RunSummary summary;
   bool complete = false;  ///< every case of the study is stored
+  /// A warm-started study whose base case did not converge: why every case started cold.
+  std::string warm_start_note;
 };
 /// `on_start` is called after registration (not when refused) with the
 /// outcome and the pending count, before any case runs.

@@ -235,6 +235,7 @@ void ResultsStore::Open(bool writable) {
   db_->Exec("PRAGMA foreign_keys = ON");
   if (version == 1) ConvertSchema1(*db_);
   db_->Exec(std::string(ResultsSchemaSql()));
+  AddLaterSchema2Columns(*db_);
   if (version != kResultsSchemaVersion) {
     db_->Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   }
@@ -355,13 +356,14 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
   in_transaction_ = true;
   try {
     std::string stored_name, stored_digest, stored_variables, stored_base, stored_engine,
-        stored_key;
+        stored_key, stored_warm;
     Shard stored_shard;
     {
       Statement find(*db_,
                      "SELECT study_id, name, definition_hash, variables, base_identity,"
                      " engine_version, definition_key, COALESCE(shard_index, 1),"
-                     " COALESCE(shard_count, 1) FROM studies WHERE canonical_name = ?1");
+                     " COALESCE(shard_count, 1), COALESCE(warm_start, 'off')"
+                     " FROM studies WHERE canonical_name = ?1");
       find.Bind(1, canonical);
       if (find.Step()) {
         out.study_id = find.Int(0);
@@ -372,6 +374,7 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
         stored_engine = find.Text(5);
         stored_key = find.Text(6);
         stored_shard = {static_cast<int>(find.Int(7)), static_cast<int>(find.Int(8))};
+        stored_warm = find.Text(9);
       }
     }
     if (out.study_id != 0 && stored_name != study.name) {
@@ -393,12 +396,25 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
                     ", not " + as(options.shard) + ": run it " + with(stored_shard) +
                     ", or into another database");
     }
+    const std::string warm = WarmStartModeName(study.warm_start);
+    if (out.study_id != 0 && stored_warm != warm) {
+      Rollback();
+      auto how = [](const std::string& w) {
+        return w == "base" ? std::string("warm (warm_start \"base\": every case seeded from the "
+                                         "base case's converged state)")
+                           : std::string("cold (warm_start \"off\")");
+      };
+      return refuse("study '" + study.name + "' is stored here as run " + how(stored_warm) +
+                    ", and this run is " + how(warm) +
+                    ": warm- and cold-started results never share a study. Run it with "
+                    "--warm-start " + stored_warm + ", or into another database");
+    }
     if (out.study_id == 0) {
       Statement insert(*db_,
                        "INSERT INTO studies (name, canonical_name, table_name, definition,"
                        " definition_hash, mode, variables, base_input, base_identity,"
-                       " engine_version, definition_key, shard_index, shard_count)"
-                       " VALUES (?1, ?2, ?3, ?4, '', ?6, ?7, ?8, ?9, ?10, ?5, ?11, ?12)");
+                       " engine_version, definition_key, shard_index, shard_count, warm_start)"
+                       " VALUES (?1, ?2, ?3, ?4, '', ?6, ?7, ?8, ?9, ?10, ?5, ?11, ?12, ?13)");
       insert.Bind(1, study.name)
           .Bind(2, canonical)
           .Bind(3, table)
@@ -413,6 +429,10 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
         insert.Bind(11, options.shard.index).Bind(12, options.shard.count);
       else
         insert.BindNull(11).BindNull(12);
+      if (study.warm_start == WarmStartMode::kBase)
+        insert.Bind(13, warm);
+      else
+        insert.BindNull(13);
       insert.Run();
       out.study_id = db_->LastInsertRowId();
       std::vector<std::string> names;
@@ -745,9 +765,13 @@ std::vector<std::string> ResultsStore::StudyNames() {
 std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
   StudyInfo info;
   {
-    Statement find(*db_, "SELECT study_id, name, table_name, mode, status, definition,"
-                         " base_input, engine_version, variables, COALESCE(shard_index, 1),"
-                         " COALESCE(shard_count, 1) FROM studies WHERE name = ?1");
+    Statement find(*db_, std::string("SELECT study_id, name, table_name, mode, status, definition,"
+                                     " base_input, engine_version, variables,"
+                                     " COALESCE(shard_index, 1), COALESCE(shard_count, 1), ") +
+                             (HasColumn(*db_, "studies", "warm_start")
+                                  ? "COALESCE(warm_start, 'off')"
+                                  : "'off'") +
+                             " FROM studies WHERE name = ?1");
     find.Bind(1, name);
     if (!find.Step()) return std::nullopt;
     info.study_id = find.Int(0);
@@ -760,6 +784,7 @@ std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
     info.engine_version = find.Text(7);
     info.variables = JsonStrings(find.Text(8));
     info.shard = {static_cast<int>(find.Int(9)), static_cast<int>(find.Int(10))};
+    info.warm_start = find.Text(11);
   }
   Statement metrics(*db_, "SELECT metric, column_name FROM metric_columns WHERE study_id = ?1"
                           " ORDER BY position");
@@ -857,6 +882,7 @@ std::optional<StudyReport> ResultsStore::Report(const std::string& name) {
     report.ranks = find.Int(16);
   }
   report.shard = info->shard;
+  report.warm_start = info->warm_start;
   report.writer_alive = WriterAlive(info->study_id);
   if (report.status == "running" && !report.writer_alive) report.status = "interrupted";
   Statement counts(*db_, "SELECT status, COALESCE(failure_code, ''), COUNT(*) FROM " +

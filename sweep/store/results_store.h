@@ -95,6 +95,7 @@ struct StudyReport {
   std::string engine_version, sssp_commit, build_type, compiler, host, started, finished;
   std::int64_t threads = 0, ranks = 0;
   Shard shard;  ///< {1, 1}: the whole study
+  std::string warm_start = "off";  ///< "base": a warm-started study
   std::int64_t total = 0, converged = 0, failed = 0, pending = 0;
   std::map<std::string, std::int64_t> failures;  ///< failure code -> cases
   bool writer_alive = false;  ///< a live process holds the study (status running)
@@ -105,6 +106,7 @@ struct StudyInfo {
   std::int64_t study_id = 0;
   std::string name, table, mode, status, definition, base_input, engine_version;
   Shard shard;  ///< the cases this database holds; {1, 1}: the whole study
+  std::string warm_start = "off";  ///< "base": a warm-started study (WarmStartModeName)
   std::vector<std::string> variables;  ///< = their column names, in study order
   /// metric -> column, in the engine's order.
   std::vector<std::pair<std::string, std::string>> metric_columns;

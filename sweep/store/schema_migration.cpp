@@ -233,6 +233,18 @@ void ResetForRerun(Connection& db, std::int64_t study_id, const std::string& tab
   update.Bind(1, study_id).Bind(2, engine_version).Run();
 }
 
+bool HasColumn(Connection& db, const std::string& table, const std::string& column) {
+  Statement s(db, "SELECT 1 FROM pragma_table_info(?1) WHERE name = ?2");
+  s.Bind(1, table).Bind(2, column);
+  return s.Step();
+}
+
+void AddLaterSchema2Columns(Connection& db) {
+  if (!HasColumn(db, "studies", "warm_start")) {
+    db.Exec("ALTER TABLE studies ADD COLUMN warm_start TEXT");
+  }
+}
+
 void ConvertSchema1(Connection& db) {
   const std::string path = db.path().string();
   std::string backup = path + ".schema1.bak";

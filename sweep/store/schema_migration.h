@@ -34,6 +34,13 @@ std::string MetricColumnName(const std::string& metric, const std::set<std::stri
 void ResetForRerun(Connection& db, std::int64_t study_id, const std::string& table,
                    const std::string& engine_version);
 
+/// Adds the columns that schema 2 gained after sssp 0.2.0 wrote it
+/// (studies.warm_start, NULL = cold), so that an older schema-2 database reads
+/// as it did: nullable columns, nothing else changes.
+void AddLaterSchema2Columns(Connection& db);
+/// Whether `table` has `column` (a read-only database of sssp 0.2.0 may lack one).
+bool HasColumn(Connection& db, const std::string& table, const std::string& column);
+
 /// Converts a schema-1 database in place; first writes `<file>.schema1.bak`
 /// (or .schema1.bak.2, ...) and says so on stderr. Leaves user_version to the caller.
 void ConvertSchema1(Connection& db);

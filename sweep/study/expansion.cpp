@@ -179,6 +179,9 @@ StudyDigester::StudyDigester(const Study& study) {
           std::to_string(study.budget.max_rhs_evaluations) + " " +
           std::to_string(study.budget.max_wall_s) + "\nvariables";
   for (const Variable& v : study.variables) text += " " + v.name;
+  // Only a warm start enters: a cold study keeps the digest it always had.
+  if (study.warm_start != WarmStartMode::kOff)
+    text += std::string("\nwarm_start ") + WarmStartModeName(study.warm_start);
   text += "\ncases";
   hash_ = Fnv1a64(text);
 }
@@ -222,6 +225,8 @@ std::string StudyKey(const Study& study) {
     for (double x : v.values) text += " " + bits(x);
   }
   text += "\nbase " + CanonicalInputText(study.base);
+  if (study.warm_start != WarmStartMode::kOff)
+    text += std::string("\nwarm_start ") + WarmStartModeName(study.warm_start);
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a64(text)));
   return hex;

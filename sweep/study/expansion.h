@@ -60,7 +60,8 @@ class Expansion {
 /// A/B/A_B^i groups would break); so does constructing its Expansion.
 std::vector<StudyCase> ExpandStudy(const Study& study);
 
-/// A digest of what a study evaluates: its mode, budget, variable names and
+/// A digest of what a study evaluates: its mode, budget, variable names, warm
+/// start (only when on) and
 /// the ordered identities of its placements. Two studies with the same
 /// digest store the same rows; resume refuses a study whose digest changed.
 /// Streams through the expansion: nothing is kept.

@@ -93,6 +93,21 @@ const char* TransformName(Transform transform) {
   return transform == Transform::kLog10 ? "log10" : "identity";
 }
 
+const char* WarmStartModeName(WarmStartMode mode) {
+  return mode == WarmStartMode::kBase ? "base" : "off";
+}
+
+std::optional<WarmStartMode> ParseWarmStartMode(std::string_view text) {
+  if (text == "base") return WarmStartMode::kBase;
+  if (text == "off") return WarmStartMode::kOff;
+  return std::nullopt;
+}
+
+void SetWarmStart(Study* study, WarmStartMode mode) {
+  study->warm_start = mode;
+  study->definition["warm_start"] = WarmStartModeName(mode);
+}
+
 const char* DesignTypeName(DesignType type) {
   switch (type) {
     case DesignType::kGrid:
@@ -292,9 +307,10 @@ class StudyReader {
     }
     r_.CheckKeys(doc_, "",
                  {"$schema", "name", "description", "base", "base_case", "mode", "fixed", "budget",
-                  "variables", "design"});
+                  "variables", "design", "warm_start"});
     ReadName();
     ReadMode();
+    ReadWarmStart();
     ReadBase();
     ReadFixed();
     ReadBudget();
@@ -334,6 +350,20 @@ class StudyReader {
       study_.mode = synthesis::EvaluationMode::kTrajectory;
     } else {
       r_.Error("/mode", "", "mode is \"synthesis\" or \"trajectory\"");
+    }
+  }
+
+  void ReadWarmStart() {
+    const json* warm = Member(doc_, "warm_start");
+    if (!warm) return;
+    std::optional<WarmStartMode> mode;
+    if (warm->is_string()) mode = ParseWarmStartMode(warm->get<std::string>());
+    if (mode) {
+      study_.warm_start = *mode;
+    } else {
+      r_.Error("/warm_start", "warm_start",
+               "warm_start is \"base\" (seed every case with the base case's converged "
+               "state) or \"off\" (every case starts cold, the default)");
     }
   }
 

@@ -104,6 +104,20 @@ struct Design {
   std::uint64_t seed = 0;  ///< sampling designs
 };
 
+/// Where a case's iterations start (docs/sweep.md, "Warm starts").
+enum class WarmStartMode {
+  kOff,   ///< every case starts cold, as a case alone does (the default)
+  kBase,  ///< the base case runs first; every case starts from its converged state
+};
+const char* WarmStartModeName(WarmStartMode mode);  ///< "off" / "base"
+/// "off" or "base"; nullopt for anything else.
+std::optional<WarmStartMode> ParseWarmStartMode(std::string_view text);
+
+struct Study;
+/// Sets the study's warm start (the `--warm-start` override) and records it in
+/// its definition, so that the stored document says how the study ran.
+void SetWarmStart(Study* study, WarmStartMode mode);
+
 struct Study {
   std::string name;  ///< [A-Za-z0-9_-]+; the view is study_<name with - as _>
   std::string description;
@@ -111,6 +125,7 @@ struct Study {
   model::CaseInput base;       ///< after "fixed"
   synthesis::EvaluationMode mode = synthesis::EvaluationMode::kSynthesis;
   synthesis::CaseBudget budget;
+  WarmStartMode warm_start = WarmStartMode::kOff;  ///< "warm_start", or --warm-start
   std::vector<Variable> variables;
   Design design;
   nlohmann::ordered_json definition;  ///< the document as read

@@ -313,3 +313,37 @@ TEST(StoreSchema, EveryCommandGivesFiveForAFileThatIsNotADatabase) {
 
 }  // namespace
 }  // namespace sssp::sweep
+
+namespace sssp::sweep {
+namespace {
+
+// A schema-2 database of sssp 0.2.0 has no studies.warm_start: it reads as
+// cold, read-only or not, and the first writer adds the column (NULL: cold).
+TEST(StoreSchema, ASchema2DatabaseWithoutWarmStartReadsAsCold) {
+  const auto dir = testing::ScratchDir();
+  const auto db = dir / "v020.sqlite";
+  const Study study = PayloadStudy("older");
+  {
+    ResultsStore store(db);
+    ASSERT_NE(store.RegisterStudy(study, Expansion(study), Engine("test")).outcome,
+              Registration::kRefused);
+    store.connection().Exec("ALTER TABLE studies DROP COLUMN warm_start");
+  }
+  {
+    const std::unique_ptr<ResultsStore> reader = ResultsStore::OpenReadOnly(db);
+    EXPECT_FALSE(HasColumn(reader->connection(), "studies", "warm_start"));
+    EXPECT_EQ(reader->Info("older")->warm_start, "off");
+  }
+  ResultsStore store(db);
+  EXPECT_EQ(One(store, "SELECT COALESCE(warm_start, 'cold') FROM studies"), "cold");
+  EXPECT_EQ(store.RegisterStudy(study, Expansion(study), Engine("test")).outcome,
+            Registration::kSame);
+  Study warm = study;
+  SetWarmStart(&warm, WarmStartMode::kBase);
+  const RegisterResult refused = store.RegisterStudy(warm, Expansion(warm), Engine("test"));
+  EXPECT_EQ(refused.outcome, Registration::kRefused);
+  EXPECT_NE(refused.message.find("cold"), std::string::npos) << refused.message;
+}
+
+}  // namespace
+}  // namespace sssp::sweep

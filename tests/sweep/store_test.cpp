@@ -235,3 +235,64 @@ TEST(ResultsStore, AChangedStudyIsRefusedUnlessExtended) {
 
 }  // namespace
 }  // namespace sssp::sweep
+
+namespace sssp::sweep {
+namespace {
+
+// studies/tw-isp-grid.json, warm-started (`"warm_start": "base"`) or as shipped.
+Study TwIspGrid(bool warm) {
+  Study study = ReadStudyFile(testing::SourceDir() / "studies" / "tw-isp-grid.json");
+  if (warm) SetWarmStart(&study, WarmStartMode::kBase);
+  return study;
+}
+
+TEST(WarmStart, AWarmStartedStudyStoresTheSameRowsOnOneAndTwoThreads) {
+  const auto dir = testing::ScratchDir();
+  RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  two.commit_every = 3;
+  EXPECT_EQ(RunInto(dir / "one.sqlite", TwIspGrid(true), one).converged, 16);
+  EXPECT_EQ(RunInto(dir / "two.sqlite", TwIspGrid(true), two).converged, 16);
+  const auto a = testing::StoredRows(dir / "one.sqlite", "study_tw_isp_grid");
+  ASSERT_EQ(a.size(), 16u);
+  EXPECT_EQ(a, testing::StoredRows(dir / "two.sqlite", "study_tw_isp_grid"));
+  // The study row says it ran warm.
+  EXPECT_EQ(Reader(dir / "one.sqlite").One("SELECT warm_start FROM studies"), "base");
+}
+
+TEST(WarmStart, OffIsTheShippedStudyBitForBit) {
+  const auto dir = testing::ScratchDir();
+  Study off = TwIspGrid(false);
+  SetWarmStart(&off, WarmStartMode::kOff);
+  RunOptions options;
+  options.threads = 1;
+  RunInto(dir / "shipped.sqlite", TwIspGrid(false), options);
+  RunInto(dir / "off.sqlite", off, options);
+  EXPECT_EQ(testing::StoredRows(dir / "shipped.sqlite", "study_tw_isp_grid"),
+            testing::StoredRows(dir / "off.sqlite", "study_tw_isp_grid"));
+  EXPECT_EQ(StudyDigest(off, Expansion(off)),
+            StudyDigest(TwIspGrid(false), Expansion(TwIspGrid(false))));
+  EXPECT_NE(StudyDigest(TwIspGrid(true), Expansion(TwIspGrid(true))),
+            StudyDigest(off, Expansion(off)));
+  EXPECT_EQ(Reader(dir / "off.sqlite").One("SELECT warm_start FROM studies"), "NULL");
+}
+
+TEST(WarmStart, WarmAndColdResultsNeverShareAStudy) {
+  const auto dir = testing::ScratchDir();
+  const auto db = dir / "mixed.sqlite";
+  RunOptions options;
+  options.threads = 1;
+  RunInto(db, TwIspGrid(false), options);
+  ResultsStore store(db);
+  for (bool extend : {false, true}) {
+    const StudyRunOutcome warm =
+        RunStudyInStore(TwIspGrid(true), store, Registering(extend), options);
+    EXPECT_EQ(warm.registered.outcome, Registration::kRefused);
+    EXPECT_NE(warm.registered.message.find("--warm-start off"), std::string::npos)
+        << warm.registered.message;
+  }
+}
+
+}  // namespace
+}  // namespace sssp::sweep

@@ -103,6 +103,36 @@ TEST(StudyCli, ExitCodesForFailuresAndBadInput) {
   EXPECT_EQ(RunCommand(Sssp("study run")).exit_code, 1);
 }
 
+// --warm-start base on a trajectory study: the base flies first, every case
+// starts from its converged controls; the study says so, and a cold run of
+// the same study into the same database is refused.
+TEST(StudyCli, AWarmStartedStudySaysSoAndRefusesAColdResume) {
+  const auto dir = testing::ScratchDir();
+  const auto study = WriteStudy(dir, 6);
+  const auto db = dir / "w.sqlite";
+  auto run = RunCommand(
+      Sssp("study run " + study.string() + " --db " + db.string() + " --warm-start base"));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("(warm start: the base case first"), std::string::npos) << run.output;
+  EXPECT_EQ(Query(db, "SELECT warm_start FROM studies"), "base");
+  auto status = RunCommand(Sssp("study status --db " + db.string()));
+  EXPECT_NE(status.output.find("warm start: every case started from the base case"),
+            std::string::npos)
+      << status.output;
+  auto cold = RunCommand(Sssp("study run " + study.string() + " --db " + db.string()));
+  EXPECT_EQ(cold.exit_code, 2) << cold.output;
+  EXPECT_NE(cold.output.find("--warm-start base"), std::string::npos) << cold.output;
+  auto warm_again = RunCommand(
+      Sssp("study run " + study.string() + " --db " + db.string() + " --warm-start base"));
+  EXPECT_EQ(warm_again.exit_code, 0) << warm_again.output;
+  EXPECT_NE(warm_again.output.find("6 already stored, 0 to run"), std::string::npos)
+      << warm_again.output;
+  EXPECT_EQ(RunCommand(Sssp("study run " + study.string() + " --db " + db.string() +
+                            " --warm-start neighbour"))
+                .exit_code,
+            1);
+}
+
 TEST(StudyCli, SynthesisStudiesConvergeAndAreStored) {
   const auto dir = testing::ScratchDir();
   const auto db = dir / "s.sqlite";

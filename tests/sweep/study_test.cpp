@@ -307,3 +307,24 @@ TEST(StudyReader, ExampleStudiesRead) {
 
 }  // namespace
 }  // namespace sssp::sweep
+
+namespace sssp::sweep {
+namespace {
+
+TEST(StudyReader, WarmStartIsBaseOrOffAndAnythingElseIsNamed) {
+  const std::string design =
+      R"j("variables": [{"parameter": "orbiter.C(103)", "values": [30000]}], "design": {"type": "grid"})j";
+  EXPECT_EQ(Read(design).warm_start, WarmStartMode::kOff);
+  EXPECT_EQ(Read(R"j("warm_start": "base", )j" + design).warm_start, WarmStartMode::kBase);
+  EXPECT_EQ(Read(R"j("warm_start": "off", )j" + design).warm_start, WarmStartMode::kOff);
+  for (const std::string bad : {R"j("neighbour")j", "true", "1"}) {
+    const std::string error =
+        ErrorOf("{\"name\": \"t\", " + kBase + ",\n \"warm_start\": " + bad + ", " + design + "}");
+    EXPECT_NE(error.find("bad.json:2:"), std::string::npos) << error;
+    EXPECT_NE(error.find("warm_start"), std::string::npos) << error;
+    EXPECT_NE(error.find("\"base\""), std::string::npos) << error;
+  }
+}
+
+}  // namespace
+}  // namespace sssp::sweep
