@@ -16,7 +16,8 @@ void Add(const model::ParameterSet& input, const model::ParameterSet& converged,
     return e.spec == spec && e.flat_index == flat_index;
   });
   if (seen) return;
-  out->push_back({spec, flat_index, input.Get(*spec, flat_index), converged.Get(*spec, flat_index)});
+  out->push_back(
+      {spec, flat_index, input.Get(*spec, flat_index), converged.Get(*spec, flat_index)});
 }
 
 }  // namespace
@@ -52,8 +53,8 @@ std::vector<CarriedElement> NamedElements(
   return out;
 }
 
-int SeedElements(const std::vector<CarriedElement>& elements,
-                 const model::ParameterSet& case_input, model::ParameterSet* target) {
+int SeedElements(const std::vector<CarriedElement>& elements, const model::ParameterSet& case_input,
+                 model::ParameterSet* target) {
   int written = 0;
   for (const CarriedElement& e : elements) {
     if (case_input.Get(*e.spec, e.flat_index) != e.input_value) continue;
