@@ -259,3 +259,45 @@ fi
 
 }  // namespace
 }  // namespace sssp::sweep
+
+namespace sssp::sweep {
+namespace {
+
+// A warm-started study in two shards merges into the rows of one warm run:
+// every shard seeds from the same base state. A cold database of the same
+// study is never merged into it.
+TEST(Shards, WarmShardsMergeIntoTheOneProcessWarmRunAndNeverWithACold) {
+  const auto dir = testing::ScratchDir();
+  const std::string study = (SourceDir() / "studies" / "tw-isp-grid.json").string();
+  const std::string warm = " --threads 1 --progress-seconds 0 --warm-start base";
+  const auto one = dir / "one.sqlite";
+  ASSERT_EQ(RunCommand(Sssp("study run " + study + " --db " + one.string() + warm)).exit_code, 0);
+  std::string shards;
+  for (int i = 1; i <= 2; ++i) {
+    const auto db = dir / ("shard-" + std::to_string(i) + ".sqlite");
+    const auto run = RunCommand(Sssp("study run " + study + " --shard " + std::to_string(i) +
+                                     "/2 --db " + db.string() + warm));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    shards += " " + db.string();
+  }
+  const auto merged = dir / "merged.sqlite";
+  const auto merge = RunCommand(Sssp("db merge " + merged.string() + shards));
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_EQ(QueryValue(merged, "SELECT warm_start FROM studies"), "base");
+  const auto expected = testing::StoredRows(one, "study_tw_isp_grid");
+  ASSERT_EQ(expected.size(), 16u);
+  EXPECT_EQ(testing::StoredRows(merged, "study_tw_isp_grid"), expected);
+
+  const auto cold = dir / "cold.sqlite";
+  ASSERT_EQ(RunCommand(Sssp("study run " + study + " --shard 2/2 --db " + cold.string() +
+                            " --threads 1 --progress-seconds 0"))
+                .exit_code,
+            0);
+  const auto mixed = RunCommand(Sssp("db merge " + (dir / "mixed.sqlite").string() + " " +
+                                     (dir / "shard-1.sqlite").string() + " " + cold.string()));
+  EXPECT_NE(mixed.exit_code, 0) << mixed.output;
+  EXPECT_NE(mixed.output.find("nothing was merged"), std::string::npos) << mixed.output;
+}
+
+}  // namespace
+}  // namespace sssp::sweep
