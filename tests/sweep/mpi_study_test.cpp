@@ -134,6 +134,27 @@ TEST(MpiStudy, RanksStoreTheNumbersOfOneThreadAndResume) {
   EXPECT_EQ(AllMetrics(two), expected);
 }
 
+// --warm-start base on the ranks: each evaluating rank seeds from the base
+// itself, so two ranks store the numbers of one warm thread.
+TEST(MpiStudy, WarmStartedRanksStoreTheNumbersOfOneWarmThread) {
+  const auto dir = testing::ScratchDir();
+  const std::string study = (SourceDir() / "studies" / "tw-isp-grid.json").string();
+  const auto local = dir / "local.sqlite", three = dir / "three.sqlite";
+  const auto run_local = RunCommand(testing::CliPath().string() + " study run " + study + " --db " +
+                                    local.string() + " --threads 1 --warm-start base 2>&1");
+  ASSERT_EQ(run_local.exit_code, 0) << run_local.output;
+  const auto run_three = RunCommand(
+      MpiRun(3, study + " --db " + three.string() + " --threads 1 --chunk 2 --warm-start base"));
+  ASSERT_EQ(run_three.exit_code, 0) << run_three.output;
+  const std::string expected = AllMetrics(local);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(AllMetrics(three), expected);
+  EXPECT_EQ(testing::QueryValue(three, "SELECT warm_start FROM studies"), "base");
+  // A cold rerun into the warm database is refused.
+  const auto cold = RunCommand(MpiRun(2, study + " --db " + three.string()));
+  EXPECT_EQ(cold.exit_code, 2) << cold.output;
+}
+
 TEST(MpiStudy, OneRankIsAUsageErrorAndABadStudyIsBadInput) {
   const auto dir = testing::ScratchDir();
   const std::string study = (SourceDir() / "studies" / "gtsm-pitch-sweep.json").string();
