@@ -248,16 +248,7 @@ json BlockToJson(const ParameterSet& set) {
   json out = json::object();
   const ParameterSet defaults(set.block());
   for (const ParameterSpec& spec : ParameterRegistry::Get().Parameters(set.block())) {
-    const auto values = set.Values(spec);
-    for (const model::ElementRun& run : model::ChangedRuns(set, defaults, spec)) {
-      if (run.end - run.first == 1) {
-        out[spec.ElementName(run.first)] = values[static_cast<size_t>(run.first)];
-      } else {
-        json list = json::array();
-        for (int j = run.first; j < run.end; ++j) list.push_back(values[static_cast<size_t>(j)]);
-        out[spec.ElementName(run.first)] = std::move(list);
-      }
-    }
+    AddParameterJson(out, set, defaults, spec);
   }
   return out;
 }
@@ -284,6 +275,20 @@ JsonCases ReadJsonCasesUnguarded(std::string_view text, const std::string& file)
 }
 
 }  // namespace
+
+void AddParameterJson(json& block, const ParameterSet& set, const ParameterSet& defaults,
+                      const ParameterSpec& spec) {
+  const auto values = set.Values(spec);
+  for (const model::ElementRun& run : model::ChangedRuns(set, defaults, spec)) {
+    if (run.end - run.first == 1) {
+      block[spec.ElementName(run.first)] = values[static_cast<size_t>(run.first)];
+    } else {
+      json list = json::array();
+      for (int j = run.first; j < run.end; ++j) list.push_back(values[static_cast<size_t>(j)]);
+      block[spec.ElementName(run.first)] = std::move(list);
+    }
+  }
+}
 
 json CaseToJson(const CaseInput& input) {
   json out = json::object();

@@ -22,6 +22,11 @@
 namespace sssp::input {
 
 nlohmann::ordered_json CaseToJson(const model::CaseInput& input);
+/// The entries one parameter adds to its block's object in CaseToJson: its
+/// elements of `set` that differ from `defaults` (the block's compiled
+/// values), a run of changed elements as one array.
+void AddParameterJson(nlohmann::ordered_json& block, const model::ParameterSet& set,
+                      const model::ParameterSet& defaults, const model::ParameterSpec& spec);
 /// One case as an object, several as {"cases": [...]}.
 nlohmann::ordered_json CasesToJson(const std::vector<model::CaseInput>& cases);
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "engine/model/case_input.h"
 
@@ -23,5 +24,27 @@ std::uint64_t Fnv1a64Continue(std::uint64_t hash, std::string_view text);
 
 /// 16 lower-case hex digits of Fnv1a64(CanonicalInputText(input)).
 std::string CaseIdentity(const model::CaseInput& input);
+
+/// CaseIdentity for many cases that each differ from one base case in a few
+/// parameters (a study's cases): the canonical text is the concatenation of
+/// one piece per parameter, and a parameter whose values are bit for bit the
+/// base's gives the base's piece, kept from construction. Only the changed
+/// parameters are written again; the digest is of the same text, so the
+/// identity is CaseIdentity's exactly (tests/sweep/case_identity_test.cpp).
+class CaseIdentifier {
+ public:
+  explicit CaseIdentifier(const model::CaseInput& base);
+  std::string operator()(const model::CaseInput& input) const;
+
+ private:
+  struct Scope {
+    model::Scope scope;
+    model::ParameterSet defaults;      ///< the block's compiled values
+    std::string prefix;                ///< `"orbiter":{` (with the comma before it)
+    std::vector<std::string> pieces;   ///< per registry parameter: its entries, or empty
+  };
+  model::CaseInput base_;
+  std::vector<Scope> scopes_;
+};
 
 }  // namespace sssp::sweep

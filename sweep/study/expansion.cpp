@@ -51,7 +51,7 @@ CaseRole CaseRoleFromName(std::string_view name) {
   return CaseRole::kNone;
 }
 
-Expansion::Expansion(const Study& study) : study_(study) {
+Expansion::Expansion(const Study& study) : study_(study), identify_(study.base) {
   const auto& vars = study.variables;
   switch (study.design.type) {
     case DesignType::kGrid:
@@ -158,7 +158,7 @@ StudyCase Expansion::At(std::int64_t index) const {
       model::ScopeSet(c.input, t.scope).Set(*t.spec, t.flat_index, parameter);
     }
   }
-  c.identity = CaseIdentity(c.input);
+  c.identity = identify_(c.input);
   return c;
 }
 

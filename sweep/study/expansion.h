@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/model/case_input.h"
+#include "sweep/identity/case_identity.h"
 #include "sweep/study/sampling.h"
 #include "sweep/study/study.h"
 
@@ -47,6 +48,7 @@ class Expansion {
 
  private:
   const Study& study_;
+  CaseIdentifier identify_;  ///< identities, written again only where a case differs from the base
   std::int64_t size_ = 0;
   std::vector<std::vector<double>> levels_;       ///< grid and zip
   std::vector<std::vector<double>> unit_points_;  ///< Latin hypercube
