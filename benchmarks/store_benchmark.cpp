@@ -20,7 +20,6 @@
 
 #include "sweep/runner/study_runner.h"
 #include "sweep/store/results_store.h"
-#include "sweep/store/schema_migration.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
 
@@ -96,6 +95,11 @@ int main(int argc, char** argv) {
   const RegisterResult registered = store.RegisterStudy(study, Expansion(study), registration);
   const double register_s = Since(t);
   const double rss_registered = PeakRssMb();
+  // A copy of the registered database for the writer alone (below).
+  store.connection().Exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  const std::filesystem::path writer_copy = db.string() + ".writer";
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(writer_copy.string() + suffix);
+  std::filesystem::copy_file(db, writer_copy);
 
   const std::int64_t writer_id = store.StartRun(registered.study_id, CurrentProvenance(threads, 1));
   StoredCaseFeed feed(db, registered.study_id);
@@ -119,25 +123,42 @@ int main(int argc, char** argv) {
   const double order_s = QuerySeconds(
       store, "SELECT glow_lb FROM study_store_bench ORDER BY glow_lb DESC LIMIT 100");
 
-  // The writer alone: every case pending again, rewritten in batches of 64
-  // from one thread; beside it bare SQLite inserting rows as wide.
+  // The writer alone, on the copy taken right after registration (so that it
+  // writes into pending rows as a first run does): every case once, in
+  // transactions of RunOptions::commit_every outcomes, from one thread; beside
+  // it bare SQLite inserting rows as wide.
   const std::optional<StudyInfo> info = store.Info("store_bench");
-  ResetForRerun(store.connection(), registered.study_id, info->table, "bench");
-  sssp::synthesis::CaseResult result = base;
-  CaseOutcome outcome;
-  outcome.result = result;
-  Statement identities(store.connection(), "SELECT case_index, identity FROM study_store_bench");
+  double writer_s = 0;
   std::vector<std::pair<std::int64_t, std::string>> keys;
-  while (identities.Step()) keys.emplace_back(identities.Int(0), identities.Text(1));
-  t = Clock::now();
-  for (size_t i = 0; i < keys.size(); ++i) {
-    if (i % 64 == 0) store.Begin();
-    outcome.case_index = keys[i].first;
-    outcome.identity = keys[i].second;
-    store.Write(registered.study_id, outcome);
-    if (i % 64 == 63 || i + 1 == keys.size()) store.Commit(writer_id);
+  {
+    ResultsStore fresh(writer_copy);
+    // In case_index order, as the runner writes them (the pending cursor walks
+    // the table in that order): SQLite would otherwise read identities from
+    // their index, in hash order, and the writes would land on random pages.
+    Statement identities(fresh.connection(), "SELECT case_index, identity FROM " +
+                                                 QuotedIdentifier(info->table) +
+                                                 " ORDER BY case_index");
+    while (identities.Step()) keys.emplace_back(identities.Int(0), identities.Text(1));
+    CaseOutcome outcome;
+    outcome.result = base;
+    const std::int64_t fresh_writer = fresh.StartRun(registered.study_id, CurrentProvenance(1, 1));
+    const auto batch = static_cast<size_t>(options.commit_every);
+    t = Clock::now();
+    for (size_t i = 0; i < keys.size(); ++i) {
+      if (i % batch == 0) fresh.Begin();
+      outcome.case_index = keys[i].first;
+      outcome.identity = keys[i].second;
+      fresh.Write(registered.study_id, outcome);
+      if (i % batch == batch - 1 || i + 1 == keys.size()) fresh.Commit(fresh_writer);
+    }
+    writer_s = Since(t);
+    if (fresh.committed_cases() != static_cast<std::int64_t>(keys.size())) {
+      std::cerr << "store_benchmark: the writer stored " << fresh.committed_cases() << " of "
+                << keys.size() << " cases\n";
+      return 1;
+    }
   }
-  const double writer_s = Since(t);
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(writer_copy.string() + suffix);
 
   const int columns = 12 + static_cast<int>(base.metrics.size());
   std::string create = "CREATE TABLE bare (id INTEGER PRIMARY KEY";
@@ -149,13 +170,14 @@ int main(int argc, char** argv) {
   store.connection().Exec(create + ")");
   t = Clock::now();
   {
+    const auto batch = static_cast<size_t>(options.commit_every);
     Statement bare(store.connection(), insert + ")");
     for (size_t i = 0; i < keys.size(); ++i) {
-      if (i % 64 == 0) store.connection().Exec("BEGIN IMMEDIATE");
+      if (i % batch == 0) store.connection().Exec("BEGIN IMMEDIATE");
       bare.Bind(1, static_cast<std::int64_t>(i));
       for (int c = 1; c < columns; ++c) bare.Bind(c + 1, 1.0 * c + static_cast<double>(i));
       bare.Run();
-      if (i % 64 == 63 || i + 1 == keys.size()) store.connection().Exec("COMMIT");
+      if (i % batch == batch - 1 || i + 1 == keys.size()) store.connection().Exec("COMMIT");
     }
   }
   const double bare_s = Since(t);

@@ -166,6 +166,10 @@ struct ResultsStore::StudyWriter {
   std::set<std::string> taken;  ///< lower-case column names in use
   std::unordered_map<std::string, int> metric_slot;  ///< metric -> position
   std::vector<std::string> metric_columns;           ///< by position
+  std::vector<std::string> metric_names;             ///< the metric, by position
+  /// The position of the last result's metric i (the engine gives its metrics
+  /// in one order, so a case is placed by one name comparison a metric).
+  std::vector<int> last_positions;
   std::unique_ptr<Statement> update;
   std::vector<std::optional<double>> values;  ///< scratch, by position
 };
@@ -609,6 +613,7 @@ ResultsStore::StudyWriter& ResultsStore::WriterFor(std::int64_t study_id) {
   for (const auto& [metric, column] : info->metric_columns) {
     w->metric_slot.emplace(metric, static_cast<int>(w->metric_columns.size()));
     w->metric_columns.push_back(column);
+    w->metric_names.push_back(metric);
     w->taken.insert(LowerAscii(column));
   }
   return *writers_.emplace(study_id, std::move(w)).first->second;
@@ -629,6 +634,7 @@ void ResultsStore::AddMetricColumn(StudyWriter& w, const std::string& metric) {
   w.taken.insert(LowerAscii(column));
   w.metric_slot.emplace(metric, static_cast<int>(w.metric_columns.size()));
   w.metric_columns.push_back(column);
+  w.metric_names.push_back(metric);
   w.update.reset();  // the statement names every metric column
 }
 
@@ -640,8 +646,10 @@ void ResultsStore::Begin() {
 
 void ResultsStore::Commit(std::int64_t writer_id) {
   if (writer_id > 0) {
-    Statement heartbeat(*db_, "UPDATE writers SET heartbeat_s = ?2 WHERE writer_id = ?1");
-    heartbeat.Bind(1, writer_id).Bind(2, UnixSeconds()).Run();
+    if (!heartbeat_)
+      heartbeat_ = std::make_unique<Statement>(
+          *db_, "UPDATE writers SET heartbeat_s = ?2 WHERE writer_id = ?1");
+    heartbeat_->Bind(1, writer_id).Bind(2, UnixSeconds()).Run();
   }
   db_->Exec("COMMIT");
   in_transaction_ = false;
@@ -663,8 +671,17 @@ void ResultsStore::Rollback() {
 void ResultsStore::Write(std::int64_t study_id, const CaseOutcome& outcome) {
   StudyWriter& w = WriterFor(study_id);
   const synthesis::CaseResult& r = outcome.result;
-  for (const synthesis::Metric& m : r.metrics) {
-    if (!w.metric_slot.count(m.name)) AddMetricColumn(w, m.name);
+  w.last_positions.resize(r.metrics.size(), -1);
+  for (size_t i = 0; i < r.metrics.size(); ++i) {
+    const std::string& name = r.metrics[i].name;
+    int& position = w.last_positions[i];
+    if (position >= 0 && w.metric_names[static_cast<size_t>(position)] == name) continue;
+    auto it = w.metric_slot.find(name);
+    if (it == w.metric_slot.end()) {
+      AddMetricColumn(w, name);
+      it = w.metric_slot.find(name);
+    }
+    position = it->second;
   }
   if (!w.update) {
     std::string sql = "UPDATE " + QuotedIdentifier(w.table) +
@@ -677,7 +694,8 @@ void ResultsStore::Write(std::int64_t study_id, const CaseOutcome& outcome) {
     w.update = std::make_unique<Statement>(*db_, sql);
   }
   w.values.assign(w.metric_columns.size(), std::nullopt);
-  for (const synthesis::Metric& m : r.metrics) w.values[w.metric_slot.at(m.name)] = m.value;
+  for (size_t i = 0; i < r.metrics.size(); ++i)
+    w.values[static_cast<size_t>(w.last_positions[i])] = r.metrics[i].value;
   Statement& u = *w.update;
   u.Bind(1, outcome.case_index).Bind(2, outcome.identity);
   u.Bind(3, std::string_view(r.succeeded() ? "converged" : "failed"));

@@ -209,6 +209,7 @@ class ResultsStore {
 
   std::unique_ptr<Connection> db_;
   std::map<std::int64_t, std::unique_ptr<StudyWriter>> writers_;
+  std::unique_ptr<Statement> heartbeat_;  ///< Commit's, prepared once
   bool in_transaction_ = false;
   std::int64_t in_transaction_cases_ = 0;
   std::int64_t committed_cases_ = 0;

@@ -34,6 +34,13 @@ bool DirectoryWritable(const std::filesystem::path& path) {
 
 Connection::Connection(const std::filesystem::path& path, OpenMode mode, int busy_timeout_ms)
     : path_(path) {
+  // SQLite's memory statistics take a process-wide mutex on every allocation
+  // (a tenth of the writer's instructions); nothing here reads them. This is
+  // only accepted before SQLite initializes, so it is set before the first
+  // open, and a refusal (another part of the process opened SQLite first)
+  // leaves the default.
+  static const int memory_statistics_off = sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0);
+  (void)memory_statistics_off;
   std::string target = path.string();
   int flags = SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_URI;
   if (mode == OpenMode::kReadWrite) {
