@@ -10,24 +10,24 @@
 namespace sssp::model {
 namespace {
 
-double ParseNumber(std::string_view text, std::string_view context) {
-  double value = 0.0;
+// One number of a table cell, the whole cell: `kind` names it in the error.
+template <typename T>
+T ParseField(std::string_view text, const char* kind, std::string_view context) {
+  T value{};
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || ptr != text.data() + text.size()) {
-    throw std::runtime_error("parameter table: bad number '" + std::string(text) + "' in " +
-                             std::string(context));
+    throw std::runtime_error("parameter table: bad " + std::string(kind) + " '" +
+                             std::string(text) + "' in " + std::string(context));
   }
   return value;
 }
 
+double ParseNumber(std::string_view text, std::string_view context) {
+  return ParseField<double>(text, "number", context);
+}
+
 int ParseInt(std::string_view text, std::string_view context) {
-  int value = 0;
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || ptr != text.data() + text.size()) {
-    throw std::runtime_error("parameter table: bad integer '" + std::string(text) + "' in " +
-                             std::string(context));
-  }
-  return value;
+  return ParseField<int>(text, "integer", context);
 }
 
 Use ParseUse(std::string_view text, std::string_view context) {
