@@ -56,12 +56,18 @@ bool EarthConstants::IsValid(std::string* error) const {
 }
 
 double SurfaceRadius_ft(const EarthConstants& earth, double geocentric_latitude_rad) noexcept {
+  return SurfaceRadius_ft(earth, geocentric_latitude_rad, std::sin(geocentric_latitude_rad),
+                          std::cos(geocentric_latitude_rad));
+}
+
+double SurfaceRadius_ft(const EarthConstants& earth, double geocentric_latitude_rad,
+                        double sin_latitude, double cos_latitude) noexcept {
   if (std::fabs(earth.A_ft - earth.B_ft) < kSphereThreshold_ft ||
       AbsLatitude_deg(geocentric_latitude_rad) < kEquatorThreshold_deg) {
     return earth.A_ft;
   }
-  const double cos_over_a = std::cos(geocentric_latitude_rad) / earth.A_ft;
-  const double sin_over_b = std::sin(geocentric_latitude_rad) / earth.B_ft;
+  const double cos_over_a = cos_latitude / earth.A_ft;
+  const double sin_over_b = sin_latitude / earth.B_ft;
   return 1.0 / std::sqrt(cos_over_a * cos_over_a + sin_over_b * sin_over_b);
 }
 
@@ -72,6 +78,12 @@ double Altitude_ft(const EarthConstants& earth, double radius_ft,
 
 Gravity ZonalGravity(const EarthConstants& earth, double radius_ft,
                      double geocentric_latitude_rad) noexcept {
+  return ZonalGravity(earth, radius_ft, geocentric_latitude_rad, std::sin(geocentric_latitude_rad),
+                      std::cos(geocentric_latitude_rad));
+}
+
+Gravity ZonalGravity(const EarthConstants& earth, double radius_ft, double geocentric_latitude_rad,
+                     double sin_latitude, double cos_latitude) noexcept {
   const double point_mass_ft_per_s2 = earth.CK_ft3_per_s2 / (radius_ft * radius_ft);
 
   const bool any_harmonic = std::fabs(earth.D2) >= kZeroHarmonicThreshold ||
@@ -82,7 +94,7 @@ Gravity ZonalGravity(const EarthConstants& earth, double radius_ft,
     return Gravity{point_mass_ft_per_s2, 0.0, point_mass_ft_per_s2};
   }
 
-  const double s = std::sin(geocentric_latitude_rad);
+  const double s = sin_latitude;
   const double s2 = s * s;
   // Radial factors Pn* = -(n+1) Pn(s).
   const double p2_star = -4.5 * s2 + 1.5;
@@ -107,7 +119,7 @@ Gravity ZonalGravity(const EarthConstants& earth, double radius_ft,
   Gravity gravity;
   gravity.radial_ft_per_s2 = point_mass_ft_per_s2 * (1.0 + radial_sum);
   gravity.meridional_ft_per_s2 =
-      point_mass_ft_per_s2 * meridional_sum * std::cos(geocentric_latitude_rad);
+      point_mass_ft_per_s2 * meridional_sum * cos_latitude;
   gravity.magnitude_ft_per_s2 =
       std::sqrt(gravity.radial_ft_per_s2 * gravity.radial_ft_per_s2 +
                 gravity.meridional_ft_per_s2 * gravity.meridional_ft_per_s2);

@@ -60,6 +60,12 @@ inline constexpr double kZeroHarmonicThreshold = 1.0e-7;
 ///   * |phi| < kEquatorThreshold_deg (1e-7 deg, strict inequality): the equator.
 double SurfaceRadius_ft(const EarthConstants& earth, double geocentric_latitude_rad) noexcept;
 
+/// As above with sin(phi) and cos(phi) already computed (std::sin and std::cos
+/// of the same geocentric_latitude_rad): the same value, bit for bit, without
+/// the trigonometry (the equations of motion compute them once an evaluation).
+double SurfaceRadius_ft(const EarthConstants& earth, double geocentric_latitude_rad,
+                        double sin_latitude, double cos_latitude) noexcept;
+
 /// Altitude above the surface ellipsoid measured along the geocentric radius, ft
 /// (EQTNL line 2322):  h = r - R_s(phi). Not the geodetic (normal) height.
 double Altitude_ft(const EarthConstants& earth, double radius_ft,
@@ -93,6 +99,10 @@ struct Gravity {
 /// mu/r^2 instead of (mu/r^2)(1 + 1.5 J2 (a/r)^2 - 1.875 J4 (a/r)^4).
 Gravity ZonalGravity(const EarthConstants& earth, double radius_ft,
                      double geocentric_latitude_rad) noexcept;
+
+/// As above with sin(phi) and cos(phi) already computed (see SurfaceRadius_ft).
+Gravity ZonalGravity(const EarthConstants& earth, double radius_ft, double geocentric_latitude_rad,
+                     double sin_latitude, double cos_latitude) noexcept;
 
 /// Rotation rate omega of the central body, rad/s:  omega = WE * pi/180.
 /// (The original divides by its input CNV2 = 57.29578 deg/rad; the compiled

@@ -18,32 +18,59 @@ constexpr double kSingularity_deg = 5e-5;
 
 }  // namespace
 
-void ResolveForces(const AppliedForces& f, double* f_beta_lb, double* f_velocity_lb,
-                   double* f_gamma_lb, double* drag_lb) {
+ResolvedForces Resolve(const AppliedForces& f) {
   const double ss = std::sin(f.roll_deg * kRadPerDeg), cs = std::cos(f.roll_deg * kRadPerDeg);
   const double sa = std::sin(f.alpha_deg * kRadPerDeg), ca = std::cos(f.alpha_deg * kRadPerDeg);
   const double sl = std::sin(f.yaw_deg * kRadPerDeg), cl = std::cos(f.yaw_deg * kRadPerDeg);
   const double f_eta = f.yaw_aero_lb;
   const double f_x = f.thrust_lb + f.axial_aero_lb;  // output 28: thrust + axial aero force
   const double f_zeta = f.normal_aero_lb;
-  *f_beta_lb = (cl * cs - sl * sa * ss) * f_eta + (cl * sa * ss + sl * cs) * f_x - ca * ss * f_zeta;
-  *f_velocity_lb = -sl * ca * f_eta + cl * ca * f_x + sa * f_zeta;
-  *f_gamma_lb =
+  ResolvedForces r;
+  r.f_beta_lb = (cl * cs - sl * sa * ss) * f_eta + (cl * sa * ss + sl * cs) * f_x - ca * ss * f_zeta;
+  r.f_velocity_lb = -sl * ca * f_eta + cl * ca * f_x + sa * f_zeta;
+  r.f_gamma_lb =
       (-sl * sa * cs - cl * ss) * f_eta + (-sl * ss + cl * sa * cs) * f_x - ca * cs * f_zeta;
   // Aerodynamic force opposing the velocity (EQTNL 2585): the drag loss integrand.
-  *drag_lb = f_eta * sl * ca - f.axial_aero_lb * cl * ca - f_zeta * sa;
+  r.drag_lb = f_eta * sl * ca - f.axial_aero_lb * cl * ca - f_zeta * sa;
+  r.cos_yaw_cos_alpha = cl * ca;
+  return r;
+}
+
+void ResolveForces(const AppliedForces& f, double* f_beta_lb, double* f_velocity_lb,
+                   double* f_gamma_lb, double* drag_lb) {
+  const ResolvedForces r = Resolve(f);
+  *f_beta_lb = r.f_beta_lb;
+  *f_velocity_lb = r.f_velocity_lb;
+  *f_gamma_lb = r.f_gamma_lb;
+  *drag_lb = r.drag_lb;
+}
+
+StateTrig TrigOf(const State& y) {
+  const double gamma = y[state::kFlightPathAngle] * kRadPerDeg;
+  const double beta = y[state::kAzimuth] * kRadPerDeg;
+  const double phi = y[state::kLatitude] * kRadPerDeg;
+  StateTrig t;
+  t.sin_gamma = std::sin(gamma);
+  t.cos_gamma = std::cos(gamma);
+  t.sin_beta = std::sin(beta);
+  t.cos_beta = std::cos(beta);
+  t.sin_phi = std::sin(phi);
+  t.cos_phi = std::cos(phi);
+  return t;
 }
 
 void InertialVelocity(const earth::EarthConstants& earth, const State& y, double* speed_ft_per_s,
                       double* flight_path_angle_deg) {
-  const double gamma = y[state::kFlightPathAngle] * kRadPerDeg;
-  const double beta = y[state::kAzimuth] * kRadPerDeg;
-  const double phi = y[state::kLatitude] * kRadPerDeg;
+  InertialVelocity(earth, y, TrigOf(y), speed_ft_per_s, flight_path_angle_deg);
+}
+
+void InertialVelocity(const earth::EarthConstants& earth, const State& y, const StateTrig& trig,
+                      double* speed_ft_per_s, double* flight_path_angle_deg) {
   const double v = y[state::kVelocity], r = y[state::kRadius];
-  const double east = v * std::cos(gamma) * std::sin(beta) +
-                      r * earth::RotationRate_rad_per_s(earth) * std::cos(phi);
-  const double north = v * std::cos(gamma) * std::cos(beta);
-  const double up = v * std::sin(gamma);
+  const double east = v * trig.cos_gamma * trig.sin_beta +
+                      r * earth::RotationRate_rad_per_s(earth) * trig.cos_phi;
+  const double north = v * trig.cos_gamma * trig.cos_beta;
+  const double up = v * trig.sin_gamma;
   // The original floors the speed at 1e-7 ft/s before dividing (EQTNL 2618).
   const double speed = std::max(std::sqrt(east * east + north * north + up * up), 1e-7);
   *speed_ft_per_s = speed;
@@ -52,26 +79,30 @@ void InertialVelocity(const earth::EarthConstants& earth, const State& y, double
 
 void StateDerivative(const MotionConstants& c, double t_s, const State& y,
                      const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values) {
+  StateDerivative(c, t_s, y, TrigOf(y), forces, q_psf, dydt, values);
+}
+
+void StateDerivative(const MotionConstants& c, double t_s, const State& y, const StateTrig& trig,
+                     const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values) {
   const double r = y[state::kRadius];
   const double v = y[state::kVelocity];
   const double gamma_deg = y[state::kFlightPathAngle];
   const double phi_deg = y[state::kLatitude];
   const double weight = y[state::kWeight];
-  const double gamma = gamma_deg * kRadPerDeg, beta = y[state::kAzimuth] * kRadPerDeg;
   const double phi = phi_deg * kRadPerDeg;
-  const double sg = std::sin(gamma), cg = std::cos(gamma);
-  const double sb = std::sin(beta), cb = std::cos(beta);
-  const double sp = std::sin(phi), cp = std::cos(phi);
+  const double sg = trig.sin_gamma, cg = trig.cos_gamma;
+  const double sb = trig.sin_beta, cb = trig.cos_beta;
+  const double sp = trig.sin_phi, cp = trig.cos_phi;
   const double w = earth::RotationRate_rad_per_s(c.earth);
   const double w2 = w * w;
   const double g0 = c.G0_ft_per_s2;
 
-  const earth::Gravity g = earth::ZonalGravity(c.earth, r, phi);
+  const earth::Gravity g = earth::ZonalGravity(c.earth, r, phi, sp, cp);
   const double gr = g.radial_ft_per_s2, gphi = g.meridional_ft_per_s2;
 
-  double f_beta = 0.0, f_v = 0.0, f_gamma = 0.0, drag = 0.0;
-  ResolveForces(forces, &f_beta, &f_v, &f_gamma, &drag);
-
+  const ResolvedForces resolved = Resolve(forces);
+  const double f_beta = resolved.f_beta_lb, f_v = resolved.f_velocity_lb;
+  const double f_gamma = resolved.f_gamma_lb, drag = resolved.drag_lb;
   // V* replaces V in the divisions while |V| < VELQ (EQTNL 2552-2555).
   const double v_star = std::fabs(v) < c.VELQ_ft_per_s ? c.VELQ_ft_per_s : v;
 
@@ -114,21 +145,19 @@ void StateDerivative(const MotionConstants& c, double t_s, const State& y,
   f[state::kGravityLoss] = gr * sg - gphi * cg * cb;
   f[state::kDragLoss] = g0 * drag / weight;
   f[state::kMisalignmentLoss] = forces.propulsion_on
-                                    ? g0 * thrust_to_weight *
-                                          (1.0 - std::cos(forces.yaw_deg * kRadPerDeg) *
-                                                     std::cos(forces.alpha_deg * kRadPerDeg))
+                                    ? g0 * thrust_to_weight * (1.0 - resolved.cos_yaw_cos_alpha)
                                     : 0.0;
   f[state::kHeating] = v * q_psf;
 
   if (values) {
-    values->surface_radius_ft = earth::SurfaceRadius_ft(c.earth, phi);
+    values->surface_radius_ft = earth::SurfaceRadius_ft(c.earth, phi, sp, cp);
     values->altitude_ft = r - values->surface_radius_ft;
     values->gravity = g;
     values->force_azimuth_lb = f_beta;
     values->force_velocity_lb = f_v;
     values->force_flight_path_lb = f_gamma;
     values->drag_lb = drag;
-    InertialVelocity(c.earth, y, &values->inertial_velocity_ft_per_s,
+    InertialVelocity(c.earth, y, trig, &values->inertial_velocity_ft_per_s,
                      &values->inertial_flight_path_angle_deg);
   }
 }

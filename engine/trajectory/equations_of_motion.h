@@ -106,15 +106,46 @@ struct MotionValues {
 void StateDerivative(const MotionConstants& constants, double t_s, const State& y,
                      const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values);
 
+/// Sines and cosines of the state's flight-path angle gamma, azimuth beta and
+/// geocentric latitude phi: std::sin and std::cos of y[i] * pi/180, computed
+/// once an evaluation and shared by the equations, the surface radius, the
+/// gravity and the output parameters (each would otherwise compute them again).
+struct StateTrig {
+  double sin_gamma = 0.0, cos_gamma = 1.0;
+  double sin_beta = 0.0, cos_beta = 1.0;
+  double sin_phi = 0.0, cos_phi = 1.0;
+};
+StateTrig TrigOf(const State& y);
+
+/// As StateDerivative above, with the state's sines and cosines given
+/// (`trig` must be TrigOf(y)): the same derivative, bit for bit. `values`
+/// may be null, and should be where they are not needed: they cost the
+/// inertial velocity's square root and arcsine.
+void StateDerivative(const MotionConstants& constants, double t_s, const State& y,
+                     const StateTrig& trig, const AppliedForces& forces, double q_psf,
+                     State* dydt, MotionValues* values);
+
 /// The applied force resolved into the velocity frame (EQTNL lines 2525-2535):
 /// F_beta, F_V, F_gamma from T + F_xi, F_eta, F_zeta and the angles sigma, alpha, lambda.
 void ResolveForces(const AppliedForces& forces, double* f_beta_lb, double* f_velocity_lb,
                    double* f_gamma_lb, double* drag_lb);
+
+/// What ResolveForces gives, with cos(lambda) cos(alpha) beside it (the
+/// misalignment loss's factor), from one sine and cosine of each angle.
+struct ResolvedForces {
+  double f_beta_lb = 0.0, f_velocity_lb = 0.0, f_gamma_lb = 0.0, drag_lb = 0.0;
+  double cos_yaw_cos_alpha = 1.0;
+};
+ResolvedForces Resolve(const AppliedForces& forces);
 
 /// Velocity relative to inertial space from the relative state (EQTNL 2615-2620):
 /// east = V cos(gamma) sin(beta) + w r cos(phi), north = V cos(gamma) cos(beta),
 /// up = V sin(gamma).
 void InertialVelocity(const earth::EarthConstants& earth, const State& y, double* speed_ft_per_s,
                       double* flight_path_angle_deg);
+
+/// As above with the state's sines and cosines given (`trig` = TrigOf(y)).
+void InertialVelocity(const earth::EarthConstants& earth, const State& y, const StateTrig& trig,
+                      double* speed_ft_per_s, double* flight_path_angle_deg);
 
 }  // namespace sssp::trajectory

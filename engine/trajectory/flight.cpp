@@ -324,9 +324,11 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   now_.attitude = EvaluateAttitude(a, in_.pitch, m_.lcs, ai, &m_.pitch_hints);
   AttitudeAngles angles = now_.attitude.angles;
 
-  // Geometry and atmosphere.
+  // Geometry and atmosphere. The state's sines and cosines serve every use below.
+  const StateTrig trig = TrigOf(y);
   const double latitude_rad = y[state::kLatitude] * kRadPerDeg;
-  const double surface = earth::SurfaceRadius_ft(in_.motion.earth, latitude_rad);
+  const double surface =
+      earth::SurfaceRadius_ft(in_.motion.earth, latitude_rad, trig.sin_phi, trig.cos_phi);
   const double altitude = y[state::kRadius] - surface;
   m_.outputs[8] = altitude;
   now_.air = atmosphere::AtmosphereSample{};
@@ -354,7 +356,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
     trial_angles.roll_deg = sigma_deg;
     trial_angles.alpha_deg = alpha_deg;
     const AppliedForces f = ForcesAt(t_s, y, trial_angles);
-    StateDerivative(in_.motion, t_s, y, f, now_.q_psf, &trial, nullptr);
+    StateDerivative(in_.motion, t_s, y, trig, f, now_.q_psf, &trial, nullptr);
     return trial[state::kFlightPathAngle];
   };
   if (UsesAlphaForGammaDot(a)) {
@@ -375,8 +377,9 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   }
 
   const AppliedForces forces = ForcesAt(t_s, y, angles);
+  // The output values only where the output parameters are computed: the end of a step.
   MotionValues mv;
-  StateDerivative(in_.motion, t_s, y, forces, now_.q_psf, dydt, &mv);
+  StateDerivative(in_.motion, t_s, y, trig, forces, now_.q_psf, dydt, end_of_step ? &mv : nullptr);
   m_.previous_thrust_lb = forces.thrust_lb;
   m_.latest = angles;
   m_.last_mach = now_.mach;
@@ -444,12 +447,10 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   z[48] = now_.propulsion.specific_impulse_s;
   {
     // Inertial azimuth (EQTNL 2619-2625), from the inertial velocity's components.
-    const double gamma = y[state::kFlightPathAngle] * kRadPerDeg;
-    const double beta = y[state::kAzimuth] * kRadPerDeg;
-    const double east = y[state::kVelocity] * std::cos(gamma) * std::sin(beta) +
+    const double east = y[state::kVelocity] * trig.cos_gamma * trig.sin_beta +
                         y[state::kRadius] * earth::RotationRate_rad_per_s(in_.motion.earth) *
-                            std::cos(latitude_rad);
-    const double north = y[state::kVelocity] * std::cos(gamma) * std::cos(beta);
+                            trig.cos_phi;
+    const double north = y[state::kVelocity] * trig.cos_gamma * trig.cos_beta;
     const double horizontal = z[41] * std::cos(z[42] * kRadPerDeg);
     if (std::fabs(horizontal) < 1e-7) {
       z[65] = 0.0;
