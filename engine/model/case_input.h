@@ -41,6 +41,11 @@ class ParameterSet {
   double Get(const ParameterSpec& spec, int flat_index) const;
   void Set(const ParameterSpec& spec, int flat_index, double value);
 
+  /// Every element of the parameter `name` in storage order (an array's
+  /// first subscript varies fastest); throws std::out_of_range for an unknown
+  /// name. One look-up for a whole array, where Get would make one an element.
+  std::span<const double> Values(std::string_view name) const { return Values(Spec(name)); }
+
   /// Convenience lookup by name and one-based subscripts, e.g.
   /// Get("C", {103}); throws std::out_of_range for an unknown name or subscript.
   double Get(std::string_view name, std::initializer_list<int> subscripts = {}) const;

@@ -490,7 +490,7 @@ bool GtsmModel::Finalize(double t_s, const State& y) {
   m_.finalized_t_s = t_s;
   m_.finalized_psi_deg = m_.latest.psi_deg;
   m_.have_finalized = true;
-  return ok && dydt.allFinite();
+  return ok && AllFinite(dydt);
 }
 
 TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& plan,

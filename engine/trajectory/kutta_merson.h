@@ -32,6 +32,15 @@ inline constexpr int kKuttaMersonTrajectoryStates = 12;
 std::array<double, kKuttaMersonTrajectoryStates> ExpandSectionTolerances(
     const std::array<double, 8>& tolerance_by_input);
 
+/// True when every element of v is finite. Each element times zero is zero
+/// unless it is a NaN or an infinity (then NaN), so the sum is zero exactly
+/// when all are finite: a few vector instructions, where Eigen's allFinite
+/// forms and compares two differences element by element.
+template <typename Derived>
+bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
+  return (v.array() * 0.0).sum() == 0.0;
+}
+
 namespace internal {
 
 /// Compiled TOL1..TOL8 and HTL1..HTL8 (BLDA DATA statements; manual §4.2.3.3
@@ -237,7 +246,7 @@ KuttaMersonOutcome KuttaMersonStepFrom(Derivative&& f, double t_s,
   // Each stage: form its argument, evaluate, check.
   auto stage = [&](double t_stage_s, Eigen::Matrix<double, N, 1>* k) {
     ++outcome.derivative_evaluations;
-    if (!s.stage_state.allFinite()) {
+    if (!AllFinite(s.stage_state)) {
       outcome.status = StepStatus::kNonFinite;
       return false;
     }
@@ -245,7 +254,7 @@ KuttaMersonOutcome KuttaMersonStepFrom(Derivative&& f, double t_s,
       outcome.status = StepStatus::kDerivativeFailed;
       return false;
     }
-    if (!k->allFinite()) {
+    if (!AllFinite(*k)) {
       outcome.status = StepStatus::kNonFinite;
       return false;
     }
@@ -267,7 +276,7 @@ KuttaMersonOutcome KuttaMersonStepFrom(Derivative&& f, double t_s,
   if (!stage(t_s + h_s, &s.k4)) return outcome;
   *y_end = y + h6 * (k0 + 4.0 * s.k3 + s.k4);
   *error = (0.2 * (s.y4 - *y_end)).cwiseAbs();
-  if (!y_end->allFinite() || !error->allFinite()) outcome.status = StepStatus::kNonFinite;
+  if (!AllFinite(*y_end) || !AllFinite(*error)) outcome.status = StepStatus::kNonFinite;
   return outcome;
 }
 
@@ -280,7 +289,7 @@ KuttaMersonOutcome KuttaMersonStep(Derivative&& f, double t_s, const Eigen::Matr
                                    Eigen::Matrix<double, N, 1>* error) {
   KuttaMersonOutcome outcome;
   outcome.derivative_evaluations = 1;
-  if (!y.allFinite()) {
+  if (!AllFinite(y)) {
     outcome.status = StepStatus::kNonFinite;
     return outcome;
   }
@@ -288,7 +297,7 @@ KuttaMersonOutcome KuttaMersonStep(Derivative&& f, double t_s, const Eigen::Matr
     outcome.status = StepStatus::kDerivativeFailed;
     return outcome;
   }
-  if (!scratch->k0.allFinite()) {
+  if (!AllFinite(scratch->k0)) {
     outcome.status = StepStatus::kNonFinite;
     return outcome;
   }
@@ -361,7 +370,7 @@ class KuttaMersonIntegrator final {
   /// Evaluates the derivative (counted) for callers that reuse it.
   bool EvaluateDerivative(double t_s, const State& y, State* dydt) {
     ++statistics_.derivative_evaluations;
-    return derivative_(t_s, y, dydt) && dydt->allFinite();
+    return derivative_(t_s, y, dydt) && AllFinite(*dydt);
   }
 
   /// "Below minimum" events tolerated so far (compared with STPF).
@@ -443,7 +452,7 @@ template <int N>
 StepResult<N> KuttaMersonIntegrator<N>::Step(double t_s, State* y, double h_s) {
   StepResult<N> result;
   result.next_step_s = h_s;
-  if (!std::isfinite(t_s) || !std::isfinite(h_s) || !y->allFinite() || !std::isfinite(t_s + h_s)) {
+  if (!std::isfinite(t_s) || !std::isfinite(h_s) || !AllFinite(*y) || !std::isfinite(t_s + h_s)) {
     result.status = StepStatus::kNonFinite;
     return result;
   }
@@ -455,7 +464,7 @@ StepResult<N> KuttaMersonIntegrator<N>::Step(double t_s, State* y, double h_s) {
   ++result.derivative_evaluations;
   if (!derivative_(t_s, *y, &scratch_.k0)) {
     result.status = StepStatus::kDerivativeFailed;
-  } else if (!scratch_.k0.allFinite()) {
+  } else if (!AllFinite(scratch_.k0)) {
     result.status = StepStatus::kNonFinite;
   }
   if (result.status != StepStatus::kAccepted) {
@@ -539,8 +548,8 @@ template <int N>
 StepResult<N> KuttaMersonIntegrator<N>::FromSize(double t_s, State* y, double h_s, bool have_k0) {
   StepResult<N> result;
   result.next_step_s = h_s;
-  if (!std::isfinite(t_s) || !std::isfinite(h_s) || !y->allFinite() || !std::isfinite(t_s + h_s) ||
-      (have_k0 && !scratch_.k0.allFinite())) {
+  if (!std::isfinite(t_s) || !std::isfinite(h_s) || !AllFinite(*y) || !std::isfinite(t_s + h_s) ||
+      (have_k0 && !AllFinite(scratch_.k0))) {
     result.status = StepStatus::kNonFinite;
     return result;
   }

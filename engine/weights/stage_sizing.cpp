@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <stdexcept>
+#include <string>
 
 #include "engine/model/format.h"
 
@@ -39,6 +42,17 @@ double Term(double c, double x, double e) { return c == 0.0 ? 0.0 : c * std::pow
 
 double Get(const model::ParameterSet& set, const char* name) { return set.Get(name); }
 
+// Elements 1..N of the array `name`, by one look-up of the name.
+template <std::size_t N>
+void ReadArray(const model::ParameterSet& set, const char* name, std::array<double, N>* out) {
+  const std::span<const double> values = set.Values(name);
+  if (values.size() < N) {
+    throw std::out_of_range(std::string("$DATA3 array ") + name + " has fewer than " +
+                            std::to_string(N) + " elements");
+  }
+  std::copy_n(values.begin(), N, out->begin());
+}
+
 }  // namespace
 
 const char* SizingFailureName(SizingFailure failure) {
@@ -59,14 +73,11 @@ const char* SizingFailureName(SizingFailure failure) {
 
 StageInputs ReadStageInputs(const model::ParameterSet& data3) {
   StageInputs in;
-  for (int i = 1; i <= 300; ++i) in.C[static_cast<std::size_t>(i - 1)] = data3.Get("C", {i});
-  for (int i = 1; i <= 30; ++i) in.K[static_cast<std::size_t>(i - 1)] = data3.Get("K", {i});
-  for (int i = 1; i <= 6; ++i) {
-    const auto j = static_cast<std::size_t>(i - 1);
-    in.CFUEL[j] = data3.Get("CFUEL", {i});
-    in.ISP[j] = data3.Get("ISP", {i});
-    in.MR[j] = data3.Get("MR", {i});
-  }
+  ReadArray(data3, "C", &in.C);
+  ReadArray(data3, "K", &in.K);
+  ReadArray(data3, "CFUEL", &in.CFUEL);
+  ReadArray(data3, "ISP", &in.ISP);
+  ReadArray(data3, "MR", &in.MR);
   in.ANENGS = Get(data3, "ANENGS");
   in.ANTANK = Get(data3, "ANTANK");
   in.ASRATO = Get(data3, "ASRATO");
