@@ -115,11 +115,10 @@ void ReportValueProblems(const CaseInput& input, const std::array<ElementPositio
                          const CasePositions& blocks, std::vector<Diagnostic>& errors) {
   for (const model::ValueProblem& p : model::ValidateCase(input)) {
     const size_t scope = static_cast<size_t>(p.scope);
-    const auto& by_offset = positions[scope].by_offset;
     const size_t slot = static_cast<size_t>(p.spec->offset + p.flat_index);
     SourcePosition at;
-    if (slot < by_offset.size() && by_offset[slot]) {
-      at = *by_offset[slot];
+    if (const SourcePosition* given = positions[scope].At(slot)) {
+      at = *given;
     } else {
       switch (p.scope) {
         case Scope::kOrbiter:
@@ -191,10 +190,9 @@ Deck ReadDeckUnguarded(std::string_view text, const std::string& file) {
       const double mult_value = current.trajectory.Get(mult, 0);
       current.trajectory.Set(mult, 0, 0.0);
       if (mult_value != 0.0 && mult_value != 1.0) {
-        const auto& given = positions[static_cast<size_t>(Scope::kTrajectory)].by_offset;
-        const size_t slot = static_cast<size_t>(mult.offset);
-        errors.push_back({Severity::kError,
-                          slot < given.size() && given[slot] ? *given[slot] : where.trajectory,
+        const SourcePosition* given =
+            positions[static_cast<size_t>(Scope::kTrajectory)].At(static_cast<size_t>(mult.offset));
+        errors.push_back({Severity::kError, given ? *given : where.trajectory,
                           "MULT", "MULT must be 0 (last case) or 1 (another case follows)"});
       }
       current.title = title;

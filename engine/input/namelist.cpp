@@ -377,9 +377,6 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
                    std::vector<Diagnostic>& errors) {
   const ParameterRegistry& registry = ParameterRegistry::Get();
   const Block kind = set.block();
-  if (positions.by_offset.size() != static_cast<size_t>(registry.StorageSize(kind))) {
-    positions.by_offset.assign(static_cast<size_t>(registry.StorageSize(kind)), std::nullopt);
-  }
   for (const Diagnostic& w : block.warnings) warnings.Add(w);
   std::vector<char> set_here(static_cast<size_t>(registry.StorageSize(kind)), 0);
   for (const NamelistAssignment& a : block.assignments) {
@@ -456,7 +453,7 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
         if (set_here[slot]) {
           warnings.Add({Severity::kWarning, item.position, element(),
                         "set twice in this $" + block.name + " block (first at line " +
-                            std::to_string(positions.by_offset[slot]->line) +
+                            std::to_string(positions.At(slot)->line) +
                             "); the later value is kept"});
         }
         if (spec->ElementUse(flat) == Use::kInternal) {
@@ -468,7 +465,7 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
         }
         set.Set(*spec, flat, *item.value);
         set_here[slot] = 1;
-        positions.by_offset[slot] = item.position;
+        positions.by_offset[static_cast<int>(slot)] = item.position;
       }
     }
   }

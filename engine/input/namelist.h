@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/input/diagnostics.h"
@@ -81,7 +82,15 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
 /// set twice) to `warnings`. `positions[offset]` records where each element
 /// got its value, for later value checks.
 struct ElementPositions {
-  std::vector<std::optional<SourcePosition>> by_offset;
+  /// Only the elements a card set (a deck sets hundreds of the thousands),
+  /// by storage offset: a table of every element would be filled and paged
+  /// in for every block read.
+  std::unordered_map<int, SourcePosition> by_offset;
+  /// Where the element at storage offset `slot` got its value; null where no card set it.
+  const SourcePosition* At(std::size_t slot) const {
+    const auto found = by_offset.find(static_cast<int>(slot));
+    return found == by_offset.end() ? nullptr : &found->second;
+  }
 };
 void ApplyNamelist(const NamelistBlock& block, model::Scope scope, model::ParameterSet& set,
                    ElementPositions& positions, WarningList& warnings,
