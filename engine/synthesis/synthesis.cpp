@@ -93,14 +93,19 @@ FlightPoint PointFrom(const SectionEndRecorder::End& e) {
 struct Run {
   Run(const model::CaseInput& case_input, const SynthesisOptions& options,
       const SynthesisBudget& case_budget)
-      : input(case_input), opt(options), budget(case_budget) {}
+      : input(case_input),
+        opt(options),
+        budget(case_budget),
+        orbiter(case_input.orbiter),
+        booster(case_input.booster),
+        data1(case_input.trajectory) {}
   const model::CaseInput& input;
   SynthesisOptions opt;
   SynthesisBudget budget;
-  model::ParameterSet orbiter{model::Block::kData3};  // TO*/SCO
-  model::ParameterSet booster{model::Block::kData3};  // TB*/SCB
+  model::ParameterSet orbiter;  // TO*/SCO
+  model::ParameterSet booster;  // TB*/SCB
   std::optional<weights::SizingState> orbiter_state, booster_state;
-  model::ParameterSet data1{model::Block::kData1};
+  model::ParameterSet data1;
   double mu_o = 1.0;          // TO34(3)
   double mu_b = 1.0;          // TB34(3)
   double isp_o = 0.0;         // TO27(3) = TO27(4) = IVACO(5)
@@ -547,7 +552,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   // original prints the ascent of each synthesis iteration then).
   const bool print_ascent = run.state == Run::PassState::kLast || run.opt.PRNTX[1] != 0;
   TeeRecorder both(ends, print_ascent ? final_ascent : nullptr);
-  const tr::IteratedFlightResult flight =
+  tr::IteratedFlightResult flight =
       tr::FlyWithIteration(run.data1, run.opt.FSEC, flight_budget, options, &both);
   Account(run, flight, &run.result.passes.back());
   const std::string problem = FlightProblem(flight);
@@ -563,7 +568,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   }
   // The converged controls carry into the next pass (the original's Q and V
   // arrays keep them); block 1's last slope seeds the next 1x1 iteration.
-  run.data1 = flight.data1;
+  run.data1 = std::move(flight.data1);  // nothing below reads flight.data1
   // XNEW1 keeps its last slope for the next 1x1 iteration (SV(24)).
   run.predictor.slope = flight.xnew1_slope;
   run.staging_start = tr::StagingStateOf(flight.flight, run.booster_sizing.entry_weight_lb);
@@ -614,7 +619,7 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   tr::IterationOptions options;
   options.initial_slope = run.predictor.slope;
   options.inputs = &run.workspace->return_flight;
-  const tr::IteratedFlightResult flight = tr::FlyReturnWithIteration(
+  tr::IteratedFlightResult flight = tr::FlyReturnWithIteration(
       run.data1, run.opt.FSEC, *run.staging_start, flight_budget, options, recorder);
   Account(run, flight, nullptr);
   const std::string problem = FlightProblem(flight);
@@ -627,7 +632,7 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   // The return's converged controls carry into the next pass, as the ascent's
   // do, and so does the 1x1 slope its blocks left: TAMPER(2) and the next
   // ascent's block 1 start from it, as they start from SV(24).
-  run.data1 = flight.data1;
+  run.data1 = std::move(flight.data1);  // nothing below reads flight.data1
   run.predictor.slope = flight.xnew1_slope;
   run.result.return_blocks = flight.blocks;
   run.range_nmi = flight.flight.end_outputs[95] + run.opt.range.DRNG_nmi;
@@ -942,11 +947,8 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
   const SynthesisOptions& o = run.opt;
   if (const std::string why = ValidateOptions(input, o); !why.empty()) {
     Fail(run, SynthesisFailure::kInvalidInput, why);
-    return run.result;
+    return std::move(run.result);
   }
-  run.orbiter = input.orbiter;
-  run.booster = input.booster;
-  run.data1 = input.trajectory;
   if (o.FIRE == 1 && math::FlagValue(input.trajectory.Get("STGC", {1})) == 1) {
     // Manual §4.3.2.2 asks for STGC(1) = 1 to end section 1 on time, but code 1
     // is the geocentric radius: the original then fails the section-1
@@ -980,9 +982,9 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
 
   bool converged = false;
   while (run.state != Run::PassState::kDone) {
-    if (!SizingPass(run)) return run.result;
+    if (!SizingPass(run)) return std::move(run.result);
     SectionEndRecorder ends;
-    if (!FlyAscent(run, &ends, final_ascent)) return run.result;
+    if (!FlyAscent(run, &ends, final_ascent)) return std::move(run.result);
     // ITER8: the orbiter mass ratio the ascent needed.
     const double ignition = run.result.orbiter_ignition_weight_lb;
     const double end_weight = run.result.injection.weight_lb;
@@ -1013,7 +1015,7 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
     // The return is recorded after its ascent: the last pass's, or every
     // pass's with PRNTX(2) != 0 (sections 8..SEC follow sections 1-7).
     const bool print_return = run.state == Run::PassState::kDone || o.PRNTX[1] != 0;
-    if (fly_return && !FlyReturn(run, print_return ? final_ascent : nullptr)) return run.result;
+    if (fly_return && !FlyReturn(run, print_return ? final_ascent : nullptr)) return std::move(run.result);
     // The sheet (SUMOUT) is printed before this last update unless the return
     // is integrated (MAIN 6101-6166): keep the pieces the final sizing used.
     const CruiseFuel before = run.result.flyback;
@@ -1042,7 +1044,7 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
              " passes: |mu_W - mu_G| / mu_G = " + model::FormatNumber(last.tolerance) +
              " > TOLMU = " + model::FormatNumber(o.TOLMU));
   }
-  return run.result;
+  return std::move(run.result);
 }
 
 }  // namespace sssp::synthesis
