@@ -1,6 +1,10 @@
 #include "engine/model/case_input.h"
 
+#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "engine/model/compiled_parameters.h"
 
@@ -42,8 +46,41 @@ bool ParameterSet::IsDefault(const ParameterSpec& spec, int flat_index) const {
   return Get(spec, flat_index) == spec.defaults[static_cast<size_t>(flat_index)];
 }
 
+namespace {
+
+// The readers that run every pass (the section settings, the stage inputs)
+// name their parameters by literals: the same few hundred names at the same
+// addresses, each looked up thousands of times a case. A small table per
+// thread remembers which spec the characters at an address named; a hit is
+// taken only when the spec's own name equals the characters given, so a
+// buffer that now holds another name is looked up afresh, and a name given
+// in lower case is always looked up (the registry upper-cases it).
+struct NameMemoEntry {
+  const char* data = nullptr;
+  std::size_t size = 0;
+  const ParameterSpec* spec = nullptr;
+};
+constexpr std::size_t kNameMemoSlots = 1024;  // a power of two
+thread_local std::array<NameMemoEntry, kNameMemoSlots> name_memo;
+
+bool SameName(const std::string& canonical, std::string_view name) {
+  return canonical.size() == name.size() &&
+         std::char_traits<char>::compare(canonical.data(), name.data(), name.size()) == 0;
+}
+
+}  // namespace
+
 const ParameterSpec& ParameterSet::Spec(std::string_view name) const {
+  const auto address = reinterpret_cast<std::uintptr_t>(name.data());
+  NameMemoEntry& memo =
+      name_memo[(address ^ (address >> 10) ^ static_cast<std::size_t>(block_)) &
+                (kNameMemoSlots - 1)];  // literals lie bytes apart: the low bits differ
+  if (memo.data == name.data() && memo.size == name.size() && memo.spec != nullptr &&
+      memo.spec->block == block_ && SameName(memo.spec->name, name)) {
+    return *memo.spec;
+  }
   const ParameterSpec* spec = ParameterRegistry::Get().Find(block_, name);
+  if (spec) memo = {name.data(), name.size(), spec};
   if (!spec) {
     throw std::out_of_range("no parameter " + std::string(name) + " in $" +
                             std::string(BlockName(block_)));
