@@ -231,6 +231,13 @@ int ShowParameters(const std::string& block_name, const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `sssp --version` alone is answered before any parser is built: CLI11
+  // answers it by throwing, and a process's first exception (unwind tables
+  // found and sorted) costs more than the rest of the command.
+  if (argc == 2 && std::string_view(argv[1]) == "--version") {
+    std::cout << "sssp " << sssp::DescribeBuild() << "\n";
+    return 0;
+  }
   sssp::cli::InstallStopSignals();
   CLI::App app{"sssp — the Space Shuttle Synthesis Program as a design-space sweep service"};
   app.require_subcommand(1);
