@@ -129,8 +129,11 @@ std::optional<ParameterRegistry::NameKey> ParameterRegistry::KeyOf(std::string_v
 }
 
 const ParameterRegistry& ParameterRegistry::Get() {
-  static const ParameterRegistry registry;
-  return registry;
+  // Built on first use and never destroyed: a process does not spend the
+  // last quarter of a million instructions of `sssp run` freeing specs it
+  // is about to give back whole, and no static read at exit outlives it.
+  static const ParameterRegistry* const registry = new ParameterRegistry();
+  return *registry;
 }
 
 const ParameterSpec* ParameterRegistry::Find(Block block, std::string_view name) const {
