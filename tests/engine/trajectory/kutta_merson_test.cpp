@@ -124,7 +124,7 @@ TEST(KuttaMersonStep, ExactForPolynomialSolutionsOfALinearChainUpToDegreeFour) {
 template <int N, typename F, typename Exact>
 double GlobalError(F f, Vec<N> y, double t_end, int n, Exact exact) {
   KuttaMersonScratch<N> scratch;
-  Vec<N> y_end, error;
+  Vec<N> y_end = Vec<N>::Zero(), error = Vec<N>::Zero();
   const double h = t_end / n;
   for (int i = 0; i < n; ++i) {
     EXPECT_EQ(KuttaMersonStep(f, i * h, y, h, &scratch, &y_end, &error).status,
@@ -171,7 +171,7 @@ TEST(KuttaMersonStep, ErrorEstimateMatchesTrueLocalErrorOnLinearProblems) {
   };
   KuttaMersonScratch<1> scratch;
   for (double h : {0.2, 0.1, 0.05}) {
-    Vec<1> y(1.0), y_end, error;
+    Vec<1> y(1.0), y_end = Vec<1>::Zero(), error = Vec<1>::Zero();
     ASSERT_EQ(KuttaMersonStep(f, 0.0, y, h, &scratch, &y_end, &error).status,
               StepStatus::kAccepted);
     const double true_error = std::exp(h) - y_end[0];
@@ -191,7 +191,7 @@ TEST(KuttaMersonStep, ErrorEstimateBoundsTrueLocalErrorOnANonlinearProblem) {
   double previous_estimate = 0.0;
   double previous_true = 0.0;
   for (double h : {0.04, 0.02, 0.01}) {
-    Vec<1> y(1.0), y_end, error;
+    Vec<1> y(1.0), y_end = Vec<1>::Zero(), error = Vec<1>::Zero();
     ASSERT_EQ(KuttaMersonStep(f, 0.0, y, h, &scratch, &y_end, &error).status,
               StepStatus::kAccepted);
     const double true_error = std::fabs(1.0 / (1.0 - h) - y_end[0]);
