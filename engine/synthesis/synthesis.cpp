@@ -1033,10 +1033,10 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
   run.result.booster_vacuum_thrust_lb = run.booster_sizing.total_vacuum_thrust_lb;
   run.result.flyback_range_nmi = run.range_nmi;
   run.result.orbiter_propellant_burned_before_staging_lb = run.orbiter_burned_before_staging_lb;
-  run.result.data1 = run.data1;
   if (converged && converged_state != nullptr) {
     *converged_state = ConvergedState(run, mu_o_estimate);
   }
+  run.result.data1 = std::move(run.data1);  // read last by ConvergedState
   if (!converged) {
     const PassRecord& last = run.result.passes.back();
     Fail(run, SynthesisFailure::kNotConverged,

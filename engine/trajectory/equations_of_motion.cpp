@@ -64,13 +64,21 @@ void InertialVelocity(const earth::EarthConstants& earth, const State& y, double
   InertialVelocity(earth, y, TrigOf(y), speed_ft_per_s, flight_path_angle_deg);
 }
 
+InertialComponents InertialVelocityComponents(const earth::EarthConstants& earth, const State& y,
+                                              const StateTrig& trig) {
+  const double v = y[state::kVelocity], r = y[state::kRadius];
+  InertialComponents c;
+  c.east_ft_per_s = v * trig.cos_gamma * trig.sin_beta +
+                    r * earth::RotationRate_rad_per_s(earth) * trig.cos_phi;
+  c.north_ft_per_s = v * trig.cos_gamma * trig.cos_beta;
+  c.up_ft_per_s = v * trig.sin_gamma;
+  return c;
+}
+
 void InertialVelocity(const earth::EarthConstants& earth, const State& y, const StateTrig& trig,
                       double* speed_ft_per_s, double* flight_path_angle_deg) {
-  const double v = y[state::kVelocity], r = y[state::kRadius];
-  const double east = v * trig.cos_gamma * trig.sin_beta +
-                      r * earth::RotationRate_rad_per_s(earth) * trig.cos_phi;
-  const double north = v * trig.cos_gamma * trig.cos_beta;
-  const double up = v * trig.sin_gamma;
+  const InertialComponents c = InertialVelocityComponents(earth, y, trig);
+  const double east = c.east_ft_per_s, north = c.north_ft_per_s, up = c.up_ft_per_s;
   // The original floors the speed at 1e-7 ft/s before dividing (EQTNL 2618).
   const double speed = std::max(std::sqrt(east * east + north * north + up * up), 1e-7);
   *speed_ft_per_s = speed;

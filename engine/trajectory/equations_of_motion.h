@@ -144,6 +144,16 @@ ResolvedForces Resolve(const AppliedForces& forces);
 void InertialVelocity(const earth::EarthConstants& earth, const State& y, double* speed_ft_per_s,
                       double* flight_path_angle_deg);
 
+/// The inertial velocity's components in the local frame, ft/s: east =
+/// V cos(gamma) sin(beta) + w r cos(phi), north = V cos(gamma) cos(beta),
+/// up = V sin(gamma) (`trig` = TrigOf(y)); the inertial azimuth (output 65)
+/// is taken from them too.
+struct InertialComponents {
+  double east_ft_per_s = 0.0, north_ft_per_s = 0.0, up_ft_per_s = 0.0;
+};
+InertialComponents InertialVelocityComponents(const earth::EarthConstants& earth, const State& y,
+                                              const StateTrig& trig);
+
 /// As above with the state's sines and cosines given (`trig` = TrigOf(y)).
 void InertialVelocity(const earth::EarthConstants& earth, const State& y, const StateTrig& trig,
                       double* speed_ft_per_s, double* flight_path_angle_deg);

@@ -447,10 +447,8 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   z[48] = now_.propulsion.specific_impulse_s;
   {
     // Inertial azimuth (EQTNL 2619-2625), from the inertial velocity's components.
-    const double east = y[state::kVelocity] * trig.cos_gamma * trig.sin_beta +
-                        y[state::kRadius] * earth::RotationRate_rad_per_s(in_.motion.earth) *
-                            trig.cos_phi;
-    const double north = y[state::kVelocity] * trig.cos_gamma * trig.cos_beta;
+    const InertialComponents inertial = InertialVelocityComponents(in_.motion.earth, y, trig);
+    const double east = inertial.east_ft_per_s, north = inertial.north_ft_per_s;
     const double horizontal = z[41] * std::cos(z[42] * kRadPerDeg);
     if (std::fabs(horizontal) < 1e-7) {
       z[65] = 0.0;

@@ -26,13 +26,13 @@ std::uint64_t Fnv1a64Continue(std::uint64_t hash, std::string_view text) {
   return hash;
 }
 
-namespace {
-
-std::string Hex(std::uint64_t hash) {
+std::string HexDigest(std::uint64_t hash) {
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
   return hex;
 }
+
+namespace {
 
 bool SameBits(std::span<const double> a, std::span<const double> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
@@ -52,7 +52,7 @@ std::string ParameterPiece(const model::ParameterSet& set, const model::Paramete
 }  // namespace
 
 std::string CaseIdentity(const model::CaseInput& input) {
-  return Hex(Fnv1a64(CanonicalInputText(input)));
+  return HexDigest(Fnv1a64(CanonicalInputText(input)));
 }
 
 CaseIdentifier::CaseIdentifier(const model::CaseInput& base) : base_(base) {
@@ -93,7 +93,7 @@ std::string CaseIdentifier::operator()(const model::CaseInput& input) const {
     }
     hash = Fnv1a64Continue(hash, "}");
   }
-  return Hex(Fnv1a64Continue(hash, "}"));
+  return HexDigest(Fnv1a64Continue(hash, "}"));
 }
 
 }  // namespace sssp::sweep

@@ -22,6 +22,9 @@ std::uint64_t Fnv1a64(std::string_view text);
 /// FNV-1a of the concatenation of the texts hashed so far (`hash`) and `text`.
 std::uint64_t Fnv1a64Continue(std::uint64_t hash, std::string_view text);
 
+/// A 64-bit digest as 16 lower-case hex digits (identities, study keys and digests).
+std::string HexDigest(std::uint64_t hash);
+
 /// 16 lower-case hex digits of Fnv1a64(CanonicalInputText(input)).
 std::string CaseIdentity(const model::CaseInput& input);
 

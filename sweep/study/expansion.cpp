@@ -1,6 +1,5 @@
 #include "sweep/study/expansion.h"
 
-#include <cstdio>
 #include <cstring>
 #include <unordered_set>
 
@@ -190,11 +189,7 @@ void StudyDigester::Add(const std::string& identity) {
   hash_ = Fnv1a64Continue(Fnv1a64Continue(hash_, " "), identity);
 }
 
-std::string StudyDigester::Hex() const {
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash_));
-  return hex;
-}
+std::string StudyDigester::Hex() const { return HexDigest(hash_); }
 
 std::string StudyDigest(const Study& study, const Expansion& expansion) {
   StudyDigester digest(study);
@@ -227,9 +222,7 @@ std::string StudyKey(const Study& study) {
   text += "\nbase " + CanonicalInputText(study.base);
   if (study.warm_start != WarmStartMode::kOff)
     text += std::string("\nwarm_start ") + WarmStartModeName(study.warm_start);
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a64(text)));
-  return hex;
+  return HexDigest(Fnv1a64(text));
 }
 
 nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::CaseInput& base) {
