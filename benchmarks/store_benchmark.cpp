@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   // A copy of the registered database for the writer alone (below).
   store.connection().Exec("PRAGMA wal_checkpoint(TRUNCATE)");
   const std::filesystem::path writer_copy = db.string() + ".writer";
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(writer_copy.string() + suffix);
+  for (const char* suffix : {"", "-wal", "-shm"})
+    std::filesystem::remove(writer_copy.string() + suffix);
   std::filesystem::copy_file(db, writer_copy);
 
   const std::int64_t writer_id = store.StartRun(registered.study_id, CurrentProvenance(threads, 1));
@@ -158,7 +159,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(writer_copy.string() + suffix);
+  for (const char* suffix : {"", "-wal", "-shm"})
+    std::filesystem::remove(writer_copy.string() + suffix);
 
   const int columns = 12 + static_cast<int>(base.metrics.size());
   std::string create = "CREATE TABLE bare (id INTEGER PRIMARY KEY";

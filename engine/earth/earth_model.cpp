@@ -118,8 +118,7 @@ Gravity ZonalGravity(const EarthConstants& earth, double radius_ft, double geoce
 
   Gravity gravity;
   gravity.radial_ft_per_s2 = point_mass_ft_per_s2 * (1.0 + radial_sum);
-  gravity.meridional_ft_per_s2 =
-      point_mass_ft_per_s2 * meridional_sum * cos_latitude;
+  gravity.meridional_ft_per_s2 = point_mass_ft_per_s2 * meridional_sum * cos_latitude;
   gravity.magnitude_ft_per_s2 =
       std::sqrt(gravity.radial_ft_per_s2 * gravity.radial_ft_per_s2 +
                 gravity.meridional_ft_per_s2 * gravity.meridional_ft_per_s2);

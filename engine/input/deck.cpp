@@ -192,8 +192,8 @@ Deck ReadDeckUnguarded(std::string_view text, const std::string& file) {
       if (mult_value != 0.0 && mult_value != 1.0) {
         const SourcePosition* given =
             positions[static_cast<size_t>(Scope::kTrajectory)].At(static_cast<size_t>(mult.offset));
-        errors.push_back({Severity::kError, given ? *given : where.trajectory,
-                          "MULT", "MULT must be 0 (last case) or 1 (another case follows)"});
+        errors.push_back({Severity::kError, given ? *given : where.trajectory, "MULT",
+                          "MULT must be 0 (last case) or 1 (another case follows)"});
       }
       current.title = title;
       current.print = {ios.MPRNTO, ios.MPRNTB, ios.MPNCHO, ios.MPNCHB};

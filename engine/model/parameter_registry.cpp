@@ -112,8 +112,8 @@ std::optional<ParameterRegistry::NameKey> ParameterRegistry::KeyOf(std::string_v
     std::memcpy(&tail, p + n - 4, 4);
     key = NameKey{head} | (NameKey{tail} << (8 * (n - 4)));
   } else {
-    key = NameKey{p[0]} | (NameKey{p[n / 2]} << (8 * (n / 2))) |
-          (NameKey{p[n - 1]} << (8 * (n - 1)));
+    key =
+        NameKey{p[0]} | (NameKey{p[n / 2]} << (8 * (n / 2))) | (NameKey{p[n - 1]} << (8 * (n - 1)));
   }
   constexpr NameKey kOnes = 0x0101010101010101ull, kHigh = 0x8080808080808080ull;
   const NameKey used = n == kMaxNameLength ? ~NameKey{0} : (NameKey{1} << (8 * n)) - 1;

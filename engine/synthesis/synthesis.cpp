@@ -1015,7 +1015,8 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
     // The return is recorded after its ascent: the last pass's, or every
     // pass's with PRNTX(2) != 0 (sections 8..SEC follow sections 1-7).
     const bool print_return = run.state == Run::PassState::kDone || o.PRNTX[1] != 0;
-    if (fly_return && !FlyReturn(run, print_return ? final_ascent : nullptr)) return std::move(run.result);
+    if (fly_return && !FlyReturn(run, print_return ? final_ascent : nullptr))
+      return std::move(run.result);
     // The sheet (SUMOUT) is printed before this last update unless the return
     // is integrated (MAIN 6101-6166): keep the pieces the final sizing used.
     const CruiseFuel before = run.result.flyback;

@@ -42,19 +42,19 @@ struct CarriedElement {
 /// (primary and secondary control variables), with their values in `input`
 /// and in `converged`. Blocks that cannot be decoded contribute nothing.
 std::vector<CarriedElement> GisSteering(const model::ParameterSet& input,
-                                         const model::ParameterSet& converged);
+                                        const model::ParameterSet& converged);
 
 /// Named elements of a block, {"WGROSS", 0} or {"C", 214} (subscript 0: a
 /// scalar), with their values in `input` and `converged`.
-std::vector<CarriedElement> NamedElements(
-    const model::ParameterSet& input, const model::ParameterSet& converged,
-    std::initializer_list<std::pair<const char*, int>> names);
+std::vector<CarriedElement> NamedElements(const model::ParameterSet& input,
+                                          const model::ParameterSet& converged,
+                                          std::initializer_list<std::pair<const char*, int>> names);
 
 /// Writes each element's converged value into `target`, except where
 /// `case_input` (the case's own input of the block) differs from the base's
 /// input: a value the case sets itself is kept. Returns how many were written.
-int SeedElements(const std::vector<CarriedElement>& elements,
-                 const model::ParameterSet& case_input, model::ParameterSet* target);
+int SeedElements(const std::vector<CarriedElement>& elements, const model::ParameterSet& case_input,
+                 model::ParameterSet* target);
 
 /// The converged state of the base case that another case starts from.
 struct WarmStart {

@@ -26,7 +26,8 @@ ResolvedForces Resolve(const AppliedForces& f) {
   const double f_x = f.thrust_lb + f.axial_aero_lb;  // output 28: thrust + axial aero force
   const double f_zeta = f.normal_aero_lb;
   ResolvedForces r;
-  r.f_beta_lb = (cl * cs - sl * sa * ss) * f_eta + (cl * sa * ss + sl * cs) * f_x - ca * ss * f_zeta;
+  r.f_beta_lb =
+      (cl * cs - sl * sa * ss) * f_eta + (cl * sa * ss + sl * cs) * f_x - ca * ss * f_zeta;
   r.f_velocity_lb = -sl * ca * f_eta + cl * ca * f_x + sa * f_zeta;
   r.f_gamma_lb =
       (-sl * sa * cs - cl * ss) * f_eta + (-sl * ss + cl * sa * cs) * f_x - ca * cs * f_zeta;
@@ -68,8 +69,8 @@ InertialComponents InertialVelocityComponents(const earth::EarthConstants& earth
                                               const StateTrig& trig) {
   const double v = y[state::kVelocity], r = y[state::kRadius];
   InertialComponents c;
-  c.east_ft_per_s = v * trig.cos_gamma * trig.sin_beta +
-                    r * earth::RotationRate_rad_per_s(earth) * trig.cos_phi;
+  c.east_ft_per_s =
+      v * trig.cos_gamma * trig.sin_beta + r * earth::RotationRate_rad_per_s(earth) * trig.cos_phi;
   c.north_ft_per_s = v * trig.cos_gamma * trig.cos_beta;
   c.up_ft_per_s = v * trig.sin_gamma;
   return c;
@@ -152,9 +153,8 @@ void StateDerivative(const MotionConstants& c, double t_s, const State& y, const
   f[state::kIdealVelocity] = g0 * thrust_to_weight;
   f[state::kGravityLoss] = gr * sg - gphi * cg * cb;
   f[state::kDragLoss] = g0 * drag / weight;
-  f[state::kMisalignmentLoss] = forces.propulsion_on
-                                    ? g0 * thrust_to_weight * (1.0 - resolved.cos_yaw_cos_alpha)
-                                    : 0.0;
+  f[state::kMisalignmentLoss] =
+      forces.propulsion_on ? g0 * thrust_to_weight * (1.0 - resolved.cos_yaw_cos_alpha) : 0.0;
   f[state::kHeating] = v * q_psf;
 
   if (values) {

@@ -122,8 +122,8 @@ StateTrig TrigOf(const State& y);
 /// may be null, and should be where they are not needed: they cost the
 /// inertial velocity's square root and arcsine.
 void StateDerivative(const MotionConstants& constants, double t_s, const State& y,
-                     const StateTrig& trig, const AppliedForces& forces, double q_psf,
-                     State* dydt, MotionValues* values);
+                     const StateTrig& trig, const AppliedForces& forces, double q_psf, State* dydt,
+                     MotionValues* values);
 
 /// The applied force resolved into the velocity frame (EQTNL lines 2525-2535):
 /// F_beta, F_V, F_gamma from T + F_xi, F_eta, F_zeta and the angles sigma, alpha, lambda.

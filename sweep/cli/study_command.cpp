@@ -256,7 +256,8 @@ int StudyCommand::RunStudy() const {
     std::cerr << file_ << ": error: " << run.registered.message << '\n';
     return kExitBadInput;
   }
-  if (!run.warm_start_note.empty()) std::cerr << file_ << ": warning: " << run.warm_start_note << '\n';
+  if (!run.warm_start_note.empty())
+    std::cerr << file_ << ": warning: " << run.warm_start_note << '\n';
   const RunSummary& summary = run.summary;
   char rate[64];
   std::snprintf(rate, sizeof rate, "%.1f",

@@ -399,15 +399,15 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
       chunk_size = std::max(chunk_size, chunk.size());
       for (int index : chunk) {
         ++unfinished;
-        arena.enqueue(group.defer([&queue, &run, &study, &workspaces,
-                                   &c = cases[static_cast<size_t>(index)]] {
-          PendingCase p;
-          p.case_index = c.index;
-          p.identity = c.identity;
-          const nlohmann::ordered_json delta = InputDelta(c.input, study.base);
-          if (!delta.empty()) p.inputs = delta.dump();
-          queue.Push(EvaluateContained(p, study.base, run, &workspaces.local()));
-        }));
+        arena.enqueue(group.defer(
+            [&queue, &run, &study, &workspaces, &c = cases[static_cast<size_t>(index)]] {
+              PendingCase p;
+              p.case_index = c.index;
+              p.identity = c.identity;
+              const nlohmann::ordered_json delta = InputDelta(c.input, study.base);
+              if (!delta.empty()) p.inputs = delta.dump();
+              queue.Push(EvaluateContained(p, study.base, run, &workspaces.local()));
+            }));
       }
     }
     if (!stopping && StopRequested(options)) stopping = true;

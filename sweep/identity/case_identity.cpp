@@ -59,7 +59,8 @@ CaseIdentifier::CaseIdentifier(const model::CaseInput& base) : base_(base) {
   const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
   for (model::Scope scope : model::kAllScopes) {
     const model::ParameterSet& set = model::ScopeSet(base_, scope);
-    Scope s{scope, model::ParameterSet(set.block()),
+    Scope s{scope,
+            model::ParameterSet(set.block()),
             std::string(scopes_.empty() ? "" : ",") + "\"" + std::string(model::ScopeName(scope)) +
                 "\":{",
             {}};

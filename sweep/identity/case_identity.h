@@ -42,9 +42,9 @@ class CaseIdentifier {
  private:
   struct Scope {
     model::Scope scope;
-    model::ParameterSet defaults;      ///< the block's compiled values
-    std::string prefix;                ///< `"orbiter":{` (with the comma before it)
-    std::vector<std::string> pieces;   ///< per registry parameter: its entries, or empty
+    model::ParameterSet defaults;     ///< the block's compiled values
+    std::string prefix;               ///< `"orbiter":{` (with the comma before it)
+    std::vector<std::string> pieces;  ///< per registry parameter: its entries, or empty
   };
   model::CaseInput base_;
   std::vector<Scope> scopes_;

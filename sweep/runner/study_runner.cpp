@@ -70,8 +70,7 @@ std::vector<PendingCase> ListCaseFeed::Next(int max_cases) {
 }
 
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
-                              const RunOptions& options,
-                              synthesis::SynthesisWorkspace* workspace) {
+                              const RunOptions& options, synthesis::SynthesisWorkspace* workspace) {
   CaseOutcome out;
   out.case_index = c.case_index;
   out.identity = c.identity;
@@ -84,8 +83,7 @@ CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base
     }
     out.result = options.evaluator ? options.evaluator(input, options.budget, options.mode)
                                    : synthesis::EvaluateCase(input, options.budget, options.mode,
-                                                             workspace,
-                                                             options.warm_start.get());
+                                                             workspace, options.warm_start.get());
   } catch (const std::exception& e) {
     out.result = synthesis::CaseResult{};
     out.result.failure_code = "internal_error";

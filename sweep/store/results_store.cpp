@@ -404,14 +404,16 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
     if (out.study_id != 0 && stored_warm != warm) {
       Rollback();
       auto how = [](const std::string& w) {
-        return w == "base" ? std::string("warm (warm_start \"base\": every case seeded from the "
-                                         "base case's converged state)")
+        return w == "base" ? std::string(
+                                 "warm (warm_start \"base\": every case seeded from the "
+                                 "base case's converged state)")
                            : std::string("cold (warm_start \"off\")");
       };
       return refuse("study '" + study.name + "' is stored here as run " + how(stored_warm) +
                     ", and this run is " + how(warm) +
                     ": warm- and cold-started results never share a study. Run it with "
-                    "--warm-start " + stored_warm + ", or into another database");
+                    "--warm-start " +
+                    stored_warm + ", or into another database");
     }
     if (out.study_id == 0) {
       Statement insert(*db_,
@@ -783,13 +785,13 @@ std::vector<std::string> ResultsStore::StudyNames() {
 std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
   StudyInfo info;
   {
-    Statement find(*db_, std::string("SELECT study_id, name, table_name, mode, status, definition,"
-                                     " base_input, engine_version, variables,"
-                                     " COALESCE(shard_index, 1), COALESCE(shard_count, 1), ") +
-                             (HasColumn(*db_, "studies", "warm_start")
-                                  ? "COALESCE(warm_start, 'off')"
-                                  : "'off'") +
-                             " FROM studies WHERE name = ?1");
+    Statement find(
+        *db_,
+        std::string("SELECT study_id, name, table_name, mode, status, definition,"
+                    " base_input, engine_version, variables,"
+                    " COALESCE(shard_index, 1), COALESCE(shard_count, 1), ") +
+            (HasColumn(*db_, "studies", "warm_start") ? "COALESCE(warm_start, 'off')" : "'off'") +
+            " FROM studies WHERE name = ?1");
     find.Bind(1, name);
     if (!find.Step()) return std::nullopt;
     info.study_id = find.Int(0);

@@ -106,7 +106,7 @@ struct StudyInfo {
   std::int64_t study_id = 0;
   std::string name, table, mode, status, definition, base_input, engine_version;
   Shard shard;  ///< the cases this database holds; {1, 1}: the whole study
-  std::string warm_start = "off";  ///< "base": a warm-started study (WarmStartModeName)
+  std::string warm_start = "off";      ///< "base": a warm-started study (WarmStartModeName)
   std::vector<std::string> variables;  ///< = their column names, in study order
   /// metric -> column, in the engine's order.
   std::vector<std::pair<std::string, std::string>> metric_columns;

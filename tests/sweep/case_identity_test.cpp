@@ -42,15 +42,16 @@ TEST(CaseIdentity, StagesAreDistinguished) {
 // back at the compiled one, -0, NaN, neighbours that join a run of changed
 // elements into one array, several scopes at once.
 TEST(CaseIdentifier, EqualsCaseIdentityForAnyChange) {
-  const model::CaseInput base = input::ReadCasesFile(testing::TrialDeck(), nullptr, nullptr).front();
+  const model::CaseInput base =
+      input::ReadCasesFile(testing::TrialDeck(), nullptr, nullptr).front();
   const CaseIdentifier identify(base);
   EXPECT_EQ(identify(base), CaseIdentity(base));
   EXPECT_EQ(identify(model::CaseInput{}), CaseIdentity(model::CaseInput{}));
 
   const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
   std::mt19937_64 random(20261218);
-  const double specials[] = {0.0, -0.0, 1.0, 1e300, -2.5e-310,
-                             std::numeric_limits<double>::quiet_NaN(), 25000.0, 0.1};
+  const double specials[] = {
+      0.0, -0.0, 1.0, 1e300, -2.5e-310, std::numeric_limits<double>::quiet_NaN(), 25000.0, 0.1};
   int compared = 0;
   for (int trial = 0; trial < 600; ++trial) {
     model::CaseInput c = base;
@@ -89,8 +90,7 @@ TEST(CaseIdentifier, StudyExpansionsKeepTheirIdentities) {
   int studies = 0;
   for (const auto& entry : std::filesystem::directory_iterator(testing::SourceDir() / "studies")) {
     const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".json" || name.find(".expect.") != std::string::npos)
-      continue;
+    if (entry.path().extension() != ".json" || name.find(".expect.") != std::string::npos) continue;
     const Study study = ReadStudyFile(entry.path());
     const Expansion expansion(study);
     for (std::int64_t i = 0; i < std::min<std::int64_t>(expansion.size(), 150); ++i) {
