@@ -332,7 +332,7 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
   try {
     const auto report = store->Report(study.name);
     const bool interrupted = report && report->pending > 0 && stopping;
-    store->FinishRun(study_id, writer_id, !interrupted && store->PendingCount(study_id) == 0);
+    store->FinishRun(study_id, writer_id, !interrupted);
     char usage[128];
     std::snprintf(usage, sizeof usage, "rank 0 used %.2f s of CPU in the %.1f s it coordinated (%.1f %%)", cpu_s,
                   wall_s, wall_s > 0 ? 100.0 * cpu_s / wall_s : 0.0);

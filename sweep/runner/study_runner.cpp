@@ -246,10 +246,9 @@ StudyRunOutcome RunStudyInStore(
     run.warm_start = BaseWarmStart(study, run.budget, &out.warm_start_note);
   }
   out.summary = RunCases(feed, study.base, study_id, store, run, writer_id);
-  out.complete = !out.summary.interrupted && out.summary.store_error.empty() &&
-                 store.PendingCount(study_id) == 0;
   try {
-    store.FinishRun(study_id, writer_id, out.complete);
+    out.complete = store.FinishRun(study_id, writer_id,
+                                   !out.summary.interrupted && out.summary.store_error.empty());
   } catch (const StoreError& e) {
     if (out.summary.store_error.empty()) out.summary.store_error = e.what();
   }

@@ -567,23 +567,40 @@ std::int64_t ResultsStore::StartRun(std::int64_t study_id, const Provenance& p) 
   }
 }
 
-void ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool complete) {
+bool ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool ran_clean) {
   if (in_transaction_) Rollback();
-  Statement writer(*db_, std::string("UPDATE writers SET finished = ") + kNow +
-                             " WHERE writer_id = ?1");
-  writer.Bind(1, writer_id).Run();
-  // Cases claimed by this run and not stored are free again for any run.
-  const std::optional<StudyInfo> info = InfoById(study_id);
-  Statement release(*db_, "UPDATE " + QuotedIdentifier(info->table) +
-                              " SET claim = NULL WHERE claim = ?1");
-  release.Bind(1, writer_id).Run();
-  const char* status = complete                                  ? "complete"
-                       : OtherWriterAlive(study_id, writer_id) ? "running"
-                                                                 : "interrupted";
-  Statement update(*db_, std::string("UPDATE studies SET status = ?2, finished = ") + kNow +
-                             ", updated = " + kNow + " WHERE study_id = ?1");
-  update.Bind(1, study_id).Bind(2, std::string_view(status));
-  update.Run();
+  // One transaction: two runs finishing together must not interleave their
+  // "is anything left?" and their status, or the one that saw the other alive
+  // could write "running" over the other's "complete".
+  db_->Exec("BEGIN IMMEDIATE");
+  in_transaction_ = true;
+  try {
+    Statement writer(*db_, std::string("UPDATE writers SET finished = ") + kNow +
+                               " WHERE writer_id = ?1");
+    writer.Bind(1, writer_id).Run();
+    // Cases claimed by this run and not stored are free again for any run.
+    const std::optional<StudyInfo> info = InfoById(study_id);
+    Statement release(*db_, "UPDATE " + QuotedIdentifier(info->table) +
+                                " SET claim = NULL WHERE claim = ?1");
+    release.Bind(1, writer_id).Run();
+    Statement pending(*db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(info->table) +
+                                " WHERE status = 'pending'");
+    pending.Step();
+    const bool complete = ran_clean && pending.Int(0) == 0;
+    const char* status = complete                                  ? "complete"
+                         : OtherWriterAlive(study_id, writer_id) ? "running"
+                                                                   : "interrupted";
+    Statement update(*db_, std::string("UPDATE studies SET status = ?2, finished = ") + kNow +
+                               ", updated = " + kNow + " WHERE study_id = ?1");
+    update.Bind(1, study_id).Bind(2, std::string_view(status));
+    update.Run();
+    db_->Exec("COMMIT");
+    in_transaction_ = false;
+    return complete;
+  } catch (...) {
+    Rollback();
+    throw;
+  }
 }
 
 std::vector<PendingCase> ResultsStore::PendingCases(std::int64_t study_id,

@@ -137,9 +137,11 @@ class ResultsStore {
   /// Records a run of this process on the study (status running, the
   /// provenance, a writer row whose heartbeat is every commit). Returns the writer id.
   std::int64_t StartRun(std::int64_t study_id, const Provenance& provenance);
-  /// Ends the run: status complete, or interrupted (running while another
-  /// live run still holds cases), finished time.
-  void FinishRun(std::int64_t study_id, std::int64_t writer_id, bool complete);
+  /// Ends the run in one transaction: status complete when the run ended
+  /// cleanly (`ran_clean`: not interrupted, no store error) and no case is
+  /// pending, else running while another live run is on the study, else
+  /// interrupted; finished time. Returns whether the study is complete.
+  bool FinishRun(std::int64_t study_id, std::int64_t writer_id, bool ran_clean);
 
   /// Up to `max_cases` pending cases after `after_index`, in case_index order
   /// (a cursor in pieces: memory is bounded by the piece).

@@ -251,6 +251,35 @@ TEST(StoreSchema, ARunningStudyWithoutItsWriterIsInterrupted) {
   EXPECT_EQ(One(store, "SELECT status FROM studies"), "running");
 }
 
+// Two runs on one study: whichever finishes last, and however the first
+// ended, the study is complete once nothing is pending, and the first to
+// finish leaves it running while the other is alive.
+TEST(StoreSchema, TheLastOfTwoRunsToFinishCompletesTheStudy) {
+  for (const bool first_clean : {true, false}) {
+    const auto db = testing::ScratchDir() / (first_clean ? "two-clean.sqlite" : "two-cut.sqlite");
+    const Study study = PayloadStudy("two");
+    ResultsStore store(db);
+    const RegisterResult r = store.RegisterStudy(study, Expansion(study), Engine("t"));
+    const std::int64_t a = store.StartRun(r.study_id, CurrentProvenance(1, 1));
+    const std::int64_t b = store.StartRun(r.study_id, CurrentProvenance(1, 1));
+    const std::vector<PendingCase> cases = store.PendingCases(r.study_id, -1, 10);
+    ASSERT_EQ(cases.size(), 2u);
+    auto store_case = [&](const PendingCase& c, std::int64_t writer) {
+      store.Begin();
+      store.Write(r.study_id, CaseOutcome{c.case_index, c.identity, synthesis::CaseResult{}, 0.0});
+      store.Commit(writer);
+    };
+    store_case(cases[0], a);
+    // A ends with a case still pending: not complete, and B is alive.
+    EXPECT_FALSE(store.FinishRun(r.study_id, a, first_clean));
+    EXPECT_EQ(One(store, "SELECT status FROM studies"), "running");
+    store_case(cases[1], b);
+    EXPECT_TRUE(store.FinishRun(r.study_id, b, true));
+    EXPECT_EQ(One(store, "SELECT status FROM studies"), "complete");
+    EXPECT_EQ(store.Report("two")->status, "complete");
+  }
+}
+
 TEST(StoreSchema, AFullDiskReportsItsErrorAndWhatWasCommitted) {
   const auto db = testing::ScratchDir() / "full.sqlite";
   const Study study = PayloadStudy("full", "[0.30, 0.31, 0.32, 0.33, 0.34, 0.35, 0.36, 0.37]");
