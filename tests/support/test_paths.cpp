@@ -5,10 +5,59 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 namespace sssp::testing {
+namespace {
+
+// The scratch directories of the running test, removed when it passes (a
+// failed test's stay for inspection, and SSSP_KEEP_SCRATCH=1 keeps every
+// one), so that a suite run again and again does not fill the temp dir.
+class ScratchCleaner : public ::testing::EmptyTestEventListener {
+ public:
+  void Add(const std::filesystem::path& dir) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    dirs_.push_back(dir);
+  }
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    if (!info.result()->Failed()) RemoveAll();
+    std::lock_guard<std::mutex> lock(mutex_);
+    dirs_.clear();
+  }
+  void OnTestProgramEnd(const ::testing::UnitTest& unit) override {
+    if (unit.Passed()) RemoveAll();
+  }
+
+ private:
+  void RemoveAll() {
+    const char* keep = std::getenv("SSSP_KEEP_SCRATCH");
+    if (keep && *keep && std::string(keep) != "0") return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& dir : dirs_) {
+      std::error_code ignored;  // a directory a test left unreadable stays
+      std::filesystem::remove_all(dir, ignored);
+    }
+  }
+  std::mutex mutex_;
+  std::vector<std::filesystem::path> dirs_;
+};
+
+// Registered once, the first time a test asks for a scratch directory; the
+// listener list owns it.
+ScratchCleaner& Cleaner() {
+  static ScratchCleaner* cleaner = [] {
+    auto* made = new ScratchCleaner;
+    ::testing::UnitTest::GetInstance()->listeners().Append(made);
+    return made;
+  }();
+  return *cleaner;
+}
+
+}  // namespace
 
 std::filesystem::path SourceDir() { return SSSP_SOURCE_DIR; }
 
@@ -34,6 +83,7 @@ std::filesystem::path ScratchDir() {
       std::filesystem::temp_directory_path() / ("sssp-" + name + "-" + std::to_string(seed()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  Cleaner().Add(dir);
   return dir;
 }
 

@@ -15,7 +15,9 @@ std::filesystem::path DataFile(const std::string& relative);
 /// The trial deck, tests/data/original/trial-25klb/trial-25klb.deck.
 std::filesystem::path TrialDeck();
 std::filesystem::path CliPath();
-/// A new empty directory under the system temp dir, unique to this test.
+/// A new empty directory under the system temp dir, unique to this test. It
+/// is removed when the test passes; a failed test's stays for inspection
+/// (SSSP_KEEP_SCRATCH=1 keeps every one).
 std::filesystem::path ScratchDir();
 
 struct CommandResult {
