@@ -68,9 +68,9 @@ struct Reader {
   std::vector<Diagnostic> errors;
   WarningList warnings;
 
-  void Error(const std::vector<std::string>& keys, const std::string& parameter,
+  void Error(const std::vector<std::string>& keys, std::string_view parameter,
              const std::string& message) {
-    errors.push_back(locator.ErrorAt(Pointer(keys), parameter, message));
+    errors.push_back(locator.ErrorAt(Pointer(keys), std::string(parameter), message));
   }
 
   void ReadBlock(const json& object, Scope scope, ParameterSet& set,
@@ -115,7 +115,7 @@ struct Reader {
         if (!flat) {
           Error(at, spec->name,
                 "subscript outside the dimension " + spec->DeclaredName() + " (" +
-                    spec->subscripts + ")");
+                    std::string(spec->subscripts) + ")");
           continue;
         }
         start = *flat;
@@ -140,7 +140,7 @@ struct Reader {
         continue;
       }
       if (spec->is_scalar() && values.size() > 1) {
-        Error(at, spec->name, spec->name + " is not an array; give one number");
+        Error(at, spec->name, std::string(spec->name) + " is not an array; give one number");
         continue;
       }
       if (start + static_cast<int>(values.size()) > spec->element_count()) {
@@ -374,8 +374,8 @@ json BlockSchema(Block block, const std::string& description) {
   json patterns = json::object();
   for (const ParameterSpec& spec : ParameterRegistry::Get().Parameters(block)) {
     if (spec.use == Use::kInternal || spec.name == "MULT") continue;
-    std::string names = spec.name;
-    for (const std::string& alias : spec.aliases) names += "|" + alias;
+    std::string names(spec.name);
+    for (std::string_view alias : spec.aliases) (names += '|') += alias;
     std::string pattern = "^(?:" + names + ")";
     if (spec.is_scalar()) {
       patterns[pattern + "$"] = {{"$ref", "#/$defs/scalar"}};

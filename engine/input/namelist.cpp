@@ -393,28 +393,30 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
       continue;
     }
     if (spec->use == Use::kInternal) {
-      errors.push_back({Severity::kError, a.position, spec->name,
-                        "not available to user (manual: \"" + spec->description + "\")"});
+      errors.push_back(
+          {Severity::kError, a.position, std::string(spec->name),
+           "not available to user (manual: \"" + std::string(spec->description) + "\")"});
       continue;
     }
     int start = 0;
     if (a.has_subscripts) {
       if (spec->is_scalar()) {
-        errors.push_back({Severity::kError, a.position, spec->name,
-                          spec->name + " is not an array and takes no subscript"});
+        errors.push_back({Severity::kError, a.position, std::string(spec->name),
+                          std::string(spec->name) + " is not an array and takes no subscript"});
         continue;
       }
       if (a.subscripts.size() != spec->extents.size()) {
-        errors.push_back(
-            {Severity::kError, a.position, spec->name,
-             std::to_string(a.subscripts.size()) + " subscript(s) given; " + spec->DeclaredName() +
-                 " takes " + std::to_string(spec->extents.size()) + " (" + spec->subscripts + ")"});
+        errors.push_back({Severity::kError, a.position, std::string(spec->name),
+                          std::to_string(a.subscripts.size()) + " subscript(s) given; " +
+                              spec->DeclaredName() + " takes " +
+                              std::to_string(spec->extents.size()) + " (" +
+                              std::string(spec->subscripts) + ")"});
         continue;
       }
       bool inside = true;
       for (size_t i = 0; i < a.subscripts.size(); ++i) {
         if (a.subscripts[i] < 1 || a.subscripts[i] > spec->extents[i]) {
-          errors.push_back({Severity::kError, a.subscript_positions[i], spec->name,
+          errors.push_back({Severity::kError, a.subscript_positions[i], std::string(spec->name),
                             "subscript " + std::to_string(a.subscripts[i]) +
                                 " outside the dimension " + spec->DeclaredName() +
                                 " (manual dimension limit)"});

@@ -63,11 +63,6 @@ struct NameMemoEntry {
 constexpr std::size_t kNameMemoSlots = 1024;  // a power of two
 thread_local std::array<NameMemoEntry, kNameMemoSlots> name_memo;
 
-bool SameName(const std::string& canonical, std::string_view name) {
-  return canonical.size() == name.size() &&
-         std::char_traits<char>::compare(canonical.data(), name.data(), name.size()) == 0;
-}
-
 }  // namespace
 
 const ParameterSpec& ParameterSet::Spec(std::string_view name) const {
@@ -76,7 +71,7 @@ const ParameterSpec& ParameterSet::Spec(std::string_view name) const {
       name_memo[(address ^ (address >> 10) ^ static_cast<std::size_t>(block_)) &
                 (kNameMemoSlots - 1)];  // literals lie bytes apart: the low bits differ
   if (memo.data == name.data() && memo.size == name.size() && memo.spec != nullptr &&
-      memo.spec->block == block_ && SameName(memo.spec->name, name)) {
+      memo.spec->block == block_ && memo.spec->name == name) {
     return *memo.spec;
   }
   const ParameterSpec* spec = ParameterRegistry::Get().Find(block_, name);

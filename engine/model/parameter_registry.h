@@ -46,30 +46,41 @@ enum class Use {
 std::string_view UseName(Use use);
 
 /// Description of one element when it differs from its array's row
-/// (e.g. C(103), the payload, inside the C(300) coefficient array).
+/// (e.g. C(103), the payload, inside the C(300) coefficient array). The
+/// texts are the compiled tables' (compiled_parameters.h): they live as long
+/// as the program.
 struct ElementNote {
   int flat_index = 0;  ///< zero-based, Fortran (first index fastest) order
   Use use = Use::kUser;
-  std::string unit;
-  std::string description;
+  std::string_view unit;
+  std::string_view description;
   bool operator==(const ElementNote& other) const = default;
 };
 
-/// One parameter of the manual.
+/// The number of elements of an array of these extents (1: a scalar).
+int ElementCount(std::span<const int> extents);
+/// Zero-based flat index of one-based subscripts in an array of these
+/// extents, or nullopt when outside it.
+std::optional<int> FlatIndexIn(std::span<const int> extents, std::span<const int> subscripts);
+
+/// One parameter of the manual. A spec is a row of the tables compiled into
+/// the program (compiled_parameters.h), used where it lies: every text and
+/// array is a view into that constant data, so nothing is copied or
+/// allocated when the program starts, and a spec outlives any use of it.
 struct ParameterSpec {
   Block block = Block::kData1;
-  std::string name;                  ///< canonical acronym, upper case (e.g. "LNG")
-  std::vector<std::string> aliases;  ///< other spellings the manual uses (e.g. "LONG")
-  std::vector<int> extents;          ///< Fortran extents, first index first; empty = scalar
-  std::string subscripts;            ///< the manual's letters, e.g. "K", "I,J,L"
+  std::string_view name;                      ///< canonical acronym, upper case (e.g. "LNG")
+  std::span<const std::string_view> aliases;  ///< other spellings the manual uses (e.g. "LONG")
+  std::span<const int> extents;      ///< Fortran extents, first index first; empty = scalar
+  std::string_view subscripts;       ///< the manual's letters, e.g. "K", "I,J,L"
   std::optional<int> code;           ///< $DATA1 input code number (GIS control variables)
-  std::string internal;              ///< the original's internal slot, e.g. "V(5)", "Q(7,K)"
-  std::vector<double> defaults;      ///< compiled value of every element
-  std::string unit;                  ///< manual unit (lb, ft, s, deg, n.mi., psf, psia ...)
+  std::string_view internal;         ///< the original's internal slot, e.g. "V(5)", "Q(7,K)"
+  std::span<const double> defaults;  ///< compiled value of every element
+  std::string_view unit;             ///< manual unit (lb, ft, s, deg, n.mi., psf, psia ...)
   Use use = Use::kUser;
-  std::string description;
-  std::vector<ElementNote> element_notes;  ///< sorted by flat_index
-  int offset = 0;                          ///< first slot of this parameter in its block's storage
+  std::string_view description;
+  std::span<const ElementNote> element_notes;  ///< sorted by flat_index
+  int offset = 0;  ///< first slot of this parameter in its block's storage
 
   int element_count() const;
   int rank() const { return static_cast<int>(extents.size()); }
@@ -89,12 +100,24 @@ struct ParameterSpec {
   Use ElementUse(int flat_index) const;
   const ElementNote* Note(int flat_index) const;
 
-  bool operator==(const ParameterSpec& other) const = default;
+  /// Field by field, the arrays element by element (values as bits).
+  bool operator==(const ParameterSpec& other) const;
 };
 
-/// All parameters of the three blocks. Built once, on first use, from the
-/// compiled tables (nothing is parsed), immutable afterwards, safe to share
-/// between threads.
+/// A name packed into an integer, first character lowest, upper-cased
+/// (KeyOf in name_index.h).
+using NameKey = std::uint64_t;
+
+/// One slot of a compiled name table (name_index.h): key 0, which no name
+/// has, marks a free slot.
+struct NameSlot {
+  NameKey key = 0;
+  int parameter = -1;  ///< index of the parameter in its block's table order
+};
+
+/// All parameters of the three blocks: the compiled tables themselves, with
+/// their compiled name tables (nothing is parsed, copied or allocated),
+/// immutable, safe to share between threads.
 class ParameterRegistry {
  public:
   static const ParameterRegistry& Get();
@@ -114,21 +137,15 @@ class ParameterRegistry {
   /// (manual §4.2.3.2): `section_parameter` picks the Q/VQ table.
   const ParameterSpec* FindByCode(int code, bool section_parameter) const;
 
-  /// Copies the compiled rows into the specs and indexes their names.
+  /// Points at the compiled tables.
   ParameterRegistry();
 
  private:
-  /// A name of at most kMaxNameLength characters, upper-cased and packed
-  /// into an integer (first character lowest): the lookup key.
-  using NameKey = std::uint64_t;
-  static constexpr size_t kMaxNameLength = sizeof(NameKey);
-  static std::optional<NameKey> KeyOf(std::string_view name);
-
-  std::array<std::vector<ParameterSpec>, 3> blocks_;
-  /// (key of a name or alias, parameter) per block: an open-addressed table
-  /// at most a quarter full, key 0 a free slot (built once). Look-ups run in
-  /// the flight's set-up for every trajectory, so they do not allocate.
-  std::array<std::vector<std::pair<NameKey, const ParameterSpec*>>, 3> by_name_;
+  std::array<std::span<const ParameterSpec>, 3> blocks_;
+  /// Per block, the name of every parameter and alias in an open-addressed
+  /// table (name_index.h). Look-ups run in the flight's set-up for every
+  /// trajectory, so they do not allocate.
+  std::array<std::span<const NameSlot>, 3> by_name_;
 };
 
 }  // namespace sssp::model

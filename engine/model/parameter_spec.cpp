@@ -1,8 +1,14 @@
-// ParameterSpec's own methods and the block and use names: shared by the
-// engine and the table generator that compiles the parameter tables.
+// ParameterSpec's own methods, the block and use names and the building of a
+// name table: shared by the engine and the table generator that compiles the
+// parameter tables.
 #include <algorithm>
+#include <bit>
 #include <cctype>
+#include <cstring>
+#include <stdexcept>
+#include <tuple>
 
+#include "engine/model/name_index.h"
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::model {
@@ -39,13 +45,19 @@ std::string_view UseName(Use use) {
   return "?";
 }
 
-int ParameterSpec::element_count() const {
+int ParameterSpec::element_count() const { return ElementCount(extents); }
+
+std::optional<int> ParameterSpec::FlatIndex(std::span<const int> subs) const {
+  return FlatIndexIn(extents, subs);
+}
+
+int ElementCount(std::span<const int> extents) {
   int count = 1;
   for (int extent : extents) count *= extent;
   return count;
 }
 
-std::optional<int> ParameterSpec::FlatIndex(std::span<const int> subs) const {
+std::optional<int> FlatIndexIn(std::span<const int> extents, std::span<const int> subs) {
   if (subs.size() != extents.size()) return std::nullopt;
   int flat = 0;
   int stride = 1;
@@ -67,8 +79,8 @@ std::vector<int> ParameterSpec::Subscripts(int flat_index) const {
 }
 
 std::string ParameterSpec::ElementName(int flat_index) const {
-  if (is_scalar()) return name;
-  std::string out = name + "(";
+  if (is_scalar()) return std::string(name);
+  std::string out = std::string(name) + "(";
   std::vector<int> subs = Subscripts(flat_index);
   for (size_t i = 0; i < subs.size(); ++i) {
     if (i) out += ',';
@@ -78,8 +90,8 @@ std::string ParameterSpec::ElementName(int flat_index) const {
 }
 
 std::string ParameterSpec::DeclaredName() const {
-  if (is_scalar()) return name;
-  std::string out = name + "(";
+  if (is_scalar()) return std::string(name);
+  std::string out = std::string(name) + "(";
   for (size_t i = 0; i < extents.size(); ++i) {
     if (i) out += ',';
     out += std::to_string(extents[i]);
@@ -98,6 +110,48 @@ const ElementNote* ParameterSpec::Note(int flat_index) const {
 Use ParameterSpec::ElementUse(int flat_index) const {
   const ElementNote* note = Note(flat_index);
   return note ? note->use : use;
+}
+
+bool ParameterSpec::operator==(const ParameterSpec& other) const {
+  const auto same_bits = [](std::span<const double> a, std::span<const double> b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size_bytes()) == 0;
+  };
+  return block == other.block && name == other.name && std::ranges::equal(aliases, other.aliases) &&
+         std::ranges::equal(extents, other.extents) && subscripts == other.subscripts &&
+         code == other.code && internal == other.internal && same_bits(defaults, other.defaults) &&
+         unit == other.unit && use == other.use && description == other.description &&
+         std::ranges::equal(element_notes, other.element_notes) && offset == other.offset;
+}
+
+std::vector<NameSlot> BuildNameIndex(std::span<const ParameterSpec> parameters) {
+  // (key, order added, parameter): canonical names first, so that (the first
+  // of equal keys kept) an alias never shadows a name. Sorting on the order
+  // as well gives what a stable sort would.
+  std::vector<std::tuple<NameKey, size_t, int>> keyed;
+  const auto add = [&](std::string_view name, size_t parameter) {
+    const std::optional<NameKey> key = KeyOf(name);
+    if (!key) {
+      throw std::runtime_error("parameter table: name longer than " +
+                               std::to_string(kMaxNameLength) +
+                               " characters: " + std::string(name));
+    }
+    keyed.emplace_back(*key, keyed.size(), static_cast<int>(parameter));
+  };
+  for (size_t i = 0; i < parameters.size(); ++i) add(parameters[i].name, i);
+  for (size_t i = 0; i < parameters.size(); ++i) {
+    for (std::string_view alias : parameters[i].aliases) add(alias, i);
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<NameSlot> table(std::bit_ceil(std::max<size_t>(16, 4 * keyed.size())));
+  const size_t mask = table.size() - 1;
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    const auto& [key, order, parameter] = keyed[i];
+    if (i > 0 && std::get<0>(keyed[i - 1]) == key) continue;
+    size_t slot = SlotOf(key, table.size());
+    while (table[slot].key != 0) slot = (slot + 1) & mask;
+    table[slot] = {key, parameter};
+  }
+  return table;
 }
 
 std::string UpperCase(std::string_view text) {

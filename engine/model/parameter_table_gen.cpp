@@ -1,7 +1,9 @@
 // Build-time generator of the compiled parameter tables (compiled_parameters.h):
 //   sssp_parameter_table_gen OUT.cpp DATA1.csv DATA2.csv DATA3.csv ATMOSPHERE.csv
 // parses the tables with the engine's own reader (ReadParameterTables) and
-// writes every parameter, alias, note and compiled value as constant arrays.
+// writes every parameter, alias, note and compiled value, and each block's
+// name table (name_index.h), as constant arrays: the registry uses them as
+// they are.
 // Exit 1 with the reader's message on a malformed table, so the build stops.
 #include <charconv>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include <string>
 #include <system_error>
 
+#include "engine/model/name_index.h"
 #include "engine/model/parameter_table_reader.h"
 
 namespace {
@@ -82,14 +85,34 @@ const char* UseEnumerator(Use use) {
   throw std::runtime_error("unknown use");
 }
 
+const char* BlockEnumerator(Block block) {
+  switch (block) {
+    case Block::kData3:
+      return "Block::kData3";
+    case Block::kData2:
+      return "Block::kData2";
+    case Block::kData1:
+      return "Block::kData1";
+  }
+  throw std::runtime_error("unknown block");
+}
+
 void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>& specs) {
   const std::string tag = "k" + std::string(sssp::model::BlockName(block));
+  out << "constexpr double " << tag << "_defaults[] = {\n";
+  int column = 0;
+  for (const ParameterSpec& spec : specs) {
+    for (double value : spec.defaults) {
+      out << Number(value) << ',' << (++column % 8 == 0 ? '\n' : ' ');
+    }
+  }
+  out << "};\n";
   for (size_t i = 0; i < specs.size(); ++i) {
     const ParameterSpec& spec = specs[i];
     const std::string id = tag + "_" + std::to_string(i);
     if (!spec.aliases.empty()) {
       out << "constexpr std::string_view " << id << "_aliases[] = {";
-      for (const std::string& alias : spec.aliases) out << Literal(alias) << ", ";
+      for (std::string_view alias : spec.aliases) out << Literal(alias) << ", ";
       out << "};\n";
     }
     if (!spec.extents.empty()) {
@@ -98,7 +121,7 @@ void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>
       out << "};\n";
     }
     if (!spec.element_notes.empty()) {
-      out << "constexpr Note " << id << "_notes[] = {\n";
+      out << "constexpr ElementNote " << id << "_notes[] = {\n";
       for (const auto& note : spec.element_notes) {
         out << "    {" << note.flat_index << ", " << UseEnumerator(note.use) << ", "
             << Literal(note.unit) << ", " << Literal(note.description) << "},\n";
@@ -106,26 +129,34 @@ void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>
       out << "};\n";
     }
   }
-  out << "constexpr Parameter " << tag << "_parameters[] = {\n";
+  out << "constexpr ParameterSpec " << tag << "_parameters[] = {\n";
   for (size_t i = 0; i < specs.size(); ++i) {
     const ParameterSpec& spec = specs[i];
     const std::string id = tag + "_" + std::to_string(i);
-    out << "    {" << Literal(spec.name) << ", "
+    out << "    {" << BlockEnumerator(block) << ", " << Literal(spec.name) << ", "
         << (spec.aliases.empty() ? std::string("{}") : id + "_aliases") << ", "
         << (spec.extents.empty() ? std::string("{}") : id + "_extents") << ", "
-        << Literal(spec.subscripts) << ", " << (spec.code ? "true" : "false") << ", "
-        << spec.code.value_or(0) << ", " << Literal(spec.internal) << ", " << Literal(spec.unit)
-        << ", " << UseEnumerator(spec.use) << ",\n     " << Literal(spec.description) << ",\n     "
+        << Literal(spec.subscripts) << ", "
+        << (spec.code ? std::to_string(*spec.code) : std::string("std::nullopt")) << ", "
+        << Literal(spec.internal) << ",\n     std::span<const double>(" << tag << "_defaults + "
+        << spec.offset << ", " << spec.defaults.size() << "), " << Literal(spec.unit) << ", "
+        << UseEnumerator(spec.use) << ",\n     " << Literal(spec.description) << ",\n     "
         << (spec.element_notes.empty() ? std::string("{}") : id + "_notes") << ", " << spec.offset
         << "},\n";
   }
   out << "};\n";
-  out << "constexpr double " << tag << "_defaults[] = {\n";
-  int column = 0;
-  for (const ParameterSpec& spec : specs) {
-    for (double value : spec.defaults) {
-      out << Number(value) << ',' << (++column % 8 == 0 ? '\n' : ' ');
+  // Free slots ({}) are most of the table: eight to a line.
+  out << "constexpr NameSlot " << tag << "_names[] = {\n";
+  column = 0;
+  for (const sssp::model::NameSlot& slot : sssp::model::BuildNameIndex(specs)) {
+    if (slot.key == 0) {
+      out << "{}";
+    } else {
+      char key[32];
+      std::snprintf(key, sizeof key, "0x%016llxull", static_cast<unsigned long long>(slot.key));
+      out << '{' << key << ", " << slot.parameter << '}';
     }
+    out << ',' << (++column % 8 == 0 ? '\n' : ' ');
   }
   out << "};\n\n";
 }
@@ -145,12 +176,13 @@ int main(int argc, char** argv) {
     out << "// Generated by engine/model/parameter_table_gen.cpp from the parameter tables.\n"
            "// Do not edit.\n"
            "#include \"engine/model/compiled_parameters.h\"\n\n"
+           "#include <optional>\n#include <string_view>\n\n"
            "namespace sssp::model::compiled {\nnamespace {\n\n";
     for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
       WriteBlock(out, block, blocks[static_cast<size_t>(block)]);
     }
     out << "}  // namespace\n\n"
-           "std::span<const Parameter> Parameters(Block block) {\n"
+           "std::span<const ParameterSpec> Parameters(Block block) {\n"
            "  switch (block) {\n"
            "    case Block::kData3: return kDATA3_parameters;\n"
            "    case Block::kData2: return kDATA2_parameters;\n"
@@ -161,6 +193,12 @@ int main(int argc, char** argv) {
            "    case Block::kData3: return kDATA3_defaults;\n"
            "    case Block::kData2: return kDATA2_defaults;\n"
            "    case Block::kData1: return kDATA1_defaults;\n"
+           "  }\n  return {};\n}\n\n"
+           "std::span<const NameSlot> NameIndex(Block block) {\n"
+           "  switch (block) {\n"
+           "    case Block::kData3: return kDATA3_names;\n"
+           "    case Block::kData2: return kDATA2_names;\n"
+           "    case Block::kData1: return kDATA1_names;\n"
            "  }\n  return {};\n}\n\n"
            "}  // namespace sssp::model::compiled\n";
     std::ofstream file(argv[1], std::ios::binary);

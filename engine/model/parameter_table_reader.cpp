@@ -3,12 +3,36 @@
 #include <algorithm>
 #include <charconv>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/model/text_table.h"
 
 namespace sssp::model {
 namespace {
+
+// A row as it is read, owning what it holds; the specs are views of these.
+struct OwnedNote {
+  int flat_index = 0;
+  Use use = Use::kUser;
+  std::string unit, description;
+};
+struct Row {
+  Block block = Block::kData1;
+  std::string name;
+  std::vector<std::string> aliases;
+  std::vector<int> extents;
+  std::string subscripts;
+  std::optional<int> code;
+  std::string internal;
+  std::vector<double> defaults;
+  std::string unit;
+  Use use = Use::kUser;
+  std::string description;
+  std::vector<OwnedNote> element_notes;
+  int offset = 0;
+  int element_count() const { return ElementCount(extents); }
+};
 
 // One number of a table cell, the whole cell: `kind` names it in the error.
 template <typename T>
@@ -85,15 +109,15 @@ std::vector<int> ParseExtents(std::string_view text, std::string_view context) {
 }
 
 // The stored reference atmosphere fills ALT, PRS and VLS (manual Appendix III).
-void FillAtmosphereDefaults(std::vector<ParameterSpec>& specs, std::string_view atmosphere_csv) {
+void FillAtmosphereDefaults(std::vector<Row>& specs, std::string_view atmosphere_csv) {
   TextTable table = ParseCsv(atmosphere_csv, "patrick-1963-atmosphere.csv");
   const std::array<std::pair<const char*, const char*>, 3> columns = {
       {{"ALT", "altitude_ft"}, {"PRS", "pressure_psia"}, {"VLS", "speed_of_sound_fps"}}};
   for (const auto& entry : columns) {
     const std::string name = entry.first;
     const char* column = entry.second;
-    auto it = std::find_if(specs.begin(), specs.end(),
-                           [&](const ParameterSpec& s) { return s.name == name; });
+    auto it =
+        std::find_if(specs.begin(), specs.end(), [&](const Row& s) { return s.name == name; });
     if (it == specs.end()) throw std::runtime_error("no " + name + " row");
     int col = table.Column(column);
     if (static_cast<int>(table.rows.size()) > it->element_count()) {
@@ -105,15 +129,15 @@ void FillAtmosphereDefaults(std::vector<ParameterSpec>& specs, std::string_view 
   }
 }
 
-std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::string_view file,
-                                     std::string_view atmosphere_csv) {
+std::vector<Row> LoadBlock(Block block, std::string_view csv, std::string_view file,
+                           std::string_view atmosphere_csv) {
   TextTable table = ParseCsv(csv, file);
   const int c_name = table.Column("name"), c_alias = table.Column("aliases"),
             c_dims = table.Column("dims"), c_subs = table.Column("subscripts"),
             c_code = table.Column("code"), c_internal = table.Column("internal"),
             c_default = table.Column("default"), c_unit = table.Column("unit"),
             c_use = table.Column("use"), c_desc = table.Column("description");
-  std::vector<ParameterSpec> specs;
+  std::vector<Row> specs;
   specs.reserve(table.rows.size());
   bool needs_atmosphere = false;
   for (size_t r = 0; r < table.rows.size(); ++r) {
@@ -126,8 +150,8 @@ std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::str
       // Element row: "C(103)" refines one element of an array declared above.
       std::string base = name.substr(0, paren);
       // Its array is nearly always the row just above: search from the back.
-      auto back = std::find_if(specs.rbegin(), specs.rend(),
-                               [&](const ParameterSpec& s) { return s.name == base; });
+      auto back =
+          std::find_if(specs.rbegin(), specs.rend(), [&](const Row& s) { return s.name == base; });
       if (back == specs.rend()) throw std::runtime_error(context + ": element before its array");
       auto it = std::prev(back.base());
       std::vector<int> subs;
@@ -140,9 +164,9 @@ std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::str
         subs.push_back(ParseInt(inner.substr(pos, end - pos), context));
         pos = end + 1;
       }
-      auto flat = it->FlatIndex(subs);
+      auto flat = FlatIndexIn(it->extents, subs);
       if (!flat) throw std::runtime_error(context + ": element outside its array");
-      ElementNote note;
+      OwnedNote note;
       note.flat_index = *flat;
       note.use = ParseUse(cell(c_use), context);
       note.unit = cell(c_unit).empty() ? it->unit : std::move(cell(c_unit));
@@ -150,7 +174,7 @@ std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::str
       it->element_notes.push_back(std::move(note));
       continue;
     }
-    ParameterSpec spec;
+    Row spec;
     spec.block = block;
     spec.name = name;
     for (size_t pos = 0; pos < cell(c_alias).size();) {
@@ -177,27 +201,56 @@ std::vector<ParameterSpec> LoadBlock(Block block, std::string_view csv, std::str
   }
   if (needs_atmosphere) FillAtmosphereDefaults(specs, atmosphere_csv);
   int offset = 0;
-  for (ParameterSpec& spec : specs) {
-    std::sort(
-        spec.element_notes.begin(), spec.element_notes.end(),
-        [](const ElementNote& a, const ElementNote& b) { return a.flat_index < b.flat_index; });
+  for (Row& spec : specs) {
+    std::sort(spec.element_notes.begin(), spec.element_notes.end(),
+              [](const OwnedNote& a, const OwnedNote& b) { return a.flat_index < b.flat_index; });
     spec.offset = offset;
     offset += spec.element_count();
   }
   return specs;
 }
 
+// The spec of a row, its texts and arrays kept in `out`.
+ParameterSpec ViewOf(const Row& row, ParsedParameterTables& out) {
+  const auto text = [&](const std::string& s) -> std::string_view {
+    return out.texts.emplace_back(s);
+  };
+  ParameterSpec spec;
+  spec.block = row.block;
+  spec.name = text(row.name);
+  auto& aliases = out.alias_lists.emplace_back();
+  for (const std::string& alias : row.aliases) aliases.push_back(text(alias));
+  spec.aliases = aliases;
+  spec.extents = out.extent_lists.emplace_back(row.extents);
+  spec.subscripts = text(row.subscripts);
+  spec.code = row.code;
+  spec.internal = text(row.internal);
+  spec.defaults = out.default_lists.emplace_back(row.defaults);
+  spec.unit = text(row.unit);
+  spec.use = row.use;
+  spec.description = text(row.description);
+  auto& notes = out.note_lists.emplace_back();
+  for (const OwnedNote& note : row.element_notes) {
+    notes.push_back({note.flat_index, note.use, text(note.unit), text(note.description)});
+  }
+  spec.element_notes = notes;
+  spec.offset = row.offset;
+  return spec;
+}
+
 }  // namespace
 
-std::array<std::vector<ParameterSpec>, 3> ReadParameterTables(const ParameterTableTexts& texts) {
-  std::array<std::vector<ParameterSpec>, 3> blocks;
-  blocks[static_cast<size_t>(Block::kData3)] =
-      LoadBlock(Block::kData3, texts.data3_csv, "parameters_data3.csv", texts.atmosphere_csv);
-  blocks[static_cast<size_t>(Block::kData2)] =
-      LoadBlock(Block::kData2, texts.data2_csv, "parameters_data2.csv", texts.atmosphere_csv);
-  blocks[static_cast<size_t>(Block::kData1)] =
-      LoadBlock(Block::kData1, texts.data1_csv, "parameters_data1.csv", texts.atmosphere_csv);
-  return blocks;
+ParsedParameterTables ReadParameterTables(const ParameterTableTexts& texts) {
+  ParsedParameterTables out;
+  const auto load = [&](Block block, std::string_view csv, std::string_view file) {
+    auto& specs = out.blocks[static_cast<size_t>(block)];
+    for (const Row& row : LoadBlock(block, csv, file, texts.atmosphere_csv))
+      specs.push_back(ViewOf(row, out));
+  };
+  load(Block::kData3, texts.data3_csv, "parameters_data3.csv");
+  load(Block::kData2, texts.data2_csv, "parameters_data2.csv");
+  load(Block::kData1, texts.data1_csv, "parameters_data1.csv");
+  return out;
 }
 
 }  // namespace sssp::model

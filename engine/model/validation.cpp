@@ -165,7 +165,7 @@ std::string InputAdvice(const ParameterSpec& spec, int flat_index, Scope scope) 
   }
   if (advice.empty()) return advice;
   const ElementNote* note = spec.Note(flat_index);
-  return advice + " (manual: " + (note ? note->description : spec.description) + ")";
+  return advice + " (manual: " + std::string(note ? note->description : spec.description) + ")";
 }
 
 std::vector<ValueProblem> ValidateCase(const CaseInput& input) {

@@ -46,8 +46,8 @@ std::string FormatTrajectoryInput(const model::ParameterSet& data1, const InputP
     for (const auto& spec : specs) {
       if (!spec.is_scalar() || spec.use == model::Use::kInternal) continue;
       char cell[48];
-      std::snprintf(cell, sizeof cell, " %-7s=%s", spec.name.c_str(),
-                    G(data1.Get(spec, 0)).c_str());
+      std::snprintf(cell, sizeof cell, " %-7.*s=%s", static_cast<int>(spec.name.size()),
+                    spec.name.data(), G(data1.Get(spec, 0)).c_str());
       row += cell;
       if (++in_row == 4) {
         line(row);
@@ -71,7 +71,8 @@ std::string FormatTrajectoryInput(const model::ParameterSet& data1, const InputP
       for (const auto& spec : specs) {
         if (spec.rank() != 1 || spec.subscripts != letter || IsAtmosphere(spec)) continue;
         char name[16];
-        std::snprintf(name, sizeof name, " %-7s", spec.name.c_str());
+        std::snprintf(name, sizeof name, " %-7.*s", static_cast<int>(spec.name.size()),
+                      spec.name.data());
         std::string text = name;
         for (int k = 0; k < std::min(columns, spec.extents[0]); ++k) text += G(data1.Get(spec, k));
         line(text);
@@ -172,7 +173,7 @@ std::string FormatNamelist(const model::ParameterSet& set, const char* group,
       }
       i += run;
     }
-    std::string line = " " + spec.name + "=";
+    std::string line = " " + std::string(spec.name) + "=";
     for (const std::string& item : items) {
       if (line.size() + item.size() + 1 > kLineWidth && line.size() > spec.name.size() + 2) {
         out += line + "\n";

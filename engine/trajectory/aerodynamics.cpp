@@ -62,8 +62,8 @@ RawTable ReadRaw(const model::ParameterSet& data1, const AxisNames& names, int l
   const model::ParameterSpec& coefficient = Spec(names.coefficient);
   const model::ParameterSpec& counts = Spec(names.counts);
   RawTable raw;
-  raw.mach_rows = mach.extents.at(0);
-  raw.alpha_rows = alpha.extents.at(0);
+  raw.mach_rows = mach.extents[0];  // XM2 and XM3 are arrays
+  raw.alpha_rows = alpha.extents[0];
   const auto mach_rows = static_cast<size_t>(raw.mach_rows);
   const auto alpha_rows = static_cast<size_t>(raw.alpha_rows);
   const auto set = static_cast<size_t>(l);

@@ -116,16 +116,17 @@ std::optional<ControlVariable> DecodeControlVariable(double cvc, double cvn, std
     // CNTVR addresses V(CVC) whenever CVN mod 100 is 0.
     if (has_secondaries) {
       std::string message = cvn_text + " names secondary sections but no primary section (A = 0)";
-      if (section) message += "; " + section->name + "(K) needs A in 1..15";
+      if (section) message += "; " + std::string(section->name) + "(K) needs A in 1..15";
       if (scalar)
-        message +=
-            "; " + scalar->name + " is a non-section parameter and must be a solo member (CVN = 0)";
+        message += "; " + std::string(scalar->name) +
+                   " is a non-section parameter and must be a solo member (CVN = 0)";
       Fail(error, message);
       return std::nullopt;
     }
     if (!scalar) {
       if (section) {
-        Fail(error, section->name + "(K) (" + code_text + ") is a section parameter: " + cvn_text +
+        Fail(error, std::string(section->name) + "(K) (" + code_text +
+                        ") is a section parameter: " + cvn_text +
                         " must name its primary section 1..15 (A = CVN mod 100)");
       } else {
         Fail(error, code_text + " names no input parameter");
@@ -136,7 +137,7 @@ std::optional<ControlVariable> DecodeControlVariable(double cvc, double cvn, std
   } else {
     if (!section) {
       if (scalar) {
-        Fail(error, scalar->name + " (" + code_text +
+        Fail(error, std::string(scalar->name) + " (" + code_text +
                         ") is a non-section parameter and must be a solo member (CVN = 0), not " +
                         cvn_text);
       } else {
@@ -161,7 +162,7 @@ std::optional<ControlVariable> DecodeControlVariable(double cvc, double cvn, std
 
   const model::ParameterSpec& spec = *control.spec;
   if (IsBlockParameter(spec)) {
-    Fail(error, spec.name + "(M) (" + code_text +
+    Fail(error, std::string(spec.name) + "(M) (" + code_text +
                     ") is a GIS block parameter: its V slot holds the iterating block's own data");
     return std::nullopt;
   }

@@ -121,7 +121,7 @@ std::map<std::string, std::string> VariableUnits(const Json& definition) {
     // The table's "none" is dimensionless; a note such as "see element" is
     // no unit, and the name's suffix decides.
     if (!targets || targets->empty()) continue;
-    const std::string& unit = targets->front().spec->unit;
+    const std::string_view unit = targets->front().spec->unit;
     if (unit == "none")
       units[name] = "-";
     else if (!unit.empty() && unit.find(' ') == std::string::npos)

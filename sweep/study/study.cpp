@@ -172,7 +172,7 @@ std::optional<std::vector<ParameterTarget>> ParseTargets(std::string_view text,
     return std::nullopt;
   }
   if (spec->use == model::Use::kInternal) {
-    *error = spec->name + " is not available to the user";
+    *error = std::string(spec->name) + " is not available to the user";
     return std::nullopt;
   }
   // Subscripts, one of which may be a range a..b.
@@ -208,9 +208,10 @@ std::optional<std::vector<ParameterTarget>> ParseTargets(std::string_view text,
     }
   }
   if (static_cast<int>(low.size()) != spec->rank()) {
-    *error = spec->is_scalar() ? spec->name + " is a scalar: give it without subscripts"
-                               : spec->name + " needs " + std::to_string(spec->rank()) +
-                                     " subscript(s) (" + spec->DeclaredName() + ")";
+    *error = spec->is_scalar()
+                 ? std::string(spec->name) + " is a scalar: give it without subscripts"
+                 : std::string(spec->name) + " needs " + std::to_string(spec->rank()) +
+                       " subscript(s) (" + spec->DeclaredName() + ")";
     return std::nullopt;
   }
   std::vector<ParameterTarget> targets;

@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cctype>
 #include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "engine/model/case_input.h"
+#include "engine/model/compiled_parameters.h"
+#include "engine/model/name_index.h"
 #include "engine/model/parameter_table_reader.h"
 #include "engine/model/text_table.h"
 #include "tests/support/test_paths.h"
@@ -51,6 +54,40 @@ TEST(ParameterRegistry, CompiledTablesAreTheParseOfTheCsvTables) {
       }
     }
     EXPECT_EQ(expected.back().offset + expected.back().element_count(), R().StorageSize(block));
+  }
+}
+
+// The compiled name tables are the ones BuildNameIndex makes from the parse,
+// slot for slot, and every name and alias, in any case, finds its own spec.
+TEST(ParameterRegistry, CompiledNameTablesFindEveryNameAndAlias) {
+  namespace text = sssp::testing::tables;
+  const auto parsed =
+      ReadParameterTables({text::parameters_data1(), text::parameters_data2(),
+                           text::parameters_data3(), text::patrick_1963_atmosphere()});
+  for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
+    const std::vector<NameSlot> rebuilt = BuildNameIndex(parsed[static_cast<size_t>(block)]);
+    const std::span<const NameSlot> compiled = compiled::NameIndex(block);
+    ASSERT_EQ(compiled.size(), rebuilt.size()) << BlockName(block);
+    for (size_t i = 0; i < rebuilt.size(); ++i) {
+      EXPECT_EQ(compiled[i].key, rebuilt[i].key) << BlockName(block) << " slot " << i;
+      EXPECT_EQ(compiled[i].parameter, rebuilt[i].parameter) << BlockName(block) << " slot " << i;
+    }
+    const std::span<const ParameterSpec> specs = R().Parameters(block);
+    for (const ParameterSpec& spec : specs) {
+      EXPECT_EQ(R().Find(block, spec.name), &spec) << spec.name;
+      std::string lower(spec.name);
+      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      EXPECT_EQ(R().Find(block, lower), &spec) << lower;
+      for (std::string_view alias : spec.aliases) {
+        const ParameterSpec* found = R().Find(block, alias);
+        ASSERT_NE(found, nullptr) << alias;
+        // An alias that is another parameter's name finds that parameter.
+        EXPECT_TRUE(found == &spec || found->name == alias) << alias << " of " << spec.name;
+      }
+    }
+    EXPECT_EQ(R().Find(block, "NOSUCHNM"), nullptr);
+    EXPECT_EQ(R().Find(block, "TOOLONGNAME"), nullptr);
+    EXPECT_EQ(R().Find(block, ""), nullptr);
   }
 }
 
@@ -183,12 +220,12 @@ TEST(ParameterRegistry, AcceptsTheManualsOtherSpellings) {
 
 TEST(ParameterRegistry, NoAliasShadowsAnotherParameter) {
   for (Block block : {Block::kData1, Block::kData2, Block::kData3}) {
-    std::set<std::string> names;
+    std::set<std::string_view> names;
     for (const ParameterSpec& spec : R().Parameters(block)) {
       EXPECT_TRUE(names.insert(spec.name).second) << spec.name;
     }
     for (const ParameterSpec& spec : R().Parameters(block)) {
-      for (const std::string& alias : spec.aliases) {
+      for (std::string_view alias : spec.aliases) {
         EXPECT_EQ(names.count(alias), 0u) << alias << " aliases " << spec.name;
       }
     }
