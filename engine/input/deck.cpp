@@ -117,7 +117,7 @@ void ReportValueProblems(const CaseInput& input, const std::array<ElementPositio
     const size_t scope = static_cast<size_t>(p.scope);
     const size_t slot = static_cast<size_t>(p.spec->offset + p.flat_index);
     SourcePosition at;
-    if (const SourcePosition* given = positions[scope].At(slot)) {
+    if (const std::optional<SourcePosition> given = positions[scope].At(slot)) {
       at = *given;
     } else {
       switch (p.scope) {
@@ -190,7 +190,7 @@ Deck ReadDeckUnguarded(std::string_view text, const std::string& file) {
       const double mult_value = current.trajectory.Get(mult, 0);
       current.trajectory.Set(mult, 0, 0.0);
       if (mult_value != 0.0 && mult_value != 1.0) {
-        const SourcePosition* given =
+        const std::optional<SourcePosition> given =
             positions[static_cast<size_t>(Scope::kTrajectory)].At(static_cast<size_t>(mult.offset));
         errors.push_back({Severity::kError, given ? *given : where.trajectory, "MULT",
                           "MULT must be 0 (last case) or 1 (another case follows)"});

@@ -277,6 +277,7 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
 
   Lexer lexer(cards, line, name_end);
   auto where = [&](const Token& t) { return cards.Position(t.line, t.column); };
+  auto place = [](const Token& t) { return CardPlace{t.line, t.column}; };
   try {
     Token token = lexer.Next();
     for (;;) {
@@ -291,7 +292,7 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
       }
       NamelistAssignment assignment;
       assignment.name = token.text;
-      assignment.position = where(token);
+      assignment.place = place(token);
       token = lexer.Next();
       if (token.kind == TokenKind::kLParen) {
         assignment.has_subscripts = true;
@@ -303,7 +304,7 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
           }
           assignment.subscripts.push_back(
               static_cast<int>(std::max(-1e9, std::min(1e9, token.number))));
-          assignment.subscript_positions.push_back(where(token));
+          assignment.subscript_places.push_back(place(token));
           token = lexer.Next();
           if (token.kind == TokenKind::kRParen) break;
           if (token.kind != TokenKind::kComma) {
@@ -320,7 +321,7 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
       // Value list: items separated by commas or blanks, up to the next name or terminator.
       while (token.kind == TokenKind::kNumber) {
         NamelistItem item;
-        item.position = where(token);
+        item.place = place(token);
         Token number = token;
         token = lexer.Next();
         if (token.kind == TokenKind::kStar) {
@@ -378,6 +379,7 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
   const ParameterRegistry& registry = ParameterRegistry::Get();
   const Block kind = set.block();
   for (const Diagnostic& w : block.warnings) warnings.Add(w);
+  if (positions.file != block.position.file) positions.file = block.position.file;
   std::vector<char> set_here(static_cast<size_t>(registry.StorageSize(kind)), 0);
   for (const NamelistAssignment& a : block.assignments) {
     const ParameterSpec* spec = registry.Find(kind, a.name);
@@ -389,24 +391,24 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
       } else {
         message += " (did you mean " + registry.Nearest(kind, a.name) + "?)";
       }
-      errors.push_back({Severity::kError, a.position, a.name, message});
+      errors.push_back({Severity::kError, block.At(a.place), a.name, message});
       continue;
     }
     if (spec->use == Use::kInternal) {
       errors.push_back(
-          {Severity::kError, a.position, std::string(spec->name),
+          {Severity::kError, block.At(a.place), std::string(spec->name),
            "not available to user (manual: \"" + std::string(spec->description) + "\")"});
       continue;
     }
     int start = 0;
     if (a.has_subscripts) {
       if (spec->is_scalar()) {
-        errors.push_back({Severity::kError, a.position, std::string(spec->name),
+        errors.push_back({Severity::kError, block.At(a.place), std::string(spec->name),
                           std::string(spec->name) + " is not an array and takes no subscript"});
         continue;
       }
       if (a.subscripts.size() != spec->extents.size()) {
-        errors.push_back({Severity::kError, a.position, std::string(spec->name),
+        errors.push_back({Severity::kError, block.At(a.place), std::string(spec->name),
                           std::to_string(a.subscripts.size()) + " subscript(s) given; " +
                               spec->DeclaredName() + " takes " +
                               std::to_string(spec->extents.size()) + " (" +
@@ -416,10 +418,10 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
       bool inside = true;
       for (size_t i = 0; i < a.subscripts.size(); ++i) {
         if (a.subscripts[i] < 1 || a.subscripts[i] > spec->extents[i]) {
-          errors.push_back({Severity::kError, a.subscript_positions[i], std::string(spec->name),
-                            "subscript " + std::to_string(a.subscripts[i]) +
-                                " outside the dimension " + spec->DeclaredName() +
-                                " (manual dimension limit)"});
+          errors.push_back(
+              {Severity::kError, block.At(a.subscript_places[i]), std::string(spec->name),
+               "subscript " + std::to_string(a.subscripts[i]) + " outside the dimension " +
+                   spec->DeclaredName() + " (manual dimension limit)"});
           inside = false;
           break;
         }
@@ -432,15 +434,15 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
     const std::string first_name = spec->ElementName(start);
     if (start + count > spec->element_count()) {
       int seen = 0;
-      SourcePosition at = a.position;
+      CardPlace at = a.place;
       for (const NamelistItem& item : a.items) {
         if (start + seen + item.repeat > spec->element_count()) {
-          at = item.position;
+          at = item.place;
           break;
         }
         seen += item.repeat;
       }
-      errors.push_back({Severity::kError, at, first_name,
+      errors.push_back({Severity::kError, block.At(at), first_name,
                         std::to_string(count) + " values from " + first_name +
                             " run past the end of " + spec->DeclaredName()});
       continue;
@@ -453,21 +455,22 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
         // The element's name only where a message needs it.
         auto element = [&] { return spec->ElementName(flat); };
         if (set_here[slot]) {
-          warnings.Add({Severity::kWarning, item.position, element(),
+          warnings.Add({Severity::kWarning, block.At(item.place), element(),
                         "set twice in this $" + block.name + " block (first at line " +
                             std::to_string(positions.At(slot)->line) +
                             "); the later value is kept"});
         }
         if (spec->ElementUse(flat) == Use::kInternal) {
-          errors.push_back({Severity::kError, item.position, element(), "not available to user"});
+          errors.push_back(
+              {Severity::kError, block.At(item.place), element(), "not available to user"});
           continue;
         }
         if (std::string advice = model::InputAdvice(*spec, flat, scope); !advice.empty()) {
-          warnings.Add({Severity::kWarning, item.position, element(), advice});
+          warnings.Add({Severity::kWarning, block.At(item.place), element(), advice});
         }
         set.Set(*spec, flat, *item.value);
         set_here[slot] = 1;
-        positions.by_offset[static_cast<int>(slot)] = item.position;
+        positions.by_offset[static_cast<int>(slot)] = item.place;
       }
     }
   }

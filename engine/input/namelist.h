@@ -44,11 +44,19 @@ class CardReader {
   size_t next_ = 0;
 };
 
+/// A place on a card of the block's file: what a value and a name keep, so
+/// that a block of thousands of values does not hold the file's name
+/// thousands of times (NamelistBlock::At makes the SourcePosition).
+struct CardPlace {
+  int line = 0;    ///< one-based
+  int column = 0;  ///< one-based card column
+};
+
 /// One value of a value list: `value`, `n*value`, or `n*` (n elements left unchanged).
 struct NamelistItem {
   int repeat = 1;
   std::optional<double> value;  ///< nullopt: "n*" leaves the elements as they are
-  SourcePosition position;
+  CardPlace place;
 };
 
 /// NAME(subscripts)=value, value, ...
@@ -56,8 +64,8 @@ struct NamelistAssignment {
   std::string name;  ///< as written, upper-cased
   bool has_subscripts = false;
   std::vector<int> subscripts;
-  std::vector<SourcePosition> subscript_positions;
-  SourcePosition position;  ///< of the name
+  std::vector<CardPlace> subscript_places;
+  CardPlace place;  ///< of the name
   std::vector<NamelistItem> items;
 };
 
@@ -66,6 +74,9 @@ struct NamelistBlock {
   SourcePosition position;  ///< of the '$' that opens the block
   std::vector<NamelistAssignment> assignments;
   std::vector<Diagnostic> warnings;  ///< data cards with text in column 1 (rule 1)
+
+  /// A place on one of the block's cards, in the block's file.
+  SourcePosition At(CardPlace place) const { return {position.file, place.line, place.column}; }
 };
 
 /// Reads the next block. Blank cards before it are skipped. Throws InputError
@@ -82,14 +93,16 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
 /// set twice) to `warnings`. `positions[offset]` records where each element
 /// got its value, for later value checks.
 struct ElementPositions {
+  std::string file;  ///< of the cards (every block of a deck is in one file)
   /// Only the elements a card set (a deck sets hundreds of the thousands),
   /// by storage offset: a table of every element would be filled and paged
   /// in for every block read.
-  std::unordered_map<int, SourcePosition> by_offset;
-  /// Where the element at storage offset `slot` got its value; null where no card set it.
-  const SourcePosition* At(std::size_t slot) const {
+  std::unordered_map<int, CardPlace> by_offset;
+  /// Where the element at storage offset `slot` got its value; nullopt where no card set it.
+  std::optional<SourcePosition> At(std::size_t slot) const {
     const auto found = by_offset.find(static_cast<int>(slot));
-    return found == by_offset.end() ? nullptr : &found->second;
+    if (found == by_offset.end()) return std::nullopt;
+    return SourcePosition{file, found->second.line, found->second.column};
   }
 };
 void ApplyNamelist(const NamelistBlock& block, model::Scope scope, model::ParameterSet& set,
