@@ -126,7 +126,10 @@ bool BuildTable(const RawTable& raw, std::span<const double> sizes, AeroAxis axi
   const int set = l + 1;
   const bool given = AnyNonzero(raw.counts) || AnyNonzero(raw.mach) || AnyNonzero(raw.alpha) ||
                      AnyNonzero(raw.coefficient);
-  if (!given) return true;
+  if (!given) {
+    *out = AeroTable{};
+    return true;
+  }
   const std::string context =
       std::string("aerodynamic tables: ") + AxisName(axis) + " table " + std::to_string(set);
   if (axis == AeroAxis::kNormal && sizes[0] == 0.0 && sizes[1] == 0.0) {
@@ -185,24 +188,31 @@ void CheckSectionNumber(int section_number) {
 
 std::optional<AeroTables> AeroTables::FromTrajectoryInput(const model::ParameterSet& data1,
                                                           std::string* error) {
+  std::optional<AeroTables> tables(std::in_place);
+  if (!BuildFromTrajectoryInput(data1, &*tables, error)) return std::nullopt;
+  return tables;
+}
+
+bool AeroTables::BuildFromTrajectoryInput(const model::ParameterSet& data1, AeroTables* tables,
+                                          std::string* error) {
   if (data1.block() != model::Block::kData1) {
     SetError(error, "aerodynamic tables: the ParameterSet is $" +
                         std::string(model::BlockName(data1.block())) + ", not $DATA1");
-    return std::nullopt;
+    return false;
   }
-  AeroTables tables;
+  // Every table is written, an empty one where none is input.
   for (int l = 0; l < kAeroTableSets; ++l) {
     const RawTable axial = ReadRaw(data1, kAxialNames, l);
     const RawTable normal = ReadRaw(data1, kNormalNames, l);
     // Both axes are sized by XKA2 (AERO2 and AERO3 both read XNA2).
     if (!BuildTable(axial, axial.counts, AeroAxis::kAxial, kAxialNames, l,
-                    &tables.axial_[static_cast<size_t>(l)], error) ||
+                    &tables->axial_[static_cast<size_t>(l)], error) ||
         !BuildTable(normal, axial.counts, AeroAxis::kNormal, kNormalNames, l,
-                    &tables.normal_[static_cast<size_t>(l)], error)) {
-      return std::nullopt;
+                    &tables->normal_[static_cast<size_t>(l)], error)) {
+      return false;
     }
   }
-  return tables;
+  return true;
 }
 
 std::vector<std::string> AeroTables::Warnings(const model::ParameterSet& data1) {

@@ -127,6 +127,10 @@ class AeroTables {
   /// finite; XM and A strictly increasing over the counts in use.
   static std::optional<AeroTables> FromTrajectoryInput(const model::ParameterSet& data1,
                                                        std::string* error);
+  /// The same, built into `*tables` where it lies (the tables are tens of
+  /// kilobytes); false with the message in *error, `*tables` then half-built.
+  static bool BuildFromTrajectoryInput(const model::ParameterSet& data1, AeroTables* tables,
+                                       std::string* error);
 
   /// Notes about inputs the original silently ignores: an XKA3(N, L) that is
   /// given and differs from XKA2(N, L) (normal table L is read with XKA2's

@@ -70,12 +70,10 @@ bool BuildPiece(int piece, const model::ParameterSet& d, int fsec, const SolidMo
       in->atmosphere = atmosphere::AtmosphereTable::FromTrajectoryInput(d, &why);
       if (!in->atmosphere) return fail("atmosphere table: " + why);
       return true;
-    case kAeroPiece: {
-      auto aero = AeroTables::FromTrajectoryInput(d, &why);
-      if (!aero) return fail("aerodynamic tables: " + why);
-      in->aero = *aero;
+    case kAeroPiece:
+      if (!AeroTables::BuildFromTrajectoryInput(d, &in->aero, &why))
+        return fail("aerodynamic tables: " + why);
       return true;
-    }
     case kThrustPiece:
       in->thrust = ThrustTablesFromData1(d);
       return true;
@@ -157,7 +155,7 @@ bool TrajectoryInputsCache::BuildPieces(std::uint32_t pieces, std::string* error
     if (!(pieces & (std::uint32_t{1} << piece))) continue;
     // Reads accumulate: a piece built again may read elements it did not before.
     d.RecordReads(&readers_, std::uint32_t{1} << piece);
-    ok = BuildPiece(piece, std::as_const(d), fsec_, solids_, &inputs_, error);
+    ok = BuildPiece(piece, std::as_const(d), fsec_, solids_, inputs_.get(), error);
     ++pieces_built_;
   }
   d.RecordReads(nullptr, 0);
@@ -170,8 +168,11 @@ const TrajectoryInputs* TrajectoryInputsCache::For(const model::ParameterSet& da
   if (!data1_ || data1_->block() != data1.block()) {
     data1_ = data1;
     readers_.assign(data1.storage().size(), 0);
-    inputs_ = TrajectoryInputs{};
-    inputs_.return_flight = return_flight_;
+    // Made where it lives, not as a temporary copied in: the inputs are tens
+    // of kilobytes, and a cache that is never asked (the return flight of a
+    // case without one) never makes them.
+    inputs_ = std::make_unique<TrajectoryInputs>();
+    inputs_->return_flight = return_flight_;
     stale = kAllPieces;
   } else {
     // Compared as bits: a NaN that stays a NaN is no change, -0 and 0 are.
@@ -191,13 +192,13 @@ const TrajectoryInputs* TrajectoryInputsCache::For(const model::ParameterSet& da
         }
       }
     }
-    if (stale == 0) return &inputs_;
+    if (stale == 0) return inputs_.get();
   }
   if (!BuildPieces(stale, error)) {
     data1_.reset();  // a piece is half-built: the next call starts afresh
     return nullptr;
   }
-  return &inputs_;
+  return inputs_.get();
 }
 
 const LcsBlockContext* LcsBlockContext::Of(std::span<const LcsBlockContext> blocks, int section) {

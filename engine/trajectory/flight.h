@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -88,7 +89,7 @@ class TrajectoryInputsCache final {
   SolidMotors solids_;
   bool return_flight_;
   std::optional<model::ParameterSet> data1_;  ///< the set the inputs stand for; none: unbuilt
-  TrajectoryInputs inputs_;
+  std::unique_ptr<TrajectoryInputs> inputs_;  ///< made by the first full build
   std::vector<std::uint32_t> readers_;  ///< per $DATA1 element: the pieces that read it
   std::int64_t pieces_built_ = 0;
 };
