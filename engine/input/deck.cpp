@@ -198,10 +198,16 @@ Deck ReadDeckUnguarded(std::string_view text, const std::string& file) {
       current.title = title;
       current.print = {ios.MPRNTO, ios.MPRNTB, ios.MPNCHO, ios.MPNCHB};
       ReportValueProblems(current, positions, where, errors);
-      deck.cases.push_back(current);
+      // The last case is moved: only a case that another follows is copied,
+      // because the next one starts from its values.
+      const bool last = mult_value != 1.0;
+      if (last)
+        deck.cases.push_back(std::move(current));
+      else
+        deck.cases.push_back(current);
       deck.ios.push_back(ios);
       deck.positions.push_back(where);
-      if (mult_value != 1.0) break;
+      if (last) break;
     }
   } catch (const InputError& syntax) {
     errors.insert(errors.end(), syntax.errors().begin(), syntax.errors().end());
