@@ -534,10 +534,23 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
   return out;
 }
 
-std::int64_t ResultsStore::StartRun(std::int64_t study_id, const Provenance& p) {
+template <typename Body>
+auto ResultsStore::InImmediateTransaction(Body&& body) {
   db_->Exec("BEGIN IMMEDIATE");
   in_transaction_ = true;
   try {
+    auto result = body();
+    db_->Exec("COMMIT");
+    in_transaction_ = false;
+    return result;
+  } catch (...) {
+    Rollback();
+    throw;
+  }
+}
+
+std::int64_t ResultsStore::StartRun(std::int64_t study_id, const Provenance& p) {
+  return InImmediateTransaction([&] {
     Statement writer(*db_,
                      "INSERT INTO writers (study_id, host, pid, heartbeat_s) VALUES (?1, ?2, ?3, ?4)");
     writer.Bind(1, study_id).Bind(2, p.host).Bind(3, static_cast<std::int64_t>(getpid()))
@@ -558,13 +571,8 @@ std::int64_t ResultsStore::StartRun(std::int64_t study_id, const Provenance& p) 
         .Bind(7, p.threads)
         .Bind(8, p.ranks);
     update.Run();
-    db_->Exec("COMMIT");
-    in_transaction_ = false;
     return writer_id;
-  } catch (...) {
-    Rollback();
-    throw;
-  }
+  });
 }
 
 bool ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool ran_clean) {
@@ -572,9 +580,7 @@ bool ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool
   // One transaction: two runs finishing together must not interleave their
   // "is anything left?" and their status, or the one that saw the other alive
   // could write "running" over the other's "complete".
-  db_->Exec("BEGIN IMMEDIATE");
-  in_transaction_ = true;
-  try {
+  return InImmediateTransaction([&] {
     Statement writer(*db_, std::string("UPDATE writers SET finished = ") + kNow +
                                " WHERE writer_id = ?1");
     writer.Bind(1, writer_id).Run();
@@ -594,13 +600,8 @@ bool ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool
                                ", updated = " + kNow + " WHERE study_id = ?1");
     update.Bind(1, study_id).Bind(2, std::string_view(status));
     update.Run();
-    db_->Exec("COMMIT");
-    in_transaction_ = false;
     return complete;
-  } catch (...) {
-    Rollback();
-    throw;
-  }
+  });
 }
 
 std::vector<PendingCase> ResultsStore::PendingCases(std::int64_t study_id,
@@ -863,9 +864,7 @@ std::vector<PendingCase> ResultsStore::ClaimPending(std::int64_t study_id, std::
                                                     std::int64_t after_index, int max_cases) {
   StudyWriter& w = WriterFor(study_id);
   const std::optional<StudyInfo> info = InfoById(study_id);
-  db_->Exec("BEGIN IMMEDIATE");
-  in_transaction_ = true;
-  try {
+  return InImmediateTransaction([&] {
     // Free: unclaimed, or claimed by a run that is gone. This run's own
     // claims are in flight (the cursor has passed them): never again.
     std::string live = std::to_string(writer_id);
@@ -877,15 +876,10 @@ std::vector<PendingCase> ResultsStore::ClaimPending(std::int64_t study_id, std::
     select.Bind(1, after_index).Bind(2, max_cases);
     Statement claim(*db_, "UPDATE " + QuotedIdentifier(w.table) +
                               " SET claim = ?2 WHERE case_index = ?1");
-    const std::vector<PendingCase> out = ReadPending(select, *info);
+    std::vector<PendingCase> out = ReadPending(select, *info);
     for (const PendingCase& c : out) claim.Bind(1, c.case_index).Bind(2, writer_id).Run();
-    db_->Exec("COMMIT");
-    in_transaction_ = false;
     return out;
-  } catch (...) {
-    Rollback();
-    throw;
-  }
+  });
 }
 
 std::optional<StudyReport> ResultsStore::Report(const std::string& name) {

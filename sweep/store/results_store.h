@@ -196,6 +196,10 @@ class ResultsStore {
  private:
   ResultsStore(std::unique_ptr<Connection> db, bool writable);
   void Open(bool writable);
+  /// `body()` inside a BEGIN IMMEDIATE transaction that commits when it
+  /// returns and rolls back when it throws; its result is returned.
+  template <typename Body>
+  auto InImmediateTransaction(Body&& body);
   struct StudyWriter;
   std::optional<StudyInfo> InfoById(std::int64_t study_id);
   bool WriterAlive(std::int64_t study_id);
