@@ -3,6 +3,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -61,15 +62,20 @@ struct NameMemoEntry {
   const ParameterSpec* spec = nullptr;
 };
 constexpr std::size_t kNameMemoSlots = 1024;  // a power of two
-thread_local std::array<NameMemoEntry, kNameMemoSlots> name_memo;
+using NameMemo = std::array<NameMemoEntry, kNameMemoSlots>;
+// Made at a thread's first look-up: a table of 24 KB in static TLS would be
+// cleared for every thread, and at every process start, whether it looks up
+// a name or not.
+thread_local std::unique_ptr<NameMemo> name_memo;
 
 }  // namespace
 
 const ParameterSpec& ParameterSet::Spec(std::string_view name) const {
   const auto address = reinterpret_cast<std::uintptr_t>(name.data());
+  if (!name_memo) name_memo = std::make_unique<NameMemo>();
   NameMemoEntry& memo =
-      name_memo[(address ^ (address >> 10) ^ static_cast<std::size_t>(block_)) &
-                (kNameMemoSlots - 1)];  // literals lie bytes apart: the low bits differ
+      (*name_memo)[(address ^ (address >> 10) ^ static_cast<std::size_t>(block_)) &
+                   (kNameMemoSlots - 1)];  // literals lie bytes apart: the low bits differ
   if (memo.data == name.data() && memo.size == name.size() && memo.spec != nullptr &&
       memo.spec->block == block_ && memo.spec->name == name) {
     return *memo.spec;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -941,7 +942,11 @@ void ApplyAscentProfile(const SynthesisOptions& o, model::ParameterSet& d1) {
 SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget& budget,
                            tr::FlightRecorder* final_ascent, SynthesisWorkspace* workspace,
                            const WarmStart* warm_start, WarmStart* converged_state) {
-  Run run(input, ReadSynthesisOptions(input.synthesis), budget);
+  // On the heap: the run is 38 KB, which a process's first case would
+  // otherwise fault in page by page at the bottom of its stack.
+  const auto owned_run =
+      std::make_unique<Run>(input, ReadSynthesisOptions(input.synthesis), budget);
+  Run& run = *owned_run;
   std::optional<SynthesisWorkspace> own_workspace;
   run.workspace = workspace ? workspace : &own_workspace.emplace();
   const SynthesisOptions& o = run.opt;
