@@ -29,6 +29,10 @@ sssp_test(sweep_test
           sweep/outcome_wire_test.cpp
           sweep/store_schema_test.cpp sweep/thread_sanitizer_scope.cpp
   LIBS sssp_sweep LABELS unit)
+# The CLI's heap placement, built from the CLI's own source.
+sssp_test(huge_page_heap_test
+  SOURCES sweep/huge_page_heap_test.cpp ${PROJECT_SOURCE_DIR}/sweep/cli/huge_page_heap.cpp
+  LABELS cli)
 sssp_test(sweep_cli_test
   SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp sweep/shard_test.cpp
   LIBS sssp_sweep LABELS cli)

@@ -20,14 +20,15 @@
 #include "sweep/cli/csv_recorder.h"
 #include "sweep/cli/db_command.h"
 #include "sweep/cli/exit_codes.h"
+#include "sweep/cli/export_command.h"
+#include "sweep/cli/huge_page_heap.h"
 #include "sweep/cli/input_limits.h"
 #include "sweep/cli/report_command.h"
-#include "sweep/cli/export_command.h"
 #include "sweep/cli/run_command.h"
 #include "sweep/cli/stop_signals.h"
 #include "sweep/cli/study_command.h"
-#include "sweep/store/sqlite.h"
 #include "sweep/identity/case_identity.h"
+#include "sweep/store/sqlite.h"
 
 namespace {
 
@@ -238,6 +239,9 @@ int main(int argc, char** argv) {
     std::cout << "sssp " << sssp::DescribeBuild() << "\n";
     return 0;
   }
+  // Before anything is allocated: the heap a deck touches on a huge page, not
+  // a hundred 4 KiB pages faulted one by one (sweep/cli/huge_page_heap.h).
+  sssp::cli::PlaceHeapOnHugePages();
   sssp::cli::InstallStopSignals();
   CLI::App app{"sssp — the Space Shuttle Synthesis Program as a design-space sweep service"};
   app.require_subcommand(1);
