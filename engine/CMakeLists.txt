@@ -32,6 +32,7 @@ add_library(sssp_engine_input
   ${SSSP_EMBEDDED_TABLES}
   ${SSSP_COMPILED_PARAMETERS}
   ${SSSP_PARAMETER_READER_SOURCES}
+  model/compiled_specs.cpp
   model/parameter_registry.cpp
   model/case_input.cpp
   model/validation.cpp

@@ -64,9 +64,9 @@ int ElementCount(std::span<const int> extents);
 std::optional<int> FlatIndexIn(std::span<const int> extents, std::span<const int> subscripts);
 
 /// One parameter of the manual. A spec is a row of the tables compiled into
-/// the program (compiled_parameters.h), used where it lies: every text and
-/// array is a view into that constant data, so nothing is copied or
-/// allocated when the program starts, and a spec outlives any use of it.
+/// the program (compiled_parameters.h): every text and array is a view into
+/// that constant data, so no text or value is copied when the program
+/// starts, and a spec outlives any use of it.
 struct ParameterSpec {
   Block block = Block::kData1;
   std::string_view name;                      ///< canonical acronym, upper case (e.g. "LNG")

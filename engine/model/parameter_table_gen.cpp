@@ -2,14 +2,15 @@
 //   sssp_parameter_table_gen OUT.cpp DATA1.csv DATA2.csv DATA3.csv ATMOSPHERE.csv
 // parses the tables with the engine's own reader (ReadParameterTables) and
 // writes every parameter, alias, note and compiled value, and each block's
-// name table (name_index.h), as constant arrays: the registry uses them as
-// they are.
+// name table (name_index.h), as constant arrays of numbers and texts
+// (compiled_rows.h): no pointers, so nothing in them is relocated at start.
 // Exit 1 with the reader's message on a malformed table, so the build stops.
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -85,17 +86,39 @@ const char* UseEnumerator(Use use) {
   throw std::runtime_error("unknown use");
 }
 
-const char* BlockEnumerator(Block block) {
-  switch (block) {
-    case Block::kData3:
-      return "Block::kData3";
-    case Block::kData2:
-      return "Block::kData2";
-    case Block::kData1:
-      return "Block::kData1";
-  }
-  throw std::runtime_error("unknown block");
+// "{first, second}": a TextAt or a RunAt.
+std::string Pair(size_t first, size_t second) {
+  std::ostringstream pair;
+  pair << '{' << first << ", " << second << '}';
+  return pair.str();
 }
+
+// A block's texts, each written once, one after another.
+class TextPool {
+ public:
+  // The text's place in the pool, as a TextAt initializer.
+  std::string Add(std::string_view text) {
+    if (text.empty()) return "{0, 0}";
+    auto [place, added] = at_.try_emplace(std::string(text), size_);
+    if (added) {
+      texts_.push_back(std::string(text));
+      size_ += text.size();
+    }
+    return Pair(place->second, text.size());
+  }
+  // The pool as adjacent string literals, one text to a line.
+  void Write(std::ostream& out, const std::string& name) const {
+    out << "constexpr char " << name << "[] =\n";
+    if (texts_.empty()) out << "    \"\"";
+    for (const std::string& text : texts_) out << "    " << Literal(text) << "\n";
+    out << ";\n";
+  }
+
+ private:
+  std::map<std::string, size_t> at_;
+  std::vector<std::string> texts_;
+  size_t size_ = 0;
+};
 
 void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>& specs) {
   const std::string tag = "k" + std::string(sssp::model::BlockName(block));
@@ -107,44 +130,48 @@ void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>
     }
   }
   out << "};\n";
-  for (size_t i = 0; i < specs.size(); ++i) {
-    const ParameterSpec& spec = specs[i];
-    const std::string id = tag + "_" + std::to_string(i);
-    if (!spec.aliases.empty()) {
-      out << "constexpr std::string_view " << id << "_aliases[] = {";
-      for (std::string_view alias : spec.aliases) out << Literal(alias) << ", ";
-      out << "};\n";
+  // Numbers only below: the texts and arrays are runs of the block's pools.
+  TextPool text;
+  std::ostringstream aliases, extents, notes, rows;
+  size_t alias_count = 0, extent_count = 0, note_count = 0;
+  for (const ParameterSpec& spec : specs) {
+    const size_t first_alias = alias_count, first_extent = extent_count, first_note = note_count;
+    for (std::string_view alias : spec.aliases) {
+      aliases << text.Add(alias) << ", ";
+      ++alias_count;
     }
-    if (!spec.extents.empty()) {
-      out << "constexpr int " << id << "_extents[] = {";
-      for (int extent : spec.extents) out << extent << ", ";
-      out << "};\n";
+    for (int extent : spec.extents) {
+      extents << extent << ", ";
+      ++extent_count;
     }
-    if (!spec.element_notes.empty()) {
-      out << "constexpr ElementNote " << id << "_notes[] = {\n";
-      for (const auto& note : spec.element_notes) {
-        out << "    {" << note.flat_index << ", " << UseEnumerator(note.use) << ", "
-            << Literal(note.unit) << ", " << Literal(note.description) << "},\n";
-      }
-      out << "};\n";
+    for (const auto& note : spec.element_notes) {
+      notes << "    {" << note.flat_index << ", " << UseEnumerator(note.use) << ", "
+            << text.Add(note.unit) << ", " << text.Add(note.description) << "},\n";
+      ++note_count;
     }
+    rows << "    {" << text.Add(spec.name) << ", " << Pair(first_alias, spec.aliases.size()) << ", "
+         << Pair(first_extent, spec.extents.size()) << ", " << text.Add(spec.subscripts) << ", "
+         << (spec.code ? "true" : "false") << ", " << spec.code.value_or(0) << ", "
+         << text.Add(spec.internal) << ", " << spec.defaults.size() << ", " << text.Add(spec.unit)
+         << ", " << UseEnumerator(spec.use) << ",\n     " << text.Add(spec.description) << ", "
+         << Pair(first_note, spec.element_notes.size()) << ", " << spec.offset << "},  // "
+         << spec.name << "\n";
   }
-  out << "constexpr ParameterSpec " << tag << "_parameters[] = {\n";
-  for (size_t i = 0; i < specs.size(); ++i) {
-    const ParameterSpec& spec = specs[i];
-    const std::string id = tag + "_" + std::to_string(i);
-    out << "    {" << BlockEnumerator(block) << ", " << Literal(spec.name) << ", "
-        << (spec.aliases.empty() ? std::string("{}") : id + "_aliases") << ", "
-        << (spec.extents.empty() ? std::string("{}") : id + "_extents") << ", "
-        << Literal(spec.subscripts) << ", "
-        << (spec.code ? std::to_string(*spec.code) : std::string("std::nullopt")) << ", "
-        << Literal(spec.internal) << ",\n     std::span<const double>(" << tag << "_defaults + "
-        << spec.offset << ", " << spec.defaults.size() << "), " << Literal(spec.unit) << ", "
-        << UseEnumerator(spec.use) << ",\n     " << Literal(spec.description) << ",\n     "
-        << (spec.element_notes.empty() ? std::string("{}") : id + "_notes") << ", " << spec.offset
-        << "},\n";
-  }
-  out << "};\n";
+  text.Write(out, tag + "_text");
+  // A zero-length array is not C++: an empty pool holds one unused entry.
+  out << "constexpr TextAt " << tag << "_aliases[] = {" << aliases.str()
+      << (alias_count == 0 ? "{}" : "") << "};\n";
+  out << "constexpr int " << tag << "_extents[] = {" << extents.str()
+      << (extent_count == 0 ? "0" : "") << "};\n";
+  out << "constexpr NoteRow " << tag << "_notes[] = {\n"
+      << notes.str() << (note_count == 0 ? "{}" : "") << "};\n";
+  out << "constexpr SpecRow " << tag << "_specs[] = {\n" << rows.str() << "};\n";
+  out << "BlockRows " << tag << "_rows() {\n"
+      << "  return {std::string_view(" << tag << "_text, sizeof " << tag << "_text - 1),\n"
+      << "          std::span<const TextAt>(" << tag << "_aliases, " << alias_count << "),\n"
+      << "          std::span<const int>(" << tag << "_extents, " << extent_count << "),\n"
+      << "          std::span<const NoteRow>(" << tag << "_notes, " << note_count << "),\n"
+      << "          " << tag << "_specs};\n}\n";
   // Free slots ({}) are most of the table: eight to a line.
   out << "constexpr NameSlot " << tag << "_names[] = {\n";
   column = 0;
@@ -175,18 +202,19 @@ int main(int argc, char** argv) {
     std::ostringstream out;
     out << "// Generated by engine/model/parameter_table_gen.cpp from the parameter tables.\n"
            "// Do not edit.\n"
-           "#include \"engine/model/compiled_parameters.h\"\n\n"
-           "#include <optional>\n#include <string_view>\n\n"
+           "#include \"engine/model/compiled_parameters.h\"\n"
+           "#include \"engine/model/compiled_rows.h\"\n\n"
+           "#include <string_view>\n\n"
            "namespace sssp::model::compiled {\nnamespace {\n\n";
     for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
       WriteBlock(out, block, blocks[static_cast<size_t>(block)]);
     }
     out << "}  // namespace\n\n"
-           "std::span<const ParameterSpec> Parameters(Block block) {\n"
+           "BlockRows Rows(Block block) {\n"
            "  switch (block) {\n"
-           "    case Block::kData3: return kDATA3_parameters;\n"
-           "    case Block::kData2: return kDATA2_parameters;\n"
-           "    case Block::kData1: return kDATA1_parameters;\n"
+           "    case Block::kData3: return kDATA3_rows();\n"
+           "    case Block::kData2: return kDATA2_rows();\n"
+           "    case Block::kData1: return kDATA1_rows();\n"
            "  }\n  return {};\n}\n\n"
            "std::span<const double> Defaults(Block block) {\n"
            "  switch (block) {\n"
