@@ -15,21 +15,6 @@
 namespace sssp::cli {
 namespace {
 
-// A sanitizer brings its own allocator; its heap is not glibc's.
-constexpr bool kSanitizerAllocator =
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-    true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-    true;
-#else
-    false;
-#endif
-#else
-    false;
-#endif
-
 bool SwitchedOff() {
   const char* value = std::getenv("SSSP_SMALL_PAGE_HEAP");
   return value != nullptr && std::string_view(value) == "1";

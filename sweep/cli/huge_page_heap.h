@@ -8,8 +8,10 @@
 // 150 µs for all of them. So before anything else is allocated the CLI asks
 // glibc's allocator to grow its main heap past a huge-page boundary, keeps the
 // heap below that boundary out of use, and asks the kernel for huge pages
-// above it (madvise MADV_HUGEPAGE). The allocator, what it hands out and
-// every result stay as they were; the process holds 2 MiB more of memory.
+// above it (madvise MADV_HUGEPAGE). The allocator stays glibc's: where its
+// next blocks lie and two of its thresholds change (mmap and trim, both
+// 8 MiB, so the huge page is never given back), no result does, and the
+// process holds 2 MiB more memory.
 //
 // The kernel decides: with /sys/kernel/mm/transparent_hugepage/enabled at
 // "never", or with no huge page free, the heap stays on 4 KiB pages. The
@@ -21,6 +23,22 @@
 #include <cstdint>
 
 namespace sssp::cli {
+
+/// Whether a sanitizer brings its own allocator into this build (its heap is
+/// not glibc's, and is left alone).
+inline constexpr bool kSanitizerAllocator =
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
 
 /// What PlaceHeapOnHugePages did.
 enum class HugePageHeapOutcome {

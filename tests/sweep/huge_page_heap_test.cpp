@@ -25,20 +25,6 @@ std::string Slurp(const std::string& path) {
   return text.str();
 }
 
-constexpr bool kSanitizerAllocator =
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-    true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-    true;
-#else
-    false;
-#endif
-#else
-    false;
-#endif
-
 // What the kernel says it offers, read independently of the code under test.
 bool KernelOffersHugePages() {
   const std::string enabled = Slurp("/sys/kernel/mm/transparent_hugepage/enabled");
