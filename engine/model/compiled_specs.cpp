@@ -1,7 +1,7 @@
 // Each block's ParameterSpec views, made once from the generator's rows
 // (compiled_rows.h). The views point into the rows' constant pools; only the
 // specs themselves, the alias lists and the element notes (views too) are
-// made, for all blocks about 80 KB, at the registry's first use.
+// made, for all blocks about 60 KB, at the registry's first use.
 #include <vector>
 
 #include "engine/model/compiled_parameters.h"
