@@ -457,7 +457,7 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
         if (set_here[slot]) {
           warnings.Add({Severity::kWarning, block.At(item.place), element(),
                         "set twice in this $" + block.name + " block (first at line " +
-                            std::to_string(positions.At(slot)->line) +
+                            std::to_string(positions.by_offset.at(static_cast<int>(slot)).line) +
                             "); the later value is kept"});
         }
         if (spec->ElementUse(flat) == Use::kInternal) {

@@ -115,9 +115,9 @@ struct NameSlot {
   int parameter = -1;  ///< index of the parameter in its block's table order
 };
 
-/// All parameters of the three blocks: the compiled tables themselves, with
-/// their compiled name tables (nothing is parsed, copied or allocated),
-/// immutable, safe to share between threads.
+/// All parameters of the three blocks: the specs made once from the compiled
+/// rows (views into them: no text or value is parsed or copied) and the
+/// compiled name tables, immutable, safe to share between threads.
 class ParameterRegistry {
  public:
   static const ParameterRegistry& Get();
@@ -137,7 +137,7 @@ class ParameterRegistry {
   /// (manual §4.2.3.2): `section_parameter` picks the Q/VQ table.
   const ParameterSpec* FindByCode(int code, bool section_parameter) const;
 
-  /// Points at the compiled tables.
+  /// Points at the compiled specs and name tables.
   ParameterRegistry();
 
  private:
