@@ -23,7 +23,7 @@ bool IsBlankText(std::string_view text) {
 
 // IOS card, format 6I2: six right-justified two-column integer fields.
 IosCard ReadIos(CardReader& cards, WarningList& warnings) {
-  const std::string card = cards.Peek();
+  const std::string card(cards.Peek());
   const int line = cards.PeekLine();
   cards.Advance();
   static constexpr const char* kNames[6] = {"JO", "JB", "MPRNTO", "MPRNTB", "MPNCHO", "MPNCHB"};
@@ -90,7 +90,7 @@ std::string ReadTitle(CardReader& cards, std::string_view stage) {
                        "end of file where the TITLES card before the " + std::string(stage) +
                            " $DATA3 block was expected"}});
   }
-  std::string card = cards.Peek();
+  const std::string card(cards.Peek());
   const size_t first = card.find_first_not_of(' ');
   if (first == 1 && card.size() > 1 && card[1] == '$') {
     const std::string block = card.substr(1, card.find_first_of(" ,", 1) - 1);
@@ -104,9 +104,26 @@ std::string ReadTitle(CardReader& cards, std::string_view stage) {
     throw InputError(
         {{Severity::kError, cards.Position(cards.PeekLine(), 2), "TITLES", std::move(message)}});
   }
-  cards.Advance();
   std::string title = card.size() > 1 ? card.substr(1, 59) : std::string();
   while (!title.empty() && (title.back() == ' ' || title.back() == '\t')) title.pop_back();
+  // A card holds the characters of the card code, which are printable ASCII;
+  // so does a JSON case's title. A byte outside it (a Latin-1 letter from an
+  // editor, a control byte) is refused here, where it can be positioned,
+  // rather than carried into output that must be UTF-8 and read back.
+  for (size_t i = 0; i < title.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(title[i]);
+    if (c < 0x20 || c > 0x7E) {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      const std::string byte = {'0', 'x', kHex[c >> 4], kHex[c & 0xF]};
+      throw InputError(
+          {{Severity::kError, cards.Position(cards.PeekLine(), static_cast<int>(i) + 2), "TITLES",
+            "card column " + std::to_string(i + 2) + " holds the byte " + byte +
+                ", which is not a printable ASCII character; a TITLES card holds "
+                "letters, digits, blanks and punctuation of the card code (write "
+                "the title in ASCII)"}});
+    }
+  }
+  cards.Advance();
   return title;
 }
 
@@ -141,86 +158,129 @@ void ReportValueProblems(const CaseInput& input, const std::array<ElementPositio
 
 }  // namespace
 
+struct DeckCaseReader::State {
+  State(std::string_view text, std::string file_name)
+      : file(std::move(file_name)), cards(text, file), warnings(file), kept_errors(file) {}
+
+  std::string file;
+  CardReader cards;
+  WarningList warnings;
+  std::vector<Diagnostic> errors;  ///< of the case being read
+  ErrorList kept_errors;           ///< of every case read (bounded)
+  CaseInput current;               ///< the case last read: the next one starts from it
+  std::string title;               ///< the last TITLES card read (a case with JO = JB = 0 keeps it)
+  bool done = false;
+
+  // Reads one case into `current`; true when another follows (MULT=1).
+  bool ReadCase(CaseRecord& out) {
+    const ParameterSpec& mult = *ParameterRegistry::Get().Find(Block::kData1, "MULT");
+    CasePositions where;
+    where.ios = cards.Position(cards.PeekLine(), 1);
+    IosCard ios = ReadIos(cards, warnings);
+    std::array<ElementPositions, 4> positions;
+    auto read_block = [&](Scope scope, const char* name, const char* what) {
+      NamelistBlock block = ReadNamelist(cards, name, what);
+      const size_t slot = static_cast<size_t>(scope);
+      ApplyNamelist(block, scope, model::ScopeSet(current, scope), positions[slot], warnings,
+                    errors);
+      return block.position;
+    };
+    // A stage's TITLES card and $DATA3 block, present unless its flag is 0.
+    auto read_stage = [&](int flag, Scope scope, const char* stage, const char* what) {
+      if (flag == 0) return where.ios;
+      title = ReadTitle(cards, stage);
+      if (flag == 1) model::ScopeSet(current, scope).ResetToDefaults();
+      return read_block(scope, "DATA3", what);
+    };
+    where.orbiter = read_stage(ios.JO, Scope::kOrbiter, "orbiter", "orbiter weight/volume data");
+    where.booster = read_stage(ios.JB, Scope::kBooster, "booster", "booster weight/volume data");
+    where.synthesis = read_block(Scope::kSynthesis, "DATA2", "synthesis data");
+    where.trajectory = read_block(Scope::kTrajectory, "DATA1", "GTSM trajectory data");
+    // MULT asks for one more case and is reset to zero (manual §4.2.3.1).
+    const double mult_value = current.trajectory.Get(mult, 0);
+    current.trajectory.Set(mult, 0, 0.0);
+    if (mult_value != 0.0 && mult_value != 1.0) {
+      const std::optional<SourcePosition> given =
+          positions[static_cast<size_t>(Scope::kTrajectory)].At(static_cast<size_t>(mult.offset));
+      errors.push_back({Severity::kError, given ? *given : where.trajectory, "MULT",
+                        "MULT must be 0 (last case) or 1 (another case follows)"});
+    }
+    current.title = title;
+    current.print = {ios.MPRNTO, ios.MPRNTB, ios.MPNCHO, ios.MPNCHB};
+    ReportValueProblems(current, positions, where, errors);
+    KeepErrors();
+    // A copy: the next case starts from this one's values.
+    out.input = current;
+    out.ios = ios;
+    out.positions = where;
+    return mult_value == 1.0;
+  }
+
+  void KeepErrors() {
+    for (Diagnostic& d : errors) kept_errors.Add(std::move(d));
+    errors.clear();
+  }
+};
+
+DeckCaseReader::DeckCaseReader(std::string_view text, std::string file)
+    : state_(std::make_unique<State>(text, std::move(file))) {
+  if (state_->cards.RemainingNonBlank() == 0) {
+    throw InputError({{Severity::kError, state_->cards.Position(1, 1), "IOS",
+                       "the deck is empty: it must start with the IOS card"}});
+  }
+}
+
+DeckCaseReader::~DeckCaseReader() = default;
+
+bool DeckCaseReader::Next(CaseRecord& out) {
+  State& s = *state_;
+  if (s.done) return false;
+  // A syntax error ends the reading; report it after the errors already found.
+  try {
+    if (s.cards.AtEnd()) {
+      s.kept_errors.Add({Severity::kError, s.cards.Position(s.cards.PeekLine() - 1, 0), "IOS",
+                         "MULT=1 asked for another case but the deck ends before its IOS card"});
+      s.done = true;
+      return false;
+    }
+    s.done = !s.ReadCase(out);
+    return true;
+  } catch (const InputError& syntax) {
+    s.done = true;
+    s.KeepErrors();
+    std::vector<Diagnostic> errors = s.kept_errors.Take();
+    errors.insert(errors.end(), syntax.errors().begin(), syntax.errors().end());
+    throw InputError(std::move(errors));
+  }
+}
+
+bool DeckCaseReader::has_errors() const { return !state_->kept_errors.empty(); }
+
+std::vector<Diagnostic> DeckCaseReader::Finish() {
+  State& s = *state_;
+  if (const std::int64_t rest = s.cards.RemainingNonBlank(); rest > 0) {
+    s.warnings.Add({Severity::kWarning, s.cards.Position(s.cards.PeekLine(), 1), "MULT",
+                    std::to_string(rest) +
+                        " non-blank card(s) after the last case are ignored (the last "
+                        "case's $DATA1 has MULT=0)"});
+  }
+  if (!s.kept_errors.empty()) throw InputError(s.kept_errors.Take());
+  return s.warnings.Take();
+}
+
 namespace {
 
 Deck ReadDeckUnguarded(std::string_view text, const std::string& file) {
   Deck deck;
   deck.file = file;
-  CardReader cards(text, file);
-  WarningList warnings(file);
-  std::vector<Diagnostic> errors;
-  CaseInput current;
-  std::string title;
-  const ParameterSpec& mult = *ParameterRegistry::Get().Find(Block::kData1, "MULT");
-  if (cards.RemainingNonBlank() == 0) {
-    throw InputError({{Severity::kError, cards.Position(1, 1), "IOS",
-                       "the deck is empty: it must start with the IOS card"}});
+  DeckCaseReader reader(text, file);
+  CaseRecord record;
+  while (reader.Next(record)) {
+    deck.cases.push_back(std::move(record.input));
+    deck.ios.push_back(record.ios);
+    deck.positions.push_back(record.positions);
   }
-  // A syntax error ends the reading; report it after the errors already found.
-  try {
-    for (;;) {
-      if (cards.AtEnd()) {
-        errors.push_back({Severity::kError, cards.Position(cards.PeekLine() - 1, 0), "IOS",
-                          "MULT=1 asked for another case but the deck ends before its IOS card"});
-        break;
-      }
-      CasePositions where;
-      where.ios = cards.Position(cards.PeekLine(), 1);
-      IosCard ios = ReadIos(cards, warnings);
-      std::array<ElementPositions, 4> positions;
-      auto read_block = [&](Scope scope, const char* name, const char* what) {
-        NamelistBlock block = ReadNamelist(cards, name, what);
-        const size_t slot = static_cast<size_t>(scope);
-        ApplyNamelist(block, scope, model::ScopeSet(current, scope), positions[slot], warnings,
-                      errors);
-        return block.position;
-      };
-      // A stage's TITLES card and $DATA3 block, present unless its flag is 0.
-      auto read_stage = [&](int flag, Scope scope, const char* stage, const char* what) {
-        if (flag == 0) return where.ios;
-        title = ReadTitle(cards, stage);
-        if (flag == 1) model::ScopeSet(current, scope).ResetToDefaults();
-        return read_block(scope, "DATA3", what);
-      };
-      where.orbiter = read_stage(ios.JO, Scope::kOrbiter, "orbiter", "orbiter weight/volume data");
-      where.booster = read_stage(ios.JB, Scope::kBooster, "booster", "booster weight/volume data");
-      where.synthesis = read_block(Scope::kSynthesis, "DATA2", "synthesis data");
-      where.trajectory = read_block(Scope::kTrajectory, "DATA1", "GTSM trajectory data");
-      // MULT asks for one more case and is reset to zero (manual §4.2.3.1).
-      const double mult_value = current.trajectory.Get(mult, 0);
-      current.trajectory.Set(mult, 0, 0.0);
-      if (mult_value != 0.0 && mult_value != 1.0) {
-        const std::optional<SourcePosition> given =
-            positions[static_cast<size_t>(Scope::kTrajectory)].At(static_cast<size_t>(mult.offset));
-        errors.push_back({Severity::kError, given ? *given : where.trajectory, "MULT",
-                          "MULT must be 0 (last case) or 1 (another case follows)"});
-      }
-      current.title = title;
-      current.print = {ios.MPRNTO, ios.MPRNTB, ios.MPNCHO, ios.MPNCHB};
-      ReportValueProblems(current, positions, where, errors);
-      // The last case is moved: only a case that another follows is copied,
-      // because the next one starts from its values.
-      const bool last = mult_value != 1.0;
-      if (last)
-        deck.cases.push_back(std::move(current));
-      else
-        deck.cases.push_back(current);
-      deck.ios.push_back(ios);
-      deck.positions.push_back(where);
-      if (last) break;
-    }
-  } catch (const InputError& syntax) {
-    errors.insert(errors.end(), syntax.errors().begin(), syntax.errors().end());
-    throw InputError(std::move(errors));
-  }
-  if (int rest = cards.RemainingNonBlank(); rest > 0) {
-    warnings.Add({Severity::kWarning, cards.Position(cards.PeekLine(), 1), "MULT",
-                  std::to_string(rest) +
-                      " non-blank card(s) after the last case are ignored (the last "
-                      "case's $DATA1 has MULT=0)"});
-  }
-  if (!errors.empty()) throw InputError(std::move(errors));
-  deck.warnings = warnings.Take();
+  deck.warnings = reader.Finish();
   return deck;
 }
 
@@ -325,42 +385,46 @@ std::string WriteNamelistBlock(const ParameterSet& set, const ParameterSet& base
   return out;
 }
 
+std::string DeckWriter::Write(const CaseInput& now, bool last) {
+  static const CaseInput defaults;
+  const CaseInput* previous = previous_ ? &*previous_ : nullptr;
+  const ParameterSpec& mult = *ParameterRegistry::Get().Find(Block::kData1, "MULT");
+  std::string out;
+  int jo = 1, jb = 1;
+  if (previous) {
+    jo = now.orbiter == previous->orbiter ? 0 : 2;
+    jb = now.booster == previous->booster ? 0 : 2;
+    // The title kept is the last TITLES card read: read a booster card when it changes.
+    if (now.title != previous->title && jb == 0) jb = 2;
+  }
+  char ios[32];
+  std::snprintf(ios, sizeof ios, "%2d%2d%2d%2d%2d%2d\n", jo, jb, now.print.MPRNTO, now.print.MPRNTB,
+                now.print.MPNCHO, now.print.MPNCHB);
+  out += ios;
+  auto stage = [&](int flag, const ParameterSet& set, const ParameterSet& before) {
+    if (flag == 0) return;
+    out += " " + now.title + "\n $DATA3\n";
+    out += WriteNamelistBlock(set, flag == 1 ? defaults.orbiter : before);
+    out += " $END\n";
+  };
+  stage(jo, now.orbiter, previous ? previous->orbiter : defaults.orbiter);
+  stage(jb, now.booster, previous ? previous->booster : defaults.booster);
+  out += " $DATA2\n";
+  out += WriteNamelistBlock(now.synthesis, previous ? previous->synthesis : defaults.synthesis);
+  out += " $END\n $DATA1\n";
+  ParameterSet trajectory = now.trajectory;
+  const ParameterSet& base = previous ? previous->trajectory : defaults.trajectory;
+  if (!last) trajectory.Set(mult, 0, 1.0);
+  out += WriteNamelistBlock(trajectory, base);
+  out += " $END\n";
+  previous_ = now;
+  return out;
+}
+
 std::string WriteDeck(const std::vector<CaseInput>& cases) {
   std::string out;
-  const CaseInput defaults;
-  const CaseInput* previous = nullptr;
-  const ParameterSpec& mult = *ParameterRegistry::Get().Find(Block::kData1, "MULT");
-  for (size_t c = 0; c < cases.size(); ++c) {
-    const CaseInput& now = cases[c];
-    int jo = 1, jb = 1;
-    if (previous) {
-      jo = now.orbiter == previous->orbiter ? 0 : 2;
-      jb = now.booster == previous->booster ? 0 : 2;
-      // The title kept is the last TITLES card read: read a booster card when it changes.
-      if (now.title != previous->title && jb == 0) jb = 2;
-    }
-    char ios[32];
-    std::snprintf(ios, sizeof ios, "%2d%2d%2d%2d%2d%2d\n", jo, jb, now.print.MPRNTO,
-                  now.print.MPRNTB, now.print.MPNCHO, now.print.MPNCHB);
-    out += ios;
-    auto stage = [&](int flag, const ParameterSet& set, const ParameterSet& before) {
-      if (flag == 0) return;
-      out += " " + now.title + "\n $DATA3\n";
-      out += WriteNamelistBlock(set, flag == 1 ? defaults.orbiter : before);
-      out += " $END\n";
-    };
-    stage(jo, now.orbiter, previous ? previous->orbiter : defaults.orbiter);
-    stage(jb, now.booster, previous ? previous->booster : defaults.booster);
-    out += " $DATA2\n";
-    out += WriteNamelistBlock(now.synthesis, previous ? previous->synthesis : defaults.synthesis);
-    out += " $END\n $DATA1\n";
-    ParameterSet trajectory = now.trajectory;
-    ParameterSet base = previous ? previous->trajectory : defaults.trajectory;
-    if (c + 1 < cases.size()) trajectory.Set(mult, 0, 1.0);
-    out += WriteNamelistBlock(trajectory, base);
-    out += " $END\n";
-    previous = &now;
-  }
+  DeckWriter writer;
+  for (size_t c = 0; c < cases.size(); ++c) out += writer.Write(cases[c], c + 1 == cases.size());
   return out;
 }
 

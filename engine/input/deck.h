@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +42,43 @@ struct Deck {
 /// deck of the 1970 program is a few hundred cards, a study a few kB.
 inline constexpr std::uintmax_t kDefaultMaxFileBytes = std::uintmax_t{64} << 20;
 
+/// One case of a deck or JSON case file, with the IOS card it was read
+/// under (a JSON case reads both stages in full: JO = JB = 1) and, for a
+/// deck, where its blocks began.
+struct CaseRecord {
+  model::CaseInput input;
+  IosCard ios;
+  CasePositions positions;
+};
+
+/// Reads a deck one case at a time. It holds the case last read, which the
+/// next one starts from (JO/JB = 0 or 2 keep or change the stage before,
+/// manual §4.1.2), and nothing of the cases before that: a deck of any number
+/// of cases is read in the memory of two.
+class DeckCaseReader {
+ public:
+  /// `text` must outlive the reader. Throws InputError for an empty deck.
+  DeckCaseReader(std::string_view text, std::string file);
+  ~DeckCaseReader();
+  DeckCaseReader(const DeckCaseReader&) = delete;
+  DeckCaseReader& operator=(const DeckCaseReader&) = delete;
+
+  /// Reads the next case into `out`; false when the deck has no more (the
+  /// last case read had MULT=0). An error in a case's values is kept
+  /// (errors()) and the reading goes on; a syntax error ends it, throwing
+  /// InputError with every error found up to it.
+  bool Next(CaseRecord& out);
+  /// Whether an error was found so far.
+  bool has_errors() const;
+  /// Ends the reading: throws InputError with the errors when there was any
+  /// (the first kMaxErrorsPerFile, then their count); else returns the warnings.
+  std::vector<Diagnostic> Finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
 /// Reads a deck. Throws InputError with every error found (all positioned).
 Deck ReadDeck(std::string_view text, const std::string& file);
 Deck ReadDeckFile(const std::filesystem::path& path,
@@ -50,6 +89,17 @@ Deck ReadDeckFile(const std::filesystem::path& path,
 /// (JO/JB = 2, or 0 when a stage did not change). ReadDeck of the result
 /// gives back `cases`.
 std::string WriteDeck(const std::vector<model::CaseInput>& cases);
+
+/// WriteDeck one case at a time: it holds the case before, which each later
+/// case is written as changes to.
+class DeckWriter {
+ public:
+  /// The cards of `now`; `last` says that no case follows (MULT = 0).
+  std::string Write(const model::CaseInput& now, bool last);
+
+ private:
+  std::optional<model::CaseInput> previous_;
+};
 
 /// The cleaned NAMELIST block of one parameter set: the assignments that
 /// differ from `base`, with serial runs and repeat counts, 72 columns a card.

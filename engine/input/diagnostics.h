@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sssp::input {
@@ -77,7 +78,34 @@ class WarningList {
   std::size_t omitted_ = 0;
 };
 
+/// The most errors a reader keeps for one file; the rest are only counted.
+inline constexpr std::size_t kMaxErrorsPerFile = 100;
+
+/// The errors of one file, kept as WarningList keeps warnings, so that a file
+/// of 100,000 bad cases neither fills memory nor prints 100,000 lines.
+class ErrorList {
+ public:
+  explicit ErrorList(std::string file) : file_(std::move(file)) {}
+  void Add(Diagnostic error);
+  bool empty() const { return kept_.empty(); }
+  /// The kept errors, then "FILE: error: ... and 99,900 more errors" when
+  /// some were omitted.
+  std::vector<Diagnostic> Take();
+
+ private:
+  std::string file_;
+  std::vector<Diagnostic> kept_;
+  std::size_t omitted_ = 0;
+};
+
 /// 3969912 -> "3,969,912".
 std::string GroupThousands(std::size_t n);
+
+/// `text` safe to print on one line of a message: control bytes (a NUL, a
+/// newline, DEL) and bytes that are not part of well-formed UTF-8 (a Latin-1
+/// byte of a deck) are written as \xNN; other text, UTF-8 included, is kept.
+/// Diagnostic::Format applies it to what it prints, because readers echo
+/// input (a parameter name, a card) into their messages.
+std::string EscapeForMessage(std::string_view text);
 
 }  // namespace sssp::input

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
+#include <optional>
 
 #include "engine/input/deck.h"
 #include "engine/input/json_document.h"
@@ -65,12 +68,12 @@ bool SplitKey(const std::string& key, std::string& name, std::vector<int>& subsc
 
 struct Reader {
   JsonPositionIndex locator;
-  std::vector<Diagnostic> errors;
+  ErrorList errors;
   WarningList warnings;
 
   void Error(const std::vector<std::string>& keys, std::string_view parameter,
              const std::string& message) {
-    errors.push_back(locator.ErrorAt(Pointer(keys), std::string(parameter), message));
+    errors.Add(locator.ErrorAt(Pointer(keys), std::string(parameter), message));
   }
 
   void ReadBlock(const json& object, Scope scope, ParameterSet& set,
@@ -143,7 +146,8 @@ struct Reader {
         Error(at, spec->name, std::string(spec->name) + " is not an array; give one number");
         continue;
       }
-      if (start + static_cast<int>(values.size()) > spec->element_count()) {
+      if (static_cast<std::int64_t>(start) + static_cast<std::int64_t>(values.size()) >
+          spec->element_count()) {
         Error(at, spec->ElementName(start),
               std::to_string(values.size()) + " values from " + spec->ElementName(start) +
                   " run past the end of " + spec->DeclaredName());
@@ -253,24 +257,208 @@ json BlockToJson(const ParameterSet& set) {
   return out;
 }
 
-JsonCases ReadJsonCasesUnguarded(std::string_view text, const std::string& file) {
-  const json document = ParseJsonDocument(text, file);
-  Reader reader{JsonPositionIndex(text, file), {}, WarningList(file)};
-  JsonCases result;
-  if (document.is_object() && document.contains("cases")) {
-    if (document.size() != 1 || !document["cases"].is_array() || document["cases"].empty()) {
-      reader.Error({"cases"}, "",
-                   "a multi-case file is {\"cases\": [case, ...]} with no other key");
-    } else {
-      for (size_t i = 0; i < document["cases"].size(); ++i) {
-        result.cases.push_back(reader.ReadCase(document["cases"][i], {"cases", std::to_string(i)}));
+bool IsJsonSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// Scanning helpers for text that the library has already validated.
+void SkipSpace(std::string_view text, std::size_t& pos) {
+  while (pos < text.size() && IsJsonSpace(text[pos])) ++pos;
+}
+
+void SkipString(std::string_view text, std::size_t& pos) {
+  for (++pos; pos < text.size() && text[pos] != '"'; ++pos) {
+    if (text[pos] == '\\') ++pos;
+  }
+  ++pos;
+}
+
+void SkipValue(std::string_view text, std::size_t& pos) {
+  if (pos >= text.size()) return;
+  if (text[pos] == '"') return SkipString(text, pos);
+  if (text[pos] == '{' || text[pos] == '[') {
+    int depth = 0;
+    while (pos < text.size()) {
+      const char c = text[pos];
+      if (c == '"') {
+        SkipString(text, pos);
+        continue;
+      }
+      ++pos;
+      if (c == '{' || c == '[') ++depth;
+      if ((c == '}' || c == ']') && --depth == 0) return;
+    }
+    return;
+  }
+  while (pos < text.size() && !IsJsonSpace(text[pos]) && !std::strchr(",}]", text[pos])) ++pos;
+}
+
+// The cases of a JSON case file. A file of one case is parsed whole; the
+// cases of {"cases": [...]} are parsed and checked one at a time, each with a
+// position index of its own text, so that a file of 100,000 cases is read in
+// the memory of one.
+class JsonCaseReader {
+ public:
+  JsonCaseReader(std::string_view text, const std::string& file)
+      : text_(text),
+        file_(file),
+        reader_{JsonPositionIndex({}, file), ErrorList(file), WarningList(file)} {
+    CheckJsonDocument(text, file, &reader_.warnings);
+    // The members of the top-level object: is it {"cases": [...]}?
+    std::size_t pos = 0;
+    SkipSpace(text, pos);
+    bool has_cases = false, has_other = false;
+    std::size_t cases_key = 0, cases_value = 0;
+    if (pos < text.size() && text[pos] == '{') {
+      ++pos;
+      for (;;) {
+        SkipSpace(text, pos);
+        if (pos >= text.size() || text[pos] == '}') break;
+        if (text[pos] == ',') {
+          ++pos;
+          SkipSpace(text, pos);
+        }
+        const std::size_t key_start = pos;
+        SkipString(text, pos);
+        const std::string_view quoted = text.substr(key_start, pos - key_start);
+        const bool is_cases =
+            quoted == "\"cases\"" || (quoted.find('\\') != std::string_view::npos &&
+                                      nlohmann::ordered_json::parse(quoted) == "cases");
+        SkipSpace(text, pos);
+        ++pos;  // ':'
+        SkipSpace(text, pos);
+        if (is_cases) {
+          if (!has_cases) cases_key = key_start;
+          has_cases = true;
+          cases_value = pos;  // a key given twice: the library keeps the later value
+        } else {
+          has_other = true;
+        }
+        SkipValue(text, pos);
       }
     }
-  } else {
-    result.cases.push_back(reader.ReadCase(document, {}));
+    if (!has_cases) {
+      // One case: the document whole.
+      const json document = nlohmann::ordered_json::parse(text);
+      reader_.locator = JsonPositionIndex(text, file);
+      single_.emplace(reader_.ReadCase(document, {}));
+      return;
+    }
+    pos = cases_value;
+    std::size_t first = pos + 1;
+    SkipSpace(text, first);
+    if (has_other || text[pos] != '[' || text[first] == ']') {
+      reader_.errors.Add({Severity::kError, PositionOfOffset(text, cases_key, file), "",
+                          "a multi-case file is {\"cases\": [case, ...]} with no other key (at "
+                          "/cases)"});
+      return;
+    }
+    next_ = first;
+    in_array_ = true;
   }
-  if (!reader.errors.empty()) throw InputError(std::move(reader.errors));
-  result.warnings = reader.warnings.Take();
+
+  bool Next(CaseRecord& out) {
+    if (single_) {
+      out.input = std::move(*single_);
+      single_.reset();
+      SetIos(out);
+      return true;
+    }
+    if (!in_array_) return false;
+    SkipSpace(text_, next_);
+    if (next_ < text_.size() && text_[next_] == ',') {
+      ++next_;
+      SkipSpace(text_, next_);
+    }
+    if (next_ >= text_.size() || text_[next_] == ']') {
+      in_array_ = false;
+      return false;
+    }
+    const std::size_t begin = next_;
+    SkipValue(text_, next_);
+    const std::string_view element = text_.substr(begin, next_ - begin);
+    const std::string index = std::to_string(index_++);
+    reader_.locator = JsonPositionIndex(element, file_, "/cases/" + index, PositionAt(begin));
+    out.input = reader_.ReadCase(nlohmann::ordered_json::parse(element), {"cases", index});
+    SetIos(out);
+    return true;
+  }
+
+  bool has_errors() const { return !reader_.errors.empty(); }
+
+  std::vector<Diagnostic> Finish() {
+    if (!reader_.errors.empty()) throw InputError(reader_.errors.Take());
+    return reader_.warnings.Take();
+  }
+
+ private:
+  static void SetIos(CaseRecord& out) {
+    const model::PrintFlags& p = out.input.print;
+    out.ios = {1, 1, p.MPRNTO, p.MPRNTB, p.MPNCHO, p.MPNCHB};
+    out.positions = {};
+  }
+
+  // The position of `offset`, counted on from the last one asked for (the
+  // cases come in order, so the file is counted through once).
+  SourcePosition PositionAt(std::size_t offset) {
+    for (; counted_ < offset; ++counted_) {
+      if (text_[counted_] == '\n') {
+        if (line_ < std::numeric_limits<int>::max()) ++line_;
+        line_start_ = counted_ + 1;
+      }
+    }
+    const std::size_t column = offset - line_start_ + 1;
+    return {file_, line_,
+            static_cast<int>(std::min<std::size_t>(column, std::numeric_limits<int>::max()))};
+  }
+
+  std::string_view text_;
+  std::string file_;
+  Reader reader_;
+  std::optional<CaseInput> single_;
+  bool in_array_ = false;
+  std::size_t next_ = 0;  ///< offset of the next element of "cases"
+  std::size_t index_ = 0;
+  std::size_t counted_ = 0, line_start_ = 0;
+  int line_ = 1;
+};
+
+bool IsJsonText(std::string_view text) {
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  return first != std::string_view::npos && text[first] == '{';
+}
+
+// The cases of a deck or a JSON case file, chosen by content; every call
+// under GuardReader.
+class AnyCaseReader {
+ public:
+  AnyCaseReader(std::string_view text, const std::string& file) : file_(file) {
+    GuardReader(file_, [&] {
+      if (IsJsonText(text))
+        json_.emplace(text, file);
+      else
+        deck_.emplace(text, file);
+      return 0;
+    });
+  }
+  bool Next(CaseRecord& out) {
+    return GuardReader(file_, [&] { return json_ ? json_->Next(out) : deck_->Next(out); });
+  }
+  bool has_errors() const { return json_ ? json_->has_errors() : deck_->has_errors(); }
+  std::vector<Diagnostic> Finish() {
+    return GuardReader(file_, [&] { return json_ ? json_->Finish() : deck_->Finish(); });
+  }
+
+ private:
+  std::string file_;
+  std::optional<JsonCaseReader> json_;
+  std::optional<DeckCaseReader> deck_;
+};
+
+JsonCases ReadJsonCasesUnguarded(std::string_view text, const std::string& file) {
+  JsonCaseReader reader(text, file);
+  JsonCases result;
+  CaseRecord record;
+  while (reader.Next(record)) result.cases.push_back(std::move(record.input));
+  result.warnings = reader.Finish();
   return result;
 }
 
@@ -321,8 +509,7 @@ std::vector<CaseInput> ReadCasesFile(const std::filesystem::path& path,
                                      std::vector<Diagnostic>* warnings, std::vector<IosCard>* ios,
                                      std::uintmax_t max_bytes) {
   const std::string text = ReadTextFile(path, max_bytes);
-  const size_t first = text.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && text[first] == '{') {
+  if (IsJsonText(text)) {
     JsonCases cases = ReadJsonCases(text, path.string());
     if (warnings) *warnings = std::move(cases.warnings);
     if (ios) {
@@ -337,6 +524,91 @@ std::vector<CaseInput> ReadCasesFile(const std::filesystem::path& path,
   if (warnings) *warnings = std::move(deck.warnings);
   if (ios) *ios = deck.ios;
   return std::move(deck.cases);
+}
+
+CaseFile::CaseFile(const std::filesystem::path& path, std::uintmax_t max_bytes)
+    : text_(ReadTextFile(path, max_bytes)), file_(path.string()) {
+  Check();
+}
+
+CaseFile::CaseFile(std::string text, std::string file)
+    : text_(std::move(text)), file_(std::move(file)) {
+  Check();
+}
+
+void CaseFile::Check() {
+  AnyCaseReader reader(text_, file_);
+  CaseRecord record;
+  while (reader.Next(record)) {
+    if (case_count_++ == 0) first_ = record;
+  }
+  warnings_ = reader.Finish();
+}
+
+void CaseFile::ForEach(const std::function<bool(std::size_t, const CaseRecord&)>& visit) const {
+  if (case_count_ == 1) {
+    visit(0, first_);
+    return;
+  }
+  // Checked by the constructor: this reading finds no error.
+  AnyCaseReader reader(text_, file_);
+  CaseRecord record;
+  for (std::size_t index = 0; reader.Next(record); ++index) {
+    if (!visit(index, record)) return;
+  }
+}
+
+std::optional<CaseInput> ReadCaseOfFile(const std::filesystem::path& path, std::size_t number,
+                                        std::size_t* case_count, std::uintmax_t max_bytes) {
+  const std::string text = ReadTextFile(path, max_bytes);
+  AnyCaseReader reader(text, path.string());
+  CaseRecord record;
+  std::size_t read = 0;
+  while (reader.Next(record)) {
+    if (++read == number) {
+      // The cases after it are not read: their errors are not this case's.
+      if (reader.has_errors()) reader.Finish();  // throws them
+      return std::move(record.input);
+    }
+  }
+  reader.Finish();  // the errors of a file of fewer cases
+  if (case_count) *case_count = read;
+  return std::nullopt;
+}
+
+std::string IndentNested(std::string_view dumped, int levels) {
+  const std::string indent(static_cast<std::size_t>(2 * levels), ' ');
+  std::string out;
+  out.reserve(dumped.size() + dumped.size() / 8);
+  for (char c : dumped) {
+    out += c;
+    if (c == '\n') out += indent;
+  }
+  return out;
+}
+
+CasesJsonWriter::CasesJsonWriter(std::ostream& out, std::size_t case_count)
+    : out_(out), case_count_(case_count) {}
+
+void CasesJsonWriter::Write(const CaseInput& input) {
+  // CasesToJson: one case is the object itself, several {"cases": [...]}.
+  if (case_count_ == 1) {
+    out_ << CaseToJson(input).dump(2);
+  } else {
+    out_ << (written_ == 0 ? "{\n  \"cases\": [\n    " : ",\n    ")
+         << IndentNested(CaseToJson(input).dump(2), 2);
+  }
+  ++written_;
+}
+
+void CasesJsonWriter::Finish() {
+  if (case_count_ == 1) {
+    out_ << '\n';
+  } else if (written_ == 0) {
+    out_ << "{\n  \"cases\": []\n}\n";
+  } else {
+    out_ << "\n  ]\n}\n";
+  }
 }
 
 }  // namespace sssp::input

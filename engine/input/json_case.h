@@ -9,8 +9,12 @@
 // {"cases": [...]} for several. Described by schemas/case.schema.json.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +44,67 @@ struct JsonCases {
 JsonCases ReadJsonCases(std::string_view text, const std::string& file);
 JsonCases ReadJsonCaseFile(const std::filesystem::path& path,
                            std::uintmax_t max_bytes = kDefaultMaxFileBytes);
+
+/// The cases of a deck or JSON case file, read one at a time, so that a file
+/// of any number of cases is read in the memory of one or two (a deck's
+/// reader holds the case the next one starts from; a multi-case JSON file is
+/// parsed a case at a time). Construction reads the file and checks every
+/// case in it, keeping only the first: it throws InputError with every error
+/// found, as ReadCasesFile does, so that nothing is written for a file that
+/// does not read. ForEach reads the cases again and hands each on.
+class CaseFile {
+ public:
+  explicit CaseFile(const std::filesystem::path& path,
+                    std::uintmax_t max_bytes = kDefaultMaxFileBytes);
+  /// A file's text already read (named `file` in messages).
+  CaseFile(std::string text, std::string file);
+
+  std::size_t case_count() const { return case_count_; }
+  const std::vector<Diagnostic>& warnings() const { return warnings_; }
+  /// Hands each case in order to `visit` (its zero-based index and the
+  /// case); stops when `visit` returns false.
+  void ForEach(const std::function<bool(std::size_t, const CaseRecord&)>& visit) const;
+
+ private:
+  void Check();
+
+  std::string text_;
+  std::string file_;
+  std::size_t case_count_ = 0;
+  std::vector<Diagnostic> warnings_;
+  CaseRecord first_;  ///< a file of one case is not read twice
+};
+
+/// Reads a deck or JSON case file only as far as its case `number`
+/// (one-based) and returns it: what a study whose base is one case of a file
+/// needs. Throws InputError for the errors of the cases up to it (a JSON file
+/// must also be well-formed as a whole). Returns nullopt when the file holds
+/// fewer cases, with their number in `*case_count`.
+std::optional<model::CaseInput> ReadCaseOfFile(const std::filesystem::path& path,
+                                               std::size_t number, std::size_t* case_count,
+                                               std::uintmax_t max_bytes = kDefaultMaxFileBytes);
+
+/// Writes cases to `out` one at a time, byte for byte as
+/// `CasesToJson(cases).dump(2) + "\n"`: `case_count`, known beforehand, says
+/// whether the file is one case object or {"cases": [...]}.
+class CasesJsonWriter {
+ public:
+  CasesJsonWriter(std::ostream& out, std::size_t case_count);
+  void Write(const model::CaseInput& input);
+  /// After the last case.
+  void Finish();
+
+ private:
+  std::ostream& out_;
+  std::size_t case_count_;
+  std::size_t written_ = 0;
+};
+
+/// A value's `dump(2)` as it reads nested `levels` deep in a document dumped
+/// with indent 2: every line after the first indented 2 * levels more (a
+/// dump holds no newline but those between its lines). What lets a writer
+/// give a long array one element at a time, byte for byte as one dump.
+std::string IndentNested(std::string_view dumped, int levels);
 
 /// Reads a deck or a JSON case file, chosen by content (a JSON file starts with '{').
 /// `ios` (when given) receives each case's IOS card as the deck holds it; a

@@ -1,17 +1,23 @@
 #include "engine/input/json_positions.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace sssp::input {
 
 SourcePosition PositionOfOffset(std::string_view text, std::size_t offset,
                                 const std::string& file) {
   SourcePosition at{file, 1, 1};
+  // Held at the largest int: a text of more lines (only past the default
+  // size limit) is positioned at its last countable line, never overflowed.
+  constexpr int kMost = std::numeric_limits<int>::max();
   for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
     if (text[i] == '\n') {
-      ++at.line;
+      if (at.line < kMost) ++at.line;
       at.column = 1;
-    } else {
+    } else if (at.column < kMost) {
       ++at.column;
     }
   }
@@ -24,17 +30,36 @@ JsonPositionIndex::JsonPositionIndex(std::string_view text, std::string file)
   ScanValue(pos, "");
 }
 
+JsonPositionIndex::JsonPositionIndex(std::string_view text, std::string file,
+                                     const std::string& prefix, SourcePosition origin)
+    : text_(text),
+      file_(std::move(file)),
+      origin_line_(std::max(origin.line, 1)),
+      origin_column_(std::max(origin.column, 1)) {
+  std::size_t pos = 0;
+  ScanValue(pos, prefix);
+}
+
+SourcePosition JsonPositionIndex::PositionOf(std::size_t offset) const {
+  SourcePosition at = PositionOfOffset(text_, offset, file_);
+  // On the value's first line, columns count from where the value starts.
+  const auto held = [](std::int64_t n) {
+    return static_cast<int>(std::min<std::int64_t>(n, std::numeric_limits<int>::max()));
+  };
+  if (at.line == 1) at.column = held(std::int64_t{at.column} + origin_column_ - 1);
+  at.line = held(std::int64_t{at.line} + origin_line_ - 1);
+  return at;
+}
+
 SourcePosition JsonPositionIndex::Locate(std::string_view pointer) const {
   std::string_view path = pointer;
   while (!path.empty()) {
-    if (auto it = offsets_.find(path); it != offsets_.end()) {
-      return PositionOfOffset(text_, it->second, file_);
-    }
+    if (auto it = offsets_.find(path); it != offsets_.end()) return PositionOf(it->second);
     const std::size_t slash = path.rfind('/');
     if (slash == std::string_view::npos) break;
     path = path.substr(0, slash);
   }
-  return PositionOfOffset(text_, 0, file_);
+  return PositionOf(0);
 }
 
 SourcePosition JsonPositionIndex::Locate(const std::vector<std::string>& keys) const {

@@ -22,6 +22,11 @@ SourcePosition PositionOfOffset(std::string_view text, std::size_t offset, const
 class JsonPositionIndex {
  public:
   JsonPositionIndex(std::string_view text, std::string file);
+  /// The index of one value of a larger document, read on its own (a case of
+  /// a multi-case file): `text` is the value, at JSON pointer `prefix` of the
+  /// document, and starts at line and column `origin` of its file.
+  JsonPositionIndex(std::string_view text, std::string file, const std::string& prefix,
+                    SourcePosition origin);
 
   /// The position of the deepest existing prefix of `pointer` (the start of
   /// the document when none exists).
@@ -38,8 +43,12 @@ class JsonPositionIndex {
   std::string ScanString(std::size_t& pos) const;
   void ScanValue(std::size_t& pos, const std::string& path);
 
+  SourcePosition PositionOf(std::size_t offset) const;
+
   std::string_view text_;
   std::string file_;
+  int origin_line_ = 1;
+  int origin_column_ = 1;
   std::map<std::string, std::size_t, std::less<>> offsets_;
 };
 

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <system_error>
 
 #include "engine/model/parameter_registry.h"
@@ -43,33 +44,31 @@ class Lexer {
  public:
   Lexer(CardReader& cards, int line, size_t column0)
       : cards_(cards), line_(line), column0_(column0) {
-    text_ = &cards_.Peek();
+    text_ = cards_.Peek();
   }
 
   Token Next() {
     for (;;) {
-      while (column0_ < text_->size() && IsSpace((*text_)[column0_])) ++column0_;
-      if (column0_ < text_->size()) break;
+      while (column0_ < text_.size() && IsSpace(text_[column0_])) ++column0_;
+      if (column0_ < text_.size()) break;
       // Next card: column 1 is unused (rule 1).
       cards_.Advance();
       if (cards_.AtEnd()) {
         Token eof;
         eof.kind = TokenKind::kEof;
         eof.line = line_;
-        eof.column = static_cast<int>(text_->size()) + 1;
+        eof.column = static_cast<int>(text_.size()) + 1;
         return eof;
       }
-      text_ = &cards_.Peek();
+      text_ = cards_.Peek();
       line_ = cards_.PeekLine();
       column0_ = 1;
-      if (!text_->empty() && !IsSpace((*text_)[0])) {
-        column_one_.push_back(cards_.Position(line_, 1));
-      }
+      if (!text_.empty() && !IsSpace(text_[0])) column_one_.push_back({line_, text_[0]});
     }
     Token token;
     token.line = line_;
     token.column = static_cast<int>(column0_) + 1;
-    const char c = (*text_)[column0_];
+    const char c = text_[column0_];
     switch (c) {
       case '(':
         token.kind = TokenKind::kLParen;
@@ -94,8 +93,7 @@ class Lexer {
       case '$':
         token.kind = TokenKind::kEnd;
         ++column0_;
-        if (text_->size() >= column0_ + 3 &&
-            model::UpperCase(text_->substr(column0_, 3)) == "END") {
+        if (text_.size() >= column0_ + 3 && model::UpperCase(text_.substr(column0_, 3)) == "END") {
           column0_ += 3;
         }
         return token;
@@ -104,9 +102,9 @@ class Lexer {
     }
     if (std::isalpha(static_cast<unsigned char>(c))) {
       size_t end = column0_;
-      while (end < text_->size() && std::isalnum(static_cast<unsigned char>((*text_)[end]))) ++end;
+      while (end < text_.size() && std::isalnum(static_cast<unsigned char>(text_[end]))) ++end;
       token.kind = TokenKind::kIdent;
-      token.text = model::UpperCase(text_->substr(column0_, end - column0_));
+      token.text = model::UpperCase(text_.substr(column0_, end - column0_));
       column0_ = end;
       return token;
     }
@@ -118,14 +116,18 @@ class Lexer {
   }
 
   // The data cards whose column 1 held text (rule 1 says it is not read).
-  const std::vector<SourcePosition>& column_one() const { return column_one_; }
+  struct ColumnOne {
+    int line = 0;
+    char text = ' ';  ///< what column 1 held
+  };
+  const std::vector<ColumnOne>& column_one() const { return column_one_; }
   int line() const { return line_; }
 
  private:
   static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
   Token LexNumber(Token& token) {
-    const std::string& t = *text_;
+    const std::string_view t = text_;
     size_t i = column0_;
     std::string digits;
     if (t[i] == '+' || t[i] == '-') digits += t[i++];
@@ -161,15 +163,16 @@ class Lexer {
     size_t end = i;
     while (!ok && end < t.size() && !IsSpace(t[end]) && !std::strchr(",$", t[end])) ++end;
     if (!ok) {
-      throw InputError({{Severity::kError, cards_.Position(token.line, token.column), "",
-                         "bad number '" + t.substr(column0_, std::max(end, i) - column0_) + "'"}});
+      throw InputError(
+          {{Severity::kError, cards_.Position(token.line, token.column), "",
+            "bad number '" + std::string(t.substr(column0_, std::max(end, i) - column0_)) + "'"}});
     }
     const char* first = digits.data() + (digits[0] == '+' ? 1 : 0);
     double value = 0.0;
     auto [ptr, ec] = std::from_chars(first, digits.data() + digits.size(), value);
     if (ec != std::errc() || !std::isfinite(value)) {
       throw InputError({{Severity::kError, cards_.Position(token.line, token.column), "",
-                         "bad number '" + t.substr(column0_, i - column0_) +
+                         "bad number '" + std::string(t.substr(column0_, i - column0_)) +
                              "' (outside the range of a double)"}});
     }
     (void)ptr;
@@ -182,10 +185,10 @@ class Lexer {
   }
 
   CardReader& cards_;
-  const std::string* text_ = nullptr;
+  std::string_view text_;
   int line_;
   size_t column0_;
-  std::vector<SourcePosition> column_one_;
+  std::vector<ColumnOne> column_one_;
 };
 
 [[noreturn]] void Fail(const SourcePosition& at, std::string parameter, std::string message) {
@@ -218,21 +221,49 @@ std::string Describe(const Token& token) {
 
 }  // namespace
 
-CardReader::CardReader(std::string_view text, std::string file) : file_(std::move(file)) {
-  size_t pos = 0;
-  while (pos < text.size()) {
-    size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string card(text.substr(pos, end - pos));
-    if (!card.empty() && card.back() == '\r') card.pop_back();
-    cards_.push_back(std::move(card));
-    pos = end + 1;
-  }
+CardReader::CardReader(std::string_view text, std::string file)
+    : text_(text), file_(std::move(file)) {
+  FindCard();
 }
 
-int CardReader::RemainingNonBlank() const {
-  int count = 0;
-  for (size_t i = next_; i < cards_.size(); ++i) count += IsBlank(cards_[i]) ? 0 : 1;
+void CardReader::FindCard() {
+  if (next_ >= text_.size()) {
+    card_ = {};
+    card_end_ = next_;
+    return;
+  }
+  std::size_t end = text_.find('\n', next_);
+  card_end_ = end == std::string_view::npos ? text_.size() : end + 1;
+  if (end == std::string_view::npos) end = text_.size();
+  card_ = text_.substr(next_, end - next_);
+  if (!card_.empty() && card_.back() == '\r') card_.remove_suffix(1);
+}
+
+void CardReader::Advance() {
+  if (AtEnd()) return;
+  // Line numbers are ints in every position; a file of more lines (only
+  // possible past the default size limit) is refused, not miscounted.
+  if (line_ == std::numeric_limits<int>::max()) {
+    throw InputError({{Severity::kError,
+                       {file_, 0, 0},
+                       "",
+                       "has more than " + GroupThousands(std::numeric_limits<int>::max()) +
+                           " lines; no deck is near that size"}});
+  }
+  next_ = card_end_;
+  ++line_;
+  FindCard();
+}
+
+std::int64_t CardReader::RemainingNonBlank() const {
+  std::int64_t count = 0;
+  std::size_t pos = next_;
+  while (pos < text_.size()) {
+    std::size_t end = text_.find('\n', pos);
+    if (end == std::string_view::npos) end = text_.size();
+    count += IsBlank(text_.substr(pos, end - pos)) ? 0 : 1;
+    pos = end + 1;
+  }
   return count;
 }
 
@@ -244,13 +275,13 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
          "end of file where $" + std::string(expected_name) + " (" + std::string(what) +
              ") was expected");
   }
-  const std::string& card = cards.Peek();
+  const std::string_view card = cards.Peek();
   const int line = cards.PeekLine();
   const size_t dollar = card.find_first_not_of(" \t");
   if (card[dollar] != '$') {
     Fail(cards.Position(line, static_cast<int>(dollar) + 1), "",
          "expected $" + std::string(expected_name) + " (" + std::string(what) + "), found '" +
-             card.substr(dollar, 20) + "'");
+             std::string(card.substr(dollar, 20)) + "'");
   }
   if (dollar != 1) {
     Fail(cards.Position(line, static_cast<int>(dollar) + 1), "",
@@ -329,7 +360,14 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
             Fail(where(number), assignment.name,
                  "a repeat count before '*' must be a positive whole number, found " + number.text);
           }
-          item.repeat = static_cast<int>(std::min(number.number, 1e6));
+          if (number.number > static_cast<double>(kMaxRepeatCount)) {
+            Fail(where(number), assignment.name,
+                 "the repeat count " + number.text + " is more than " +
+                     GroupThousands(static_cast<std::size_t>(kMaxRepeatCount)) +
+                     " (no array has anywhere near that many elements)");
+          }
+          // A whole number of at most 10 digits: the double holds it exactly.
+          item.repeat = static_cast<std::int64_t>(number.number);
           token = lexer.Next();
           if (token.kind == TokenKind::kNumber) {
             item.value = token.number;
@@ -342,31 +380,29 @@ NamelistBlock ReadNamelist(CardReader& cards, std::string_view expected_name,
         if (token.kind == TokenKind::kComma) token = lexer.Next();
       }
       if (assignment.items.empty()) {
-        Fail(where(token), assignment.name,
-             "expected a value after '=', found " + Describe(token));
+        Fail(where(token), assignment.name, "expected a value after '=', found " + Describe(token));
       }
       if (token.kind == TokenKind::kLParen || token.kind == TokenKind::kEquals ||
           token.kind == TokenKind::kRParen || token.kind == TokenKind::kStar) {
-        Fail(where(token), assignment.name,
-             "unexpected " + Describe(token) + " after the values");
+        Fail(where(token), assignment.name, "unexpected " + Describe(token) + " after the values");
       }
       block.assignments.push_back(std::move(assignment));
     }
   } catch (const InputError& error) {
     // Text in column 1 is not read (rule 1): say so where it explains the error.
     std::vector<Diagnostic> errors = error.errors();
-    for (const SourcePosition& at : lexer.column_one()) {
+    for (const Lexer::ColumnOne& at : lexer.column_one()) {
       if (at.line == errors.front().position.line) {
         errors.front().message += " (card column 1 is not read, manual §4 rule 1: '" +
-                                  std::string(1, cards.CardAt(at.line)[0]) + "' was skipped)";
+                                  std::string(1, at.text) + "' was skipped)";
       }
     }
     throw InputError(std::move(errors));
   }
-  for (const SourcePosition& at : lexer.column_one()) {
-    block.warnings.push_back({Severity::kWarning, at, "",
+  for (const Lexer::ColumnOne& at : lexer.column_one()) {
+    block.warnings.push_back({Severity::kWarning, cards.Position(at.line, 1), "",
                               "card column 1 is not read (manual §4 rule 1): '" +
-                                  std::string(1, cards.CardAt(at.line)[0]) + "' is skipped"});
+                                  std::string(1, at.text) + "' is skipped"});
   }
   // The rest of the terminator's card is not read (rule 6).
   cards.Advance();
@@ -429,11 +465,15 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
       if (!inside) continue;
       start = *spec->FlatIndex(a.subscripts);
     }
-    int count = 0;
-    for (const NamelistItem& item : a.items) count += item.repeat;
+    // Counted in 64 bits (an int overflowed after 2,148 items of 1000000*1.
+    // and let the fill write past the array), and held below a ceiling that
+    // no sum of counts of at most kMaxRepeatCount can step over.
+    constexpr std::int64_t kCountCeiling = std::numeric_limits<std::int64_t>::max() / 2;
+    std::int64_t count = 0;
+    for (const NamelistItem& item : a.items) count = std::min(count + item.repeat, kCountCeiling);
     const std::string first_name = spec->ElementName(start);
     if (start + count > spec->element_count()) {
-      int seen = 0;
+      std::int64_t seen = 0;
       CardPlace at = a.place;
       for (const NamelistItem& item : a.items) {
         if (start + seen + item.repeat > spec->element_count()) {
@@ -449,7 +489,7 @@ void ApplyNamelist(const NamelistBlock& block, Scope scope, model::ParameterSet&
     }
     int flat = start;
     for (const NamelistItem& item : a.items) {
-      for (int r = 0; r < item.repeat; ++r, ++flat) {
+      for (std::int64_t r = 0; r < item.repeat; ++r, ++flat) {
         if (!item.value) continue;
         const size_t slot = static_cast<size_t>(spec->offset + flat);
         // The element's name only where a message needs it.

@@ -10,6 +10,8 @@
 // The reader only parses; binding names to parameters is ApplyNamelist's job.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -21,27 +23,33 @@
 
 namespace sssp::input {
 
-/// The cards of one input file, read in order.
+/// The cards of one input file, read in order. The reader is a view of the
+/// file's text (which must outlive it): it keeps no copy of the cards, so a
+/// file of millions of blank lines costs nothing beyond its text.
 class CardReader {
  public:
   CardReader(std::string_view text, std::string file);
 
-  bool AtEnd() const { return next_ >= cards_.size(); }
-  /// The next card (whole line, column 1 included) and its one-based line number.
-  const std::string& Peek() const { return cards_[next_]; }
-  /// The card on a one-based line already read or about to be read.
-  const std::string& CardAt(int line) const { return cards_[static_cast<size_t>(line - 1)]; }
-  int PeekLine() const { return static_cast<int>(next_) + 1; }
-  void Advance() { ++next_; }
+  bool AtEnd() const { return next_ >= text_.size(); }
+  /// The next card (whole line, column 1 included, without its line end).
+  std::string_view Peek() const { return card_; }
+  /// The one-based line number of the next card.
+  int PeekLine() const { return line_; }
+  void Advance();
   const std::string& file() const { return file_; }
   SourcePosition Position(int line, int column) const { return {file_, line, column}; }
   /// Lines not yet read that hold anything but blanks.
-  int RemainingNonBlank() const;
+  std::int64_t RemainingNonBlank() const;
 
  private:
+  void FindCard();  // card_ from the line that starts at next_
+
+  std::string_view text_;
   std::string file_;
-  std::vector<std::string> cards_;
-  size_t next_ = 0;
+  std::size_t next_ = 0;      ///< offset of the next card's first byte
+  std::size_t card_end_ = 0;  ///< offset one past the next card's line end
+  std::string_view card_;
+  int line_ = 1;
 };
 
 /// A place on a card of the block's file: what a value and a name keep, so
@@ -52,9 +60,14 @@ struct CardPlace {
   int column = 0;  ///< one-based card column
 };
 
+/// The largest repeat count a card may give (`n*value`). No array has
+/// anywhere near this many elements; the bound keeps a count, and the sum of
+/// the counts of a value list (std::int64_t), far from overflowing.
+inline constexpr std::int64_t kMaxRepeatCount = 1'000'000'000;
+
 /// One value of a value list: `value`, `n*value`, or `n*` (n elements left unchanged).
 struct NamelistItem {
-  int repeat = 1;
+  std::int64_t repeat = 1;      ///< the count as written (at most kMaxRepeatCount)
   std::optional<double> value;  ///< nullopt: "n*" leaves the elements as they are
   CardPlace place;
 };
