@@ -1,6 +1,7 @@
 #include "engine/synthesis/case_evaluation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "engine/math/flags.h"
@@ -43,6 +44,19 @@ class EndRecorder final : public tr::FlightRecorder {
   double inertial_velocity_fps_ = 0, inertial_fpa_deg_ = 0, ideal_velocity_fps_ = 0;
 };
 
+using Clock = std::chrono::steady_clock;
+
+// The case's wall-clock deadline, read from the clock once per case; none
+// (max()) for max_wall_s <= 0, and for a limit past what the clock's
+// nanoseconds hold (about 292 years), which no case comes near.
+Clock::time_point Deadline(const CaseBudget& budget) {
+  constexpr double kLongestWallS = 1e9;
+  if (!(budget.max_wall_s > 0.0) || budget.max_wall_s >= kLongestWallS)
+    return Clock::time_point::max();
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(budget.max_wall_s));
+}
+
 // $DATA1 flown as given with its GIS blocks; the 1x1 solver starts from the
 // original's fallback slope (100), as `sssp trajectory` does.
 // A warm start seeds the GIS-iterated elements and the 1x1 slope from the base.
@@ -52,6 +66,7 @@ CaseResult EvaluateTrajectory(const model::CaseInput& input, const CaseBudget& b
   tr::FlightBudget flight_budget;
   flight_budget.max_steps = budget.max_integration_steps;
   flight_budget.max_derivative_evaluations = budget.max_rhs_evaluations;
+  flight_budget.deadline = Deadline(budget);
   const int fsec = math::FlagValue(input.synthesis.Get("FSEC"));
   EndRecorder end;
   const tr::IteratedFlightResult run = [&] {
@@ -90,6 +105,14 @@ CaseResult EvaluateTrajectory(const model::CaseInput& input, const CaseBudget& b
                            ? "budget_exceeded"
                            : std::string("flight_") + tr::FlightFailureName(flight.failure);
     out.message = flight.message;
+  }
+  // A GIS block whose trajectory the deadline stopped ends as a block
+  // failure: whatever failed once the deadline passed, failed for want of time.
+  if (!out.failure_code.empty() &&
+      (flight.failure == tr::FlightFailure::kWallTime ||
+       (flight_budget.has_deadline() && Clock::now() >= flight_budget.deadline))) {
+    out.failure_code = tr::FlightFailureName(tr::FlightFailure::kWallTime);
+    out.message = "the case's wall-clock budget (max_wall_s) was spent; " + out.message;
   }
   out.metrics.push_back({"sections_flown", static_cast<double>(flight.sections.size())});
   out.metrics.push_back({"final_section", static_cast<double>(end.section_)});
@@ -130,6 +153,7 @@ CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
   SynthesisBudget synthesis_budget;
   synthesis_budget.max_integration_steps = budget.max_integration_steps;
   synthesis_budget.max_rhs_evaluations = budget.max_rhs_evaluations;
+  synthesis_budget.deadline = Deadline(budget);
   const SynthesisResult r =
       Synthesize(input, synthesis_budget, nullptr, workspace, warm_start, converged_state);
   CaseResult out;

@@ -16,11 +16,17 @@ namespace sssp::synthesis {
 struct SynthesisWorkspace;  // engine/synthesis/synthesis.h
 
 /// Limits one case may spend, so that one pathological case cannot stall a
-/// study. A case that reaches a limit fails with code "budget_exceeded".
+/// study. A case that reaches the step or evaluation limit fails with code
+/// "budget_exceeded"; one that runs past its wall-clock seconds fails with
+/// "wall_time_exceeded".
 struct CaseBudget {
   std::int64_t max_integration_steps = 2'000'000;  ///< Kutta-Merson steps, all trajectories
   std::int64_t max_rhs_evaluations = 20'000'000;   ///< equations-of-motion evaluations
-  double max_wall_s = 0.0;  ///< wall-clock seconds; <= 0: no limit (the only non-deterministic one)
+  /// Wall-clock seconds from the case's start; <= 0: no limit. The only
+  /// non-deterministic limit (a slow machine may stop a case a fast one
+  /// finishes) and the only clock EvaluateCase reads: once at the start,
+  /// then every few integration steps, and only when it is set.
+  double max_wall_s = 0.0;
 };
 
 /// What is evaluated.

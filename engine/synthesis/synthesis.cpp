@@ -489,8 +489,23 @@ bool BudgetLeft(const Run& run, tr::FlightBudget* flight_budget) {
   flight_budget->max_steps = run.budget.max_integration_steps - run.result.integration_steps;
   flight_budget->max_derivative_evaluations =
       run.budget.max_rhs_evaluations - run.result.rhs_evaluations;
+  flight_budget->deadline = run.budget.deadline;
   return flight_budget->max_steps > 0 && flight_budget->max_derivative_evaluations > 0;
 }
+
+// The wall-clock budget is spent (reads the clock only when there is one).
+bool DeadlinePassed(const Run& run) {
+  return run.budget.deadline != std::chrono::steady_clock::time_point::max() &&
+         std::chrono::steady_clock::now() >= run.budget.deadline;
+}
+
+// A flight that failed on, or after, the case's deadline failed for want of
+// time: a GIS block stopped by it reports its own end, not the deadline.
+bool OutOfTime(const Run& run, const tr::IteratedFlightResult& flight) {
+  return flight.flight.failure == tr::FlightFailure::kWallTime || DeadlinePassed(run);
+}
+
+constexpr const char* kWallTimeSpent = "the case's wall-clock budget (max_wall_s) was spent";
 
 void Account(Run& run, const tr::IteratedFlightResult& flight, PassRecord* record) {
   run.result.rhs_evaluations += flight.flight.derivative_evaluations;
@@ -545,6 +560,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   if (!BudgetLeft(run, &flight_budget)) {
     return Fail(run, SynthesisFailure::kBudget, "the case's step or evaluation budget was spent");
   }
+  if (DeadlinePassed(run)) return Fail(run, SynthesisFailure::kWallTime, kWallTimeSpent);
   tr::IterationOptions options;
   options.initial_slope = run.predictor.slope;
   options.solids = run.opt.solids;
@@ -561,6 +577,8 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
     const bool budget = flight.flight.failure == tr::FlightFailure::kBudget ||
                         run.result.rhs_evaluations >= run.budget.max_rhs_evaluations ||
                         run.result.integration_steps >= run.budget.max_integration_steps;
+    if (OutOfTime(run, flight))
+      return Fail(run, SynthesisFailure::kWallTime, std::string("ascent: ") + kWallTimeSpent);
     return Fail(run,
                 budget                      ? SynthesisFailure::kBudget
                 : WentSubterranean(flight) ? SynthesisFailure::kSubterranean
@@ -613,6 +631,7 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   if (!BudgetLeft(run, &flight_budget)) {
     return Fail(run, SynthesisFailure::kBudget, "the case's step or evaluation budget was spent");
   }
+  if (DeadlinePassed(run)) return Fail(run, SynthesisFailure::kWallTime, kWallTimeSpent);
   if (!run.staging_start) {
     return Fail(run, SynthesisFailure::kReturnFlight,
                 "booster return: the ascent has no staging state");
@@ -625,6 +644,10 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   Account(run, flight, nullptr);
   const std::string problem = FlightProblem(flight);
   if (!problem.empty()) {
+    if (OutOfTime(run, flight)) {
+      return Fail(run, SynthesisFailure::kWallTime,
+                  std::string("booster return: ") + kWallTimeSpent);
+    }
     return Fail(run,
                 WentSubterranean(flight) ? SynthesisFailure::kSubterranean
                                          : SynthesisFailure::kReturnFlight,
@@ -813,6 +836,8 @@ const char* SynthesisFailureName(SynthesisFailure failure) {
       return "synthesis_not_converged";
     case SynthesisFailure::kBudget:
       return "budget_exceeded";
+    case SynthesisFailure::kWallTime:
+      return "wall_time_exceeded";
     case SynthesisFailure::kSubterranean:
       return "subterranean_flight";
   }

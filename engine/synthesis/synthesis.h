@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -32,7 +33,9 @@ enum class SynthesisFailure {
   kReturnFlight,    ///< the integrated booster return (FLYBCK 5) failed
   kNotConverged,    ///< SYNIT passes without |mu_W - mu_G| / mu_G < TOLMU
   kBudget,          ///< the case's step or evaluation budget was spent
-  kSubterranean,    ///< a trajectory went below -10,000 ft (GTSM: "VEHICLE ATTEMPTED SUBTERRANEAN FLIGHT")
+  kWallTime,        ///< the case's wall-clock deadline passed (SynthesisBudget::deadline)
+  kSubterranean,    ///< a trajectory went below -10,000 ft (GTSM: "VEHICLE ATTEMPTED SUBTERRANEAN
+                    ///< FLIGHT")
 };
 const char* SynthesisFailureName(SynthesisFailure failure);  ///< e.g. "synthesis_not_converged"
 
@@ -143,6 +146,10 @@ struct SynthesisResult {
 struct SynthesisBudget {
   std::int64_t max_integration_steps = 2'000'000;
   std::int64_t max_rhs_evaluations = 20'000'000;
+  /// When the case must stop; max(), the default, is none (no clock is read).
+  /// Checked before every flight and every few steps inside it
+  /// (trajectory::FlightBudget::deadline).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// What one worker keeps from one case to the next: the trajectory inputs of

@@ -32,6 +32,8 @@ const char* FlightFailureName(FlightFailure failure) {
       return "subterranean";
     case FlightFailure::kBudget:
       return "budget_exceeded";
+    case FlightFailure::kWallTime:
+      return "wall_time_exceeded";
   }
   return "unknown";
 }
@@ -167,11 +169,15 @@ SectionResult FlySectionSteps(const SectionSettings& settings, FlightModel& mode
   State start_derivative;  // k0 at the start point while correcting
   State end_derivative;
   State candidate;
-  for (;;) {
+  for (int step_count = 0;; ++step_count) {
     const IntegratorStatistics& stats = integrator.statistics();
     if (stats.steps_taken >= budget.max_steps ||
         stats.derivative_evaluations >= budget.max_derivative_evaluations) {
       return abort(FlightFailure::kBudget, "the case's budget of steps or evaluations is spent");
+    }
+    if (budget.has_deadline() && step_count % kDeadlineCheckSteps == 0 &&
+        std::chrono::steady_clock::now() >= budget.deadline) {
+      return abort(FlightFailure::kWallTime, "the case's wall-clock budget is spent");
     }
     // A step under the step control, or, while landing on STGV, a re-step of the
     // corrected size from the same start with no tolerance judgement (INTGRT 3754).

@@ -7,6 +7,7 @@
 // docs/sections.md.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -86,6 +87,7 @@ enum class FlightFailure {
   kTableOutOfRange,   ///< a table argument outside its table at the end of a step
   kSubterranean,      ///< altitude at or below -10,000 ft
   kBudget,            ///< the case's step or evaluation budget was spent
+  kWallTime,          ///< the case's wall-clock deadline passed (FlightBudget::deadline)
 };
 const char* FlightFailureName(FlightFailure failure);  ///< stable code, e.g. "table_out_of_range"
 
@@ -93,7 +95,17 @@ const char* FlightFailureName(FlightFailure failure);  ///< stable code, e.g. "t
 struct FlightBudget {
   std::int64_t max_steps = 2'000'000;
   std::int64_t max_derivative_evaluations = 20'000'000;
+  /// When the case must stop (the wall-clock budget); the default, max(), is
+  /// none and reads no clock. The one input that makes a flight depend on
+  /// more than its arguments: the clock is read every kDeadlineCheckSteps
+  /// steps, and a flight past it fails with kWallTime.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  bool has_deadline() const { return deadline != std::chrono::steady_clock::time_point::max(); }
 };
+/// Steps between two readings of the clock against FlightBudget::deadline: a
+/// step is several equations-of-motion evaluations, each far dearer than a
+/// reading, so a case overruns its deadline by a few steps at most.
+inline constexpr int kDeadlineCheckSteps = 8;
 
 struct SectionResult {
   int number = 0;  ///< K

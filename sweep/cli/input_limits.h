@@ -9,8 +9,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <iostream>
+#include <limits>
 
 #include "engine/input/deck.h"
+#include "sweep/cli/number_option.h"
 #include "sweep/study/study.h"
 
 namespace sssp::cli {
@@ -28,7 +30,7 @@ class InputLimits {
   void AddStudyOptions(CLI::App* command) {
     AddFileOption(command);
     command->add_option("--max-cases", max_cases_, "Most cases a study may have (default 10000000)")
-        ->check(CLI::PositiveNumber);
+        ->check(IntegerRange(1, std::numeric_limits<long long>::max()));
   }
   std::uintmax_t max_file_bytes() const { return max_file_mib_ << 20; }
   sweep::StudyLimits study() const { return {max_file_bytes(), max_cases_}; }

@@ -113,11 +113,17 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
   bool exhausted = false;
   const std::int64_t already_before = store.already_stored();
   const std::int64_t committed_before = store.committed_cases();
+  // A recorded run claims every pending case, those an --extend in another
+  // process registers while it goes too: the progress counts them.
+  const std::int64_t last_index = writer_id > 0 ? store.LastCaseIndex(study_id) : -1;
 
   // The writer: the only thread that touches the connection during the run.
   // Counts are of committed cases: what a resume will not evaluate again.
   std::thread writer([&] {
-    ProgressLine progress(options, summary.to_run);
+    ProgressLine progress(options, summary.to_run, [&]() -> std::int64_t {
+      return writer_id > 0 ? summary.to_run + store.CasesAfter(study_id, last_index)
+                           : summary.to_run;
+    });
     std::deque<CaseOutcome> batch;
     // Outcomes wait here, not in an open transaction, so that the write lock
     // is held only while a batch is written: another run on the same study

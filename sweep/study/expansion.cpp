@@ -1,5 +1,6 @@
 #include "sweep/study/expansion.h"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_set>
 
@@ -55,44 +56,88 @@ Expansion::Expansion(const Study& study) : study_(study), identify_(study.base) 
   switch (study.design.type) {
     case DesignType::kGrid:
       size_ = 1;
-      for (const Variable& v : vars) {
-        levels_.push_back(v.Levels());
-        size_ *= static_cast<std::int64_t>(levels_.back().size());
-      }
+      for (const Variable& v : vars) size_ *= static_cast<std::int64_t>(v.LevelCount());
       break;
     case DesignType::kZip:
-      for (const Variable& v : vars) levels_.push_back(v.Levels());
-      size_ = levels_.empty() ? 0 : static_cast<std::int64_t>(levels_.front().size());
+      size_ = vars.empty() ? 0 : static_cast<std::int64_t>(vars.front().LevelCount());
       break;
     case DesignType::kOneAtATime:
       size_ = 1 + 2 * static_cast<std::int64_t>(vars.size());
       break;
     case DesignType::kLatinHypercube:
-      unit_points_ = LatinHypercube(study.design.samples, static_cast<int>(vars.size()),
-                                    study.design.seed);
-      size_ = static_cast<std::int64_t>(unit_points_.size());
+      latin_hypercube_.emplace(study.design.samples, static_cast<int>(vars.size()),
+                               study.design.seed);
+      size_ = study.design.samples;
       break;
     case DesignType::kSobol:
       size_ = study.design.samples;
       sobol_.emplace(static_cast<int>(vars.size()));
       sobol_shift_ = SobolShift(static_cast<int>(vars.size()), study.design.seed);
       break;
-    case DesignType::kSaltelli: {
-      saltelli_rows_ = SaltelliRows(study.design.samples, static_cast<int>(vars.size()),
-                                    study.design.seed);
-      size_ = static_cast<std::int64_t>(saltelli_rows_.size());
-      // The A/B/A_B^i groups need every row to be its own case.
-      std::unordered_set<std::string> seen;
-      for (std::int64_t i = 0; i < size_; ++i) {
-        if (!seen.insert(At(i).identity).second) {
-          throw input::InputError({{input::Severity::kError, {study.file.string(), 0, 0}, "",
-                                    "saltelli design: two of its rows give the same case, which "
-                                    "breaks the A/B/A_B^i groups; choose another seed "
-                                    "(at /design/seed)"}});
-        }
-      }
+    case DesignType::kSaltelli:
+      saltelli_.emplace(study.design.samples, static_cast<int>(vars.size()), study.design.seed);
+      size_ = saltelli_->size();
+      CheckSaltelliRowsDistinct();
       break;
+  }
+}
+
+void Expansion::CheckSaltelliRowsDistinct() const {
+  // The A/B/A_B^i groups need every row to be its own case. A case is the
+  // base with each variable's parameter value written over its targets
+  // (which no two variables share), so two rows are one case exactly when
+  // their parameter values agree bit for bit: sort a digest of those per
+  // row, and compare the rows of an equal pair in full.
+  const size_t nv = study_.variables.size();
+  auto parameter_bits = [&](std::int64_t index) {
+    const SaltelliRow row = saltelli_->Row(index);
+    std::vector<std::uint64_t> bits(nv);
+    for (size_t k = 0; k < nv; ++k) {
+      const Variable& v = study_.variables[k];
+      const double parameter = v.ParameterValue(v.AtUnit(row.unit[k]));
+      std::memcpy(&bits[k], &parameter, sizeof parameter);
     }
+    return bits;
+  };
+  auto digest = [&](std::int64_t index) {
+    const std::vector<std::uint64_t> bits = parameter_bits(index);
+    return Fnv1a64(std::string_view(reinterpret_cast<const char*>(bits.data()),
+                                    bits.size() * sizeof(std::uint64_t)));
+  };
+  std::vector<std::uint64_t> digests(static_cast<size_t>(size_));  // 8 bytes a row, for now
+  for (std::int64_t i = 0; i < size_; ++i) digests[static_cast<size_t>(i)] = digest(i);
+  std::sort(digests.begin(), digests.end());
+  std::vector<std::uint64_t> repeated;
+  for (size_t i = 1; i < digests.size(); ++i) {
+    if (digests[i] == digests[i - 1] && (repeated.empty() || repeated.back() != digests[i]))
+      repeated.push_back(digests[i]);
+  }
+  digests = {};
+  if (repeated.empty()) return;
+  // Rows whose digests agree (rare): compare them in full.
+  std::vector<std::pair<std::uint64_t, std::int64_t>> candidates;
+  for (std::int64_t i = 0; i < size_; ++i) {
+    const std::uint64_t d = digest(i);
+    if (std::binary_search(repeated.begin(), repeated.end(), d)) candidates.push_back({d, i});
+  }
+  std::sort(candidates.begin(), candidates.end());
+  bool coincide = false;
+  for (size_t i = 0; i < candidates.size() && !coincide; ++i) {
+    for (size_t k = i + 1; k < candidates.size() && candidates[k].first == candidates[i].first;
+         ++k) {
+      if (parameter_bits(candidates[i].second) == parameter_bits(candidates[k].second)) {
+        coincide = true;
+        break;
+      }
+    }
+  }
+  if (coincide) {
+    throw input::InputError({{input::Severity::kError,
+                              {study_.file.string(), 0, 0},
+                              "",
+                              "saltelli design: two of its rows give the same case, which "
+                              "breaks the A/B/A_B^i groups; choose another seed "
+                              "(at /design/seed)"}});
   }
 }
 
@@ -106,14 +151,14 @@ StudyCase Expansion::At(std::int64_t index) const {
     case DesignType::kGrid: {
       std::int64_t rest = index;
       for (size_t k = nv; k-- > 0;) {  // the last variable varies fastest
-        const auto n = static_cast<std::int64_t>(levels_[k].size());
-        c.values[k] = levels_[k][static_cast<size_t>(rest % n)];
+        const auto n = static_cast<std::int64_t>(vars[k].LevelCount());
+        c.values[k] = vars[k].LevelAt(static_cast<size_t>(rest % n));
         rest /= n;
       }
       break;
     }
     case DesignType::kZip:
-      for (size_t k = 0; k < nv; ++k) c.values[k] = levels_[k][static_cast<size_t>(index)];
+      for (size_t k = 0; k < nv; ++k) c.values[k] = vars[k].LevelAt(static_cast<size_t>(index));
       break;
     case DesignType::kOneAtATime: {
       for (size_t k = 0; k < nv; ++k) c.values[k] = vars[k].base_value;
@@ -129,8 +174,10 @@ StudyCase Expansion::At(std::int64_t index) const {
       break;
     }
     case DesignType::kLatinHypercube:
-      for (size_t k = 0; k < nv; ++k)
-        c.values[k] = vars[k].AtUnit(unit_points_[static_cast<size_t>(index)][k]);
+      for (size_t k = 0; k < nv; ++k) {
+        c.values[k] =
+            vars[k].AtUnit(latin_hypercube_->Unit(static_cast<int>(index), static_cast<int>(k)));
+      }
       break;
     case DesignType::kSobol: {
       const std::vector<double> u = sobol_->Point(static_cast<std::uint32_t>(index), sobol_shift_);
@@ -138,7 +185,7 @@ StudyCase Expansion::At(std::int64_t index) const {
       break;
     }
     case DesignType::kSaltelli: {
-      const SaltelliRow& row = saltelli_rows_[static_cast<size_t>(index)];
+      const SaltelliRow row = saltelli_->Row(index);
       for (size_t k = 0; k < nv; ++k) c.values[k] = vars[k].AtUnit(row.unit[k]);
       c.role = row.matrix == SaltelliRow::Matrix::kA   ? CaseRole::kSampleA
                : row.matrix == SaltelliRow::Matrix::kB ? CaseRole::kSampleB

@@ -1,9 +1,10 @@
 // Study -> cases: the design places every variable, each case's inputs are
 // resolved from the base, and its identity (sweep/identity) is computed.
 // Expansion is lazy: case N is resolved when someone asks for it, so memory
-// does not grow with the study (a Latin hypercube keeps its unit points,
-// 8 bytes per case and variable). Cases with the same identity collapse to
-// the first. The order is the design's, independent of any later scheduling.
+// does not grow with the study's points (a Latin hypercube keeps its strata
+// permutations, 4 bytes per sample and variable, at most 100 MB; a saltelli
+// design checks its rows are distinct with 8 bytes per row, for a moment). Cases with the same
+// identity collapse to the first. The order is the design's, independent of any later scheduling.
 #pragma once
 
 #include <cstdint>
@@ -48,11 +49,13 @@ class Expansion {
 
  private:
   const Study& study_;
+  /// Throws input::InputError when two rows of the saltelli design are one case.
+  void CheckSaltelliRowsDistinct() const;
+
   CaseIdentifier identify_;  ///< identities, written again only where a case differs from the base
   std::int64_t size_ = 0;
-  std::vector<std::vector<double>> levels_;       ///< grid and zip
-  std::vector<std::vector<double>> unit_points_;  ///< Latin hypercube
-  std::vector<SaltelliRow> saltelli_rows_;        ///< saltelli
+  std::optional<LatinHypercubeDesign> latin_hypercube_;
+  std::optional<SaltelliDesign> saltelli_;
   std::optional<SobolSequence> sobol_;
   std::vector<std::uint32_t> sobol_shift_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <span>
 #include <stdexcept>
 
 namespace sssp::sweep {
@@ -36,7 +37,7 @@ constexpr DirectionRow kJoeKuo[SobolSequence::kMaxDimensions - 1] = {
 }  // namespace
 
 std::uint64_t SplitMix64::Next() {
-  std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+  std::uint64_t z = (state_ += kGamma);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
@@ -98,43 +99,81 @@ std::vector<std::uint32_t> SobolShift(int dimensions, std::uint64_t seed) {
   return shift;
 }
 
-std::vector<SaltelliRow> SaltelliRows(int samples, int dimensions, std::uint64_t seed) {
-  if (dimensions < 1 || 2 * dimensions > SobolSequence::kMaxDimensions) {
-    throw std::invalid_argument("SaltelliRows: 1 to 8 variables");
-  }
-  const SobolSequence sobol(2 * dimensions);
-  std::vector<std::uint32_t> shift(2 * dimensions);
+SaltelliDesign::SaltelliDesign(int samples, int dimensions, std::uint64_t seed)
+    : samples_(samples),
+      dimensions_(dimensions),
+      sobol_(dimensions >= 1 && 2 * dimensions <= SobolSequence::kMaxDimensions
+                 ? 2 * dimensions
+                 : throw std::invalid_argument("SaltelliDesign: 1 to 8 variables")),
+      shift_(2 * dimensions) {
   SplitMix64 rng(seed);
-  for (std::uint32_t& s : shift) s = static_cast<std::uint32_t>(rng.Next() >> 32);
-  std::vector<SaltelliRow> rows;
-  rows.reserve(static_cast<size_t>(samples) * (dimensions + 2));
-  for (int j = 0; j < samples; ++j) {
-    const std::vector<double> u = sobol.Point(static_cast<std::uint32_t>(j) + 1, shift);
-    const std::vector<double> a(u.begin(), u.begin() + dimensions);
-    const std::vector<double> b(u.begin() + dimensions, u.end());
-    rows.push_back({SaltelliRow::Matrix::kA, j, -1, a});
-    rows.push_back({SaltelliRow::Matrix::kB, j, -1, b});
-    for (int i = 0; i < dimensions; ++i) {
-      SaltelliRow ab{SaltelliRow::Matrix::kAB, j, i, a};
-      ab.unit[i] = b[i];
-      rows.push_back(std::move(ab));
-    }
+  for (std::uint32_t& s : shift_) s = static_cast<std::uint32_t>(rng.Next() >> 32);
+}
+
+SaltelliRow SaltelliDesign::Row(std::int64_t index) const {
+  const int group = dimensions_ + 2;
+  const int j = static_cast<int>(index / group);
+  const int within = static_cast<int>(index % group);
+  const std::vector<double> u = sobol_.Point(static_cast<std::uint32_t>(j) + 1, shift_);
+  SaltelliRow row;
+  row.sample = j;
+  if (within == 1) {
+    row.matrix = SaltelliRow::Matrix::kB;
+    row.unit.assign(u.begin() + dimensions_, u.end());
+    return row;
   }
+  row.unit.assign(u.begin(), u.begin() + dimensions_);
+  if (within >= 2) {
+    row.matrix = SaltelliRow::Matrix::kAB;
+    row.variable = within - 2;
+    row.unit[row.variable] = u[dimensions_ + row.variable];
+  }
+  return row;
+}
+
+std::vector<SaltelliRow> SaltelliRows(int samples, int dimensions, std::uint64_t seed) {
+  const SaltelliDesign design(samples, dimensions, seed);
+  std::vector<SaltelliRow> rows;
+  rows.reserve(static_cast<size_t>(design.size()));
+  for (std::int64_t r = 0; r < design.size(); ++r) rows.push_back(design.Row(r));
   return rows;
 }
 
-std::vector<std::vector<double>> LatinHypercube(int samples, int dimensions, std::uint64_t seed) {
-  std::vector<std::vector<double>> points(samples, std::vector<double>(dimensions));
+LatinHypercubeDesign::LatinHypercubeDesign(int samples, int dimensions, std::uint64_t seed)
+    : samples_(samples) {
+  if (samples < 0 || dimensions < 0 ||
+      static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(dimensions) > kMaxStrata) {
+    throw std::invalid_argument("LatinHypercubeDesign: more than kMaxStrata samples x dimensions");
+  }
+  strata_.resize(static_cast<size_t>(samples) * static_cast<size_t>(dimensions));
+  jitter_state_.resize(static_cast<size_t>(dimensions));
+  // The same draws, in the same order, as the design has always made: per
+  // dimension its Fisher-Yates shuffle, then one jitter per sample (skipped
+  // here, drawn again by Unit).
   SplitMix64 rng(seed);
-  std::vector<int> strata(samples);
   for (int d = 0; d < dimensions; ++d) {
-    std::iota(strata.begin(), strata.end(), 0);
+    const auto strata = std::span(strata_).subspan(static_cast<size_t>(d) * samples, samples);
+    std::iota(strata.begin(), strata.end(), std::uint32_t{0});
     for (int i = samples - 1; i > 0; --i) {
       std::swap(strata[i], strata[rng.NextBelow(static_cast<std::uint64_t>(i) + 1)]);
     }
-    for (int i = 0; i < samples; ++i) {
-      points[i][d] = (strata[i] + rng.NextUnit()) / samples;
-    }
+    jitter_state_[d] = rng.state();
+    rng = SplitMix64(rng.state() + static_cast<std::uint64_t>(samples) * SplitMix64::kGamma);
+  }
+}
+
+double LatinHypercubeDesign::Unit(int sample, int dimension) const {
+  SplitMix64 jitter(jitter_state_[dimension] +
+                    static_cast<std::uint64_t>(sample) * SplitMix64::kGamma);
+  const std::uint32_t stratum = strata_[static_cast<size_t>(dimension) * samples_ + sample];
+  return (static_cast<int>(stratum) + jitter.NextUnit()) / samples_;
+}
+
+std::vector<std::vector<double>> LatinHypercube(int samples, int dimensions, std::uint64_t seed) {
+  const LatinHypercubeDesign design(samples, dimensions, seed);
+  std::vector<std::vector<double>> points(samples, std::vector<double>(dimensions));
+  for (int i = 0; i < samples; ++i) {
+    for (int d = 0; d < dimensions; ++d) points[i][d] = design.Unit(i, d);
   }
   return points;
 }

@@ -16,6 +16,10 @@ class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
   std::uint64_t Next();
+  /// The state: SplitMix64(state()) continues this stream from here, and
+  /// SplitMix64(state() + k * kGamma) skips its next k outputs.
+  std::uint64_t state() const { return state_; }
+  static constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ull;
   /// Uniform on [0, 1) with 53 random bits.
   double NextUnit() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
   /// Uniform on {0, ..., n-1} (n >= 1), without modulo bias.
@@ -75,12 +79,52 @@ struct SaltelliRow {
   int variable = -1;             ///< i for kAB
   std::vector<double> unit;      ///< the point on [0, 1)^d
 };
+
+/// The rows of a Saltelli design one at a time: row r is computed when asked
+/// for, from one Sobol point, so a design of millions of rows holds nothing
+/// per row. Row r of SaltelliDesign(N, d, seed) is SaltelliRows(N, d, seed)[r].
+class SaltelliDesign {
+ public:
+  /// dimensions in [1, kMaxDimensions / 2]; throws std::invalid_argument otherwise.
+  SaltelliDesign(int samples, int dimensions, std::uint64_t seed);
+  std::int64_t size() const { return static_cast<std::int64_t>(samples_) * (dimensions_ + 2); }
+  SaltelliRow Row(std::int64_t index) const;
+
+ private:
+  int samples_ = 0;
+  int dimensions_ = 0;
+  SobolSequence sobol_;
+  std::vector<std::uint32_t> shift_;
+};
 std::vector<SaltelliRow> SaltelliRows(int samples, int dimensions, std::uint64_t seed);
 
-/// `samples` points of a Latin hypercube in `dimensions` dimensions: in each
+/// A Latin hypercube of `samples` points in `dimensions` dimensions: in each
 /// dimension every stratum [k/n, (k+1)/n) holds exactly one point, placed
 /// uniformly inside it; strata are paired by independent Fisher-Yates
-/// permutations. Result[i][d].
+/// permutations. Only the permutations are kept (4 bytes per sample and
+/// dimension); a coordinate's place inside its stratum is drawn again when
+/// asked for, from where the generator stood after that dimension's
+/// permutation (SplitMix64 can jump: its k-th output is a function of k).
+class LatinHypercubeDesign {
+ public:
+  /// The most samples x dimensions a design may have: its permutations take
+  /// 4 bytes each, so this bounds them at 100 MB (docs/sweep.md, "Limits").
+  static constexpr std::uint64_t kMaxStrata = 25'000'000;
+
+  /// samples x dimensions <= kMaxStrata; throws std::invalid_argument otherwise.
+  LatinHypercubeDesign(int samples, int dimensions, std::uint64_t seed);
+  int samples() const { return samples_; }
+  /// Coordinate `dimension` of point `sample`, on [0, 1).
+  double Unit(int sample, int dimension) const;
+
+ private:
+  int samples_ = 0;
+  std::vector<std::uint32_t> strata_;        ///< [dimension * samples + sample]
+  std::vector<std::uint64_t> jitter_state_;  ///< per dimension: the generator before its jitters
+};
+
+/// Every point of LatinHypercubeDesign(samples, dimensions, seed), as
+/// result[i][d] (for tests and small designs).
 std::vector<std::vector<double>> LatinHypercube(int samples, int dimensions, std::uint64_t seed);
 
 }  // namespace sssp::sweep

@@ -6,11 +6,13 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "engine/input/deck.h"
 #include "engine/input/json_case.h"
 #include "engine/input/json_document.h"
 #include "engine/input/json_positions.h"
+#include "engine/model/format.h"
 #include "engine/model/parameter_registry.h"
 #include "sweep/study/sampling.h"
 
@@ -58,8 +60,10 @@ struct Reader {
 
   bool Count(const json& value, const std::string& at, int minimum, int& out) {
     if (!value.is_number_integer() || value.get<std::int64_t>() < minimum ||
-        value.get<std::int64_t>() > 10'000'000) {
-      Error(at, "", "expected an integer >= " + std::to_string(minimum));
+        value.get<std::int64_t>() > kMaxStudyCount) {
+      Error(at, "",
+            "expected an integer from " + input::GroupThousands(minimum) + " to " +
+                input::GroupThousands(kMaxStudyCount));
       return false;
     }
     out = static_cast<int>(value.get<std::int64_t>());
@@ -237,28 +241,28 @@ std::optional<std::vector<ParameterTarget>> ParseTargets(std::string_view text,
 }
 
 std::vector<double> Variable::Levels() const {
-  std::vector<double> out;
+  std::vector<double> out(LevelCount());
+  for (size_t i = 0; i < out.size(); ++i) out[i] = LevelAt(i);
+  return out;
+}
+
+double Variable::LevelAt(std::size_t index) const {
   switch (source) {
     case ValueSource::kNone:
-      out.push_back(base_value);
-      break;
+      return base_value;
     case ValueSource::kValues:
-      out = values;
-      break;
+      return values[index];
     case ValueSource::kLinearRange:
     case ValueSource::kLogRange:
     case ValueSource::kRelativeSpan:
-      for (int i = 0; i < count; ++i) {
-        // Ends exact: the i-th point of count.
-        out.push_back(count == 1 ? AtUnit(0.0) : AtUnit(static_cast<double>(i) / (count - 1)));
-      }
-      if (source != ValueSource::kRelativeSpan && count > 1) {
-        out.front() = from;
-        out.back() = to;
-      }
-      break;
+      // A range's ends are exact; between them, the i-th point of count.
+      if (count == 1) return AtUnit(0.0);
+      if (source != ValueSource::kRelativeSpan && index == 0) return from;
+      if (source != ValueSource::kRelativeSpan && index + 1 == static_cast<size_t>(count))
+        return to;
+      return AtUnit(static_cast<double>(index) / (count - 1));
   }
-  return out;
+  return base_value;
 }
 
 double Variable::AtUnit(double u) const {
@@ -388,13 +392,14 @@ class StudyReader {
     if (const json* base_case = Member(doc_, "base_case"))
       r_.Count(*base_case, "/base_case", 1, which);
     try {
-      std::vector<Diagnostic> warnings;
-      auto cases = input::ReadCasesFile(path, &warnings, nullptr, limits_.max_file_bytes);
-      if (which > static_cast<int>(cases.size())) {
-        r_.Error("/base_case", "",
-                 path.string() + " holds " + std::to_string(cases.size()) + " case(s)");
+      // Read only as far as the case used: a base of 10,000 cases costs one.
+      std::size_t count = 0;
+      std::optional<model::CaseInput> base = input::ReadCaseOfFile(
+          path, static_cast<std::size_t>(std::max(which, 1)), &count, limits_.max_file_bytes);
+      if (!base) {
+        r_.Error("/base_case", "", path.string() + " holds " + std::to_string(count) + " case(s)");
       } else {
-        study_.base = cases[which - 1];
+        study_.base = std::move(*base);
       }
     } catch (const InputError& e) {
       for (const Diagnostic& d : e.errors()) r_.errors.push_back(d);
@@ -454,15 +459,26 @@ class StudyReader {
     auto count = [&](const char* key, std::int64_t& out) {
       const json* v = Member(*budget, key);
       if (!v) return;
-      if (!v->is_number_integer() || v->get<std::int64_t>() < 1)
-        r_.Error(std::string("/budget/") + key, "", "expected an integer >= 1");
+      // An unsigned JSON integer above the int64 range would wrap negative.
+      if (!v->is_number_integer() || v->get<std::int64_t>() < 1 ||
+          (v->is_number_unsigned() &&
+           v->get<std::uint64_t>() >
+               static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())))
+        r_.Error(std::string("/budget/") + key, "",
+                 "expected an integer from 1 to " +
+                     input::GroupThousands(std::numeric_limits<std::int64_t>::max()));
       else
         out = v->get<std::int64_t>();
     };
     count("max_integration_steps", study_.budget.max_integration_steps);
     count("max_rhs_evaluations", study_.budget.max_rhs_evaluations);
-    if (const json* wall = Member(*budget, "max_wall_s"))
-      r_.Number(*wall, "/budget/max_wall_s", study_.budget.max_wall_s);
+    if (const json* wall = Member(*budget, "max_wall_s")) {
+      if (r_.Number(*wall, "/budget/max_wall_s", study_.budget.max_wall_s) &&
+          study_.budget.max_wall_s < 0) {
+        r_.Error("/budget/max_wall_s", "max_wall_s",
+                 "expected wall-clock seconds >= 0 (0: no limit), not " + wall->dump());
+      }
+    }
   }
 
   void ReadDesign() {
@@ -513,6 +529,7 @@ class StudyReader {
       const std::string at = "/variables/" + std::to_string(i);
       if (auto var = ReadVariable((*variables)[i], at, names)) {
         study_.variables.push_back(std::move(*var));
+        variable_pointers_.push_back(at);
       }
     }
     if (study_.design.type == DesignType::kSaltelli &&
@@ -522,7 +539,46 @@ class StudyReader {
                    std::to_string(SobolSequence::kMaxDimensions / 2) +
                    " variables (A and B are one Sobol sequence of twice as many dimensions)");
     }
+    if (study_.design.type == DesignType::kSobol &&
+        study_.variables.size() > static_cast<size_t>(SobolSequence::kMaxDimensions)) {
+      r_.Error("/variables", "",
+               "a sobol design takes at most " + std::to_string(SobolSequence::kMaxDimensions) +
+                   " variables (the direction numbers built in cover " +
+                   std::to_string(SobolSequence::kMaxDimensions) + " dimensions); this one has " +
+                   std::to_string(study_.variables.size()) +
+                   " (use a latin_hypercube design for more)");
+    }
+    if (study_.design.type == DesignType::kLatinHypercube &&
+        static_cast<std::uint64_t>(study_.design.samples) * study_.variables.size() >
+            LatinHypercubeDesign::kMaxStrata) {
+      r_.Error("/design/samples", "",
+               "a latin_hypercube design keeps a permutation of its samples per variable: " +
+                   input::GroupThousands(static_cast<std::size_t>(study_.design.samples)) +
+                   " samples x " + std::to_string(study_.variables.size()) +
+                   " variables is more than the " +
+                   input::GroupThousands(LatinHypercubeDesign::kMaxStrata) +
+                   " it may hold (fewer samples or variables, or a sobol design)");
+    }
+    CheckTargetsDisjoint();
     if (study_.design.type == DesignType::kZip && r_.errors.empty()) CheckZipLengths();
+  }
+
+  // Two variables on one parameter element would each claim the case's
+  // value, and the case would store one of them under both names.
+  void CheckTargetsDisjoint() {
+    std::map<std::tuple<model::Scope, const model::ParameterSpec*, int>, size_t> owner;
+    for (size_t i = 0; i < study_.variables.size(); ++i) {
+      const Variable& var = study_.variables[i];
+      for (const ParameterTarget& t : var.targets) {
+        const auto [it, inserted] = owner.try_emplace({t.scope, t.spec, t.flat_index}, i);
+        if (inserted || it->second == i) continue;
+        const Variable& first = study_.variables[it->second];
+        r_.Error(variable_pointers_[i], t.Name(),
+                 "variables '" + first.name + "' and '" + var.name + "' both set " + t.Name() +
+                     "; a parameter element may belong to one variable only");
+        break;
+      }
+    }
   }
 
   // One variable; nullopt when an error makes the rest of it unreadable.
@@ -735,6 +791,64 @@ class StudyReader {
         positive = positive && var.base_value - var.StepSize() > 0;
       if (!positive) r_.Error(at, var.name, "a log10 transform needs values > 0");
     }
+    CheckLevelsFinite(at, var);
+  }
+
+  // Every value a variable takes, and its parameter value, must be finite:
+  // an infinite level cannot be stored, compared or reported. Levels are
+  // monotone in the unit coordinate between the ends of a range or span, so
+  // the ends (and the ratio or difference they are spread by) decide.
+  void CheckLevelsFinite(const std::string& at, const Variable& var) {
+    std::vector<double> probes;
+    std::string spread_problem;
+    if (study_.design.type == DesignType::kOneAtATime) {
+      probes = {var.base_value, var.base_value - var.StepSize(), var.base_value + var.StepSize()};
+    } else {
+      switch (var.source) {
+        case ValueSource::kNone:
+          probes = {var.base_value};
+          break;
+        case ValueSource::kValues:
+          probes = var.values;
+          break;
+        case ValueSource::kLinearRange:
+          if (!std::isfinite(var.to - var.from)) spread_problem = "to - from overflows";
+          probes = {var.from, var.to, var.AtUnit(0.0), var.AtUnit(1.0)};
+          break;
+        case ValueSource::kLogRange:
+          if (!std::isfinite(var.to / var.from) || var.to / var.from == 0.0)
+            spread_problem = "to / from is outside the range of a double";
+          probes = {var.from, var.to, var.AtUnit(0.0), var.AtUnit(1.0)};
+          break;
+        case ValueSource::kRelativeSpan:
+          probes = {var.base_value, var.AtUnit(0.0), var.AtUnit(1.0)};
+          break;
+      }
+    }
+    if (spread_problem.empty()) {
+      for (double level : probes) {
+        const double parameter = var.ParameterValue(level);
+        if (std::isfinite(level) && std::isfinite(parameter)) continue;
+        spread_problem = std::isfinite(level)
+                             ? "the parameter value " + std::string(TransformName(var.transform)) +
+                                   "(" + model::FormatNumber(level) +
+                                   ") = " + model::FormatNumber(parameter) + " is not finite"
+                             : "a level is " + model::FormatNumber(level);
+        if (!std::isfinite(var.base_value) &&
+            (study_.design.type == DesignType::kOneAtATime ||
+             var.source == ValueSource::kRelativeSpan || var.source == ValueSource::kNone)) {
+          spread_problem += " (the base value, " + std::string(TransformName(var.transform)) +
+                            " inverse of the base case's " + var.targets.front().Name() + ", is " +
+                            model::FormatNumber(var.base_value) + ")";
+        }
+        break;
+      }
+    }
+    if (!spread_problem.empty()) {
+      r_.Error(at, var.name,
+               "variable '" + var.name + "': " + spread_problem +
+                   "; every level and parameter value must be a finite number");
+    }
   }
 
   void CheckZipLengths() {
@@ -778,6 +892,7 @@ class StudyReader {
   json doc_;
   Reader r_;
   Study study_;
+  std::vector<std::string> variable_pointers_;  ///< per study_.variables: its JSON pointer
 };
 
 }  // namespace
@@ -822,9 +937,51 @@ std::uint64_t CaseCount(const Study& study) {
   return 0;
 }
 
+namespace {
+
+// Refuses a document of more than kMaxStudyJsonValues values before it is
+// parsed: the parsed document and its position index take far more memory
+// than its text (an 8-million-number list would take over a gigabyte). Every
+// value but the first of an array or object follows a comma outside a string.
+void CheckJsonValueCount(std::string_view text, const std::string& file) {
+  std::size_t commas = 0;
+  int line = 1;
+  std::size_t line_start = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '\n') {
+      ++line;
+      line_start = i + 1;
+    } else if (c == ',' && ++commas >= kMaxStudyJsonValues) {
+      throw InputError({{Severity::kError,
+                         {file, line, static_cast<int>(i - line_start + 1)},
+                         "",
+                         "the study holds more than " + input::GroupThousands(kMaxStudyJsonValues) +
+                             " JSON values, the most a study may hold (explicit \"values\" lists "
+                             "included): give long lists as a \"range\", or split the study"}});
+    }
+  }
+}
+
+}  // namespace
+
 Study ReadStudy(std::string_view text, const std::filesystem::path& file,
                 const StudyLimits& limits) {
-  return input::GuardReader(file.string(), [&] { return StudyReader(text, file, limits).Read(); });
+  return input::GuardReader(file.string(), [&] {
+    CheckJsonValueCount(text, file.string());
+    return StudyReader(text, file, limits).Read();
+  });
 }
 
 Study ReadStudyFile(const std::filesystem::path& path, const StudyLimits& limits) {

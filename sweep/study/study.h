@@ -78,6 +78,8 @@ struct Variable {
   std::vector<double> Levels() const;
   /// Levels().size(), without listing them.
   std::size_t LevelCount() const;
+  /// Levels()[index], without listing them (index < LevelCount()).
+  double LevelAt(std::size_t index) const;
   /// The value at a unit-interval coordinate u in [0, 1) (sampling designs):
   /// linear or log interpolation over the range or span, or the
   /// floor(u*n)-th explicit value.
@@ -130,6 +132,16 @@ struct Study {
   Design design;
   nlohmann::ordered_json definition;  ///< the document as read
 };
+
+/// The largest count a study may give (a range's or span's `count`, a
+/// design's `samples`, `base_case`).
+inline constexpr int kMaxStudyCount = 10'000'000;
+
+/// The most JSON values (numbers, strings, arrays, objects, ...) a study
+/// document may hold, explicit `values` lists included: the document is
+/// held, with a position per value, while it is read, so this bounds what
+/// reading takes (about 150 bytes a value). Checked before it is parsed.
+inline constexpr std::size_t kMaxStudyJsonValues = 1'000'000;
 
 /// The most cases a study may have unless told otherwise (`--max-cases`).
 inline constexpr std::uint64_t kDefaultMaxCases = 10'000'000;
