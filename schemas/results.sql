@@ -3,6 +3,13 @@
 -- A database of schema 1 (user_version 0 with a `cases` table) is converted
 -- in place on first open, after a backup copy beside it.
 --
+-- PRAGMA application_id = 1397969744 (0x53535350, "SSSP" in ASCII) marks the
+-- file as ours; it is set before anything else when a database is created,
+-- and on the first write of one from sssp 0.2.0 or before (which set none,
+-- and are told by their schema instead). A non-empty SQLite file that is
+-- neither (another application's database) is refused, read or write, and
+-- left as it is (exit 5).
+--
 -- A study stores its base case once (studies.base_input). Each case is one
 -- row of the study's own table study_<canonical name>, created when the
 -- study is registered:
@@ -87,7 +94,9 @@ CREATE TABLE IF NOT EXISTS merged_shards (
 ) WITHOUT ROWID;
 
 -- Every process that wrote a study: its lease on the cases it claimed lives
--- while its heartbeat is fresh (and, on its own host, while its pid lives).
+-- while its heartbeat is fresh (120 s), on every host; on its own host it
+-- ends sooner, once its pid is gone or names a process with another start
+-- time (a reused pid).
 CREATE TABLE IF NOT EXISTS writers (
   writer_id   INTEGER PRIMARY KEY,
   study_id    INTEGER NOT NULL REFERENCES studies (study_id),
@@ -95,7 +104,9 @@ CREATE TABLE IF NOT EXISTS writers (
   pid         INTEGER NOT NULL,
   started     TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
   heartbeat_s REAL NOT NULL,  -- unix time of the last commit
-  finished    TEXT            -- NULL while it runs (or after it died)
+  finished    TEXT,           -- NULL while it runs (or after it died)
+  pid_start   INTEGER         -- start of pid: field 22 of /proc/PID/stat (clock ticks since
+                              -- boot); NULL where unknown (no /proc, sssp 0.2.0)
 );
 
 -- What wrote this file: 'written_by' is the sssp version that last opened it

@@ -1,6 +1,8 @@
 #include "sweep/runner/progress_line.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <ostream>
 
 namespace sssp::sweep {
@@ -24,8 +26,13 @@ std::string FormatDuration(double seconds) {
   return text;
 }
 
-ProgressLine::ProgressLine(const RunOptions& options, std::int64_t total)
-    : options_(options), total_(total), start_(Clock::now()), last_(start_) {}
+ProgressLine::ProgressLine(const RunOptions& options, std::int64_t total,
+                           std::function<std::int64_t()> total_now)
+    : options_(options),
+      total_(total),
+      total_now_(std::move(total_now)),
+      start_(Clock::now()),
+      last_(start_) {}
 
 void ProgressLine::Update(std::int64_t done, std::int64_t failed, bool final) {
   if (!options_.progress) return;
@@ -38,6 +45,16 @@ void ProgressLine::Update(std::int64_t done, std::int64_t failed, bool final) {
       return;
   }
   last_ = now;
+  if (total_now_) {
+    try {
+      total_ = total_now_();
+    } catch (const std::exception&) {
+      // The count could not be read just now: the last one stands; the run goes on.
+    }
+  }
+  // Cases registered between the count of `total` and the start of total_now's
+  // count are claimed, and counted in `done`, too.
+  total_ = std::max(total_, done);
   const double elapsed = Seconds(now - start_);
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
   char text[160];

@@ -77,10 +77,7 @@ void CheckSameStudy(const std::vector<Input>& inputs) {
 
 // The study as its shards stored it: the definition with its base case inline.
 Study StoredStudy(const Input& in) {
-  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(in.info.definition);
-  doc["base"] = nlohmann::ordered_json::parse(in.info.base_input);
-  doc.erase("base_case");  // it picks a case of a base file; the base is inline now
-  return ReadStudy(doc.dump(), in.path);
+  return ReadStoredStudy(in.info.name, in.info.definition, in.info.base_input, in.path);
 }
 
 // Writes the finished cases of `in` that are pending in `out`; returns how many.
@@ -151,7 +148,12 @@ MergeResult MergeShards(const std::filesystem::path& out_path,
 
   MergeResult result;
   result.study = inputs.front().key.study;
-  const Study study = StoredStudy(inputs.front());
+  Study study;
+  try {
+    study = StoredStudy(inputs.front());
+  } catch (const StoreError& e) {
+    throw StoreError(std::string(e.what()) + "; nothing was merged");
+  }
   const Expansion expansion(study);
   ResultsStore out(out_path);
   RegisterOptions options;

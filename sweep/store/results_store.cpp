@@ -1,16 +1,18 @@
 #include "sweep/store/results_store.h"
 
 #include <signal.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <fstream>
+#include <limits>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <unordered_map>
-
-#include <tbb/parallel_for.h>
 
 #include "engine/input/json_case.h"
 #include "engine/version/build_info.h"
@@ -27,9 +29,35 @@ namespace {
 using json = nlohmann::ordered_json;
 
 constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
-// A writer whose heartbeat is older than this holds nothing (on another host,
-// where its pid cannot be asked).
+// A writer whose heartbeat is older than this holds nothing, on any host: a
+// live run commits (and so beats) at least every 10 s. On its own host a
+// writer is dead sooner, as soon as its pid is gone or names a process that
+// started at another time (the pid was reused).
 constexpr double kLeaseSeconds = 120.0;
+
+// When process `pid` started: field 22 of /proc/PID/stat, in clock ticks
+// since boot; nullopt where there is no such process or no /proc.
+std::optional<std::int64_t> ProcessStartTicks(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return std::nullopt;
+  // Field 2, the command name, is in parentheses and may hold spaces or
+  // parentheses itself: count from the last ')', which ends it (field 3 follows).
+  const size_t end = text.rfind(')');
+  if (end == std::string::npos) return std::nullopt;
+  std::istringstream fields(text.substr(end + 1));
+  std::string field;
+  for (int number = 3; fields >> field; ++number) {
+    if (number == 22) {
+      try {
+        return std::stoll(field);
+      } catch (const std::exception&) {
+        return std::nullopt;
+      }
+    }
+  }
+  return std::nullopt;
+}
 
 double UnixSeconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
@@ -134,6 +162,28 @@ Provenance CurrentProvenance(int threads, int ranks) {
   return p;
 }
 
+Study ReadStoredStudy(const std::string& name, const std::string& definition,
+                      const std::string& base_input, const std::filesystem::path& db) {
+  const std::string where = db.string() + ": study '" + name + "'";
+  json doc = json::parse(definition, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object())
+    throw StoreError(where + ": the stored definition (studies.definition) is not a JSON object");
+  json base = json::parse(base_input, nullptr, false);
+  if (base.is_discarded())
+    throw StoreError(where + ": the stored base case (studies.base_input) is not JSON");
+  doc["base"] = std::move(base);
+  doc.erase("base_case");  // it picks a case of a base file; the base is inline now
+  // Whatever the stored study had, it passed --max-cases when it was run.
+  StudyLimits limits;
+  limits.max_cases = std::numeric_limits<std::uint64_t>::max();
+  try {
+    return ReadStudy(doc.dump(), db, limits);
+  } catch (const input::InputError& e) {
+    const std::string why = e.errors().empty() ? e.what() : e.errors().front().Format();
+    throw StoreError(where + ": the stored definition is not a study: " + why);
+  }
+}
+
 bool IsValidVariableName(const std::string& name, std::string* why) {
   auto ident = [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '(' ||
@@ -178,16 +228,30 @@ ResultsStore::ResultsStore(std::unique_ptr<Connection> db, bool writable) : db_(
   Open(writable);
 }
 
+namespace {
+
+// Another application's database is refused before a connection that could
+// change it is opened: a read-write open and the reads of Open() would leave
+// -wal and -shm files beside it (and roll back a hot journal).
+std::unique_ptr<Connection> OpenOurs(const std::filesystem::path& path, OpenMode mode,
+                                     int busy_timeout_ms) {
+  RefuseForeign(ProbeDatabase(path), path);
+  return std::make_unique<Connection>(path, mode, busy_timeout_ms);
+}
+
+}  // namespace
+
 ResultsStore::ResultsStore(const std::filesystem::path& path, int busy_timeout_ms)
-    : db_(std::make_unique<Connection>(path, OpenMode::kReadWrite, busy_timeout_ms)) {
+    : db_(OpenOurs(path, OpenMode::kReadWrite, busy_timeout_ms)) {
   Open(true);
 }
 
 std::unique_ptr<ResultsStore> ResultsStore::OpenReadOnly(const std::filesystem::path& path) {
   {
     // A schema-1 database is converted once by the first sssp that opens it.
-    Connection probe(path, OpenMode::kReadOnly);
-    const int version = StoredSchemaVersion(probe);
+    const DatabaseIdentity found = ProbeDatabase(path);
+    RefuseForeign(found, path);
+    const int version = found.kind == DatabaseIdentity::Kind::kOurs ? found.schema_version : 0;
     if (version == 1) {
       if (access(path.c_str(), W_OK) != 0) {
         throw StoreError(path.string() +
@@ -215,7 +279,10 @@ ResultsStore::~ResultsStore() {
 }
 
 void ResultsStore::Open(bool writable) {
-  const int version = StoredSchemaVersion(*db_);
+  // Again on this connection: the file may have changed since the probe.
+  const DatabaseIdentity found = IdentifyDatabase(*db_);
+  RefuseForeign(found, db_->path());
+  const int version = found.schema_version;
   if (version > kResultsSchemaVersion) {
     throw StoreError(db_->path().string() + ": written by " + StoredWriterVersion(*db_) +
                      " with results schema " + std::to_string(version) + "; this sssp (" +
@@ -228,6 +295,11 @@ void ResultsStore::Open(bool writable) {
                        " cannot be read");
     }
     return;
+  }
+  if (!found.has_application_id) {
+    // First, while a new file still has its rollback journal: the header is
+    // then written in place, where a probe of the file reads it.
+    db_->Exec("PRAGMA application_id = " + std::to_string(kResultsApplicationId));
   }
   SwitchToWal(*db_);
   // WAL with synchronous NORMAL: a commit survives a crash of the process
@@ -325,6 +397,58 @@ std::int64_t ResultsStore::InsertCases(const std::string& table, const Study& st
   return added;
 }
 
+namespace {
+
+std::string BudgetText(const synthesis::CaseBudget& b) {
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.17g", b.max_wall_s);
+  return "max_integration_steps " + std::to_string(b.max_integration_steps) +
+         ", max_rhs_evaluations " + std::to_string(b.max_rhs_evaluations) + ", max_wall_s " + wall;
+}
+
+std::string TargetsText(const Variable& v) {
+  std::string out;
+  for (const ParameterTarget& t : v.targets) out += (out.empty() ? "" : " ") + t.Name();
+  if (v.transform != Transform::kIdentity)
+    out += std::string(" (") + TransformName(v.transform) + ")";
+  return out;
+}
+
+// What --extend may not change: everything but the levels (the values of a
+// variable, the sample count). Cases of another mode, budget or design, or
+// a variable that names another parameter, would share the study's columns
+// and mean something else. Empty when nothing of that changed; else what did.
+std::string ChangedBeyondLevels(const Study& stored, const Study& study) {
+  std::vector<std::string> changes;
+  if (stored.mode != study.mode) {
+    changes.push_back(std::string("the mode (stored ") +
+                      synthesis::EvaluationModeName(stored.mode) + ", this one " +
+                      synthesis::EvaluationModeName(study.mode) + ")");
+  }
+  const synthesis::CaseBudget &a = stored.budget, &b = study.budget;
+  if (a.max_integration_steps != b.max_integration_steps ||
+      a.max_rhs_evaluations != b.max_rhs_evaluations || a.max_wall_s != b.max_wall_s) {
+    changes.push_back("the budget (stored " + BudgetText(a) + "; this one " + BudgetText(b) + ")");
+  }
+  if (stored.design.type != study.design.type) {
+    changes.push_back(std::string("the design (stored ") + DesignTypeName(stored.design.type) +
+                      ", this one " + DesignTypeName(study.design.type) + ")");
+  }
+  for (size_t k = 0; k < stored.variables.size() && k < study.variables.size(); ++k) {
+    const std::string was = TargetsText(stored.variables[k]), now = TargetsText(study.variables[k]);
+    if (was != now) {
+      changes.push_back("what variable '" + study.variables[k].name + "' sets (stored " + was +
+                        ", this one " + now + ")");
+    }
+  }
+  std::string out;
+  for (size_t i = 0; i < changes.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == changes.size() ? " and " : ", ") + changes[i];
+  return out;
+}
+
+}  // namespace
+
 RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& expansion,
                                            const RegisterOptions& options) {
   RegisterResult out;
@@ -360,14 +484,14 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
   in_transaction_ = true;
   try {
     std::string stored_name, stored_digest, stored_variables, stored_base, stored_engine,
-        stored_key, stored_warm;
+        stored_key, stored_warm, stored_definition, stored_base_input;
     Shard stored_shard;
     {
       Statement find(*db_,
                      "SELECT study_id, name, definition_hash, variables, base_identity,"
                      " engine_version, definition_key, COALESCE(shard_index, 1),"
-                     " COALESCE(shard_count, 1), COALESCE(warm_start, 'off')"
-                     " FROM studies WHERE canonical_name = ?1");
+                     " COALESCE(shard_count, 1), COALESCE(warm_start, 'off'), definition,"
+                     " base_input FROM studies WHERE canonical_name = ?1");
       find.Bind(1, canonical);
       if (find.Step()) {
         out.study_id = find.Int(0);
@@ -379,6 +503,8 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
         stored_key = find.Text(6);
         stored_shard = {static_cast<int>(find.Int(7)), static_cast<int>(find.Int(8))};
         stored_warm = find.Text(9);
+        stored_definition = find.Text(10);
+        stored_base_input = find.Text(11);
       }
     }
     if (out.study_id != 0 && stored_name != study.name) {
@@ -471,6 +597,12 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
         out.outcome = Registration::kRerun;
       } else {
         out.outcome = Registration::kSame;
+        if (options.rerun) {
+          out.note = "--rerun: every stored case of study '" + study.name +
+                     "' was evaluated by this engine already (sssp " + stored_engine +
+                     "): none is evaluated again, only the pending cases run. --rerun "
+                     "evaluates a study again after an engine change";
+        }
       }
       // The same key places the same cases: no expansion needed.
       const std::string digest =
@@ -500,6 +632,15 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
                         "' (stored identity " + stored_base + ", this one " + base_identity +
                         "): cases of two bases would look alike; give it another name or "
                         "database");
+        }
+        const std::string changed = ChangedBeyondLevels(
+            ReadStoredStudy(stored_name, stored_definition, stored_base_input, db_->path()), study);
+        if (!changed.empty()) {
+          Rollback();
+          return refuse("--extend adds new levels only, and study '" + study.name + "' changed " +
+                        changed +
+                        ": its stored cases would mean something else beside the new ones; "
+                        "give the changed study another name or database");
         }
         Statement update(*db_,
                          std::string("UPDATE studies SET definition = ?2, definition_hash = ?3,"
@@ -552,9 +693,14 @@ auto ResultsStore::InImmediateTransaction(Body&& body) {
 std::int64_t ResultsStore::StartRun(std::int64_t study_id, const Provenance& p) {
   return InImmediateTransaction([&] {
     Statement writer(*db_,
-                     "INSERT INTO writers (study_id, host, pid, heartbeat_s) VALUES (?1, ?2, ?3, ?4)");
+                     "INSERT INTO writers (study_id, host, pid, heartbeat_s, pid_start)"
+                     " VALUES (?1, ?2, ?3, ?4, ?5)");
     writer.Bind(1, study_id).Bind(2, p.host).Bind(3, static_cast<std::int64_t>(getpid()))
         .Bind(4, UnixSeconds());
+    if (const std::optional<std::int64_t> start = ProcessStartTicks(getpid()))
+      writer.Bind(5, *start);
+    else
+      writer.BindNull(5);
     writer.Run();
     const std::int64_t writer_id = db_->LastInsertRowId();
     Statement update(*db_, std::string("UPDATE studies SET status = 'running', sssp_version = ?2,"
@@ -616,6 +762,31 @@ std::int64_t ResultsStore::PendingCount(std::int64_t study_id) {
   StudyWriter& w = WriterFor(study_id);
   Statement count(*db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(w.table) +
                             " WHERE status = 'pending'");
+  count.Step();
+  return count.Int(0);
+}
+
+std::string ResultsStore::TableOf(std::int64_t study_id) {
+  // Not WriterFor: its metric columns are read once, under the write lock of
+  // the first Write, so that two runs never both add one.
+  Statement find(*db_, "SELECT table_name FROM studies WHERE study_id = ?1");
+  find.Bind(1, study_id);
+  if (!find.Step())
+    throw StoreError(db_->path().string() + ": no study with id " + std::to_string(study_id));
+  return find.Text(0);
+}
+
+std::int64_t ResultsStore::LastCaseIndex(std::int64_t study_id) {
+  Statement last(
+      *db_, "SELECT COALESCE(MAX(case_index), -1) FROM " + QuotedIdentifier(TableOf(study_id)));
+  last.Step();
+  return last.Int(0);
+}
+
+std::int64_t ResultsStore::CasesAfter(std::int64_t study_id, std::int64_t case_index) {
+  Statement count(*db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(TableOf(study_id)) +
+                            " WHERE case_index > ?1");
+  count.Bind(1, case_index);
   count.Step();
   return count.Int(0);
 }
@@ -832,19 +1003,25 @@ std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
 }
 
 std::vector<std::int64_t> ResultsStore::LiveWriters(std::int64_t study_id) {
-  Statement select(*db_, "SELECT writer_id, host, pid, heartbeat_s FROM writers"
-                         " WHERE study_id = ?1 AND finished IS NULL");
+  // A read-only database of sssp 0.2.0 has no pid_start: the heartbeat decides.
+  Statement select(*db_, std::string("SELECT writer_id, host, pid, heartbeat_s, ") +
+                             (HasColumn(*db_, "writers", "pid_start") ? "pid_start" : "NULL") +
+                             " FROM writers WHERE study_id = ?1 AND finished IS NULL");
   select.Bind(1, study_id);
   const std::string host = HostName();
   const double now = UnixSeconds();
   std::vector<std::int64_t> out;
   while (select.Step()) {
-    bool alive = false;
-    if (select.Text(1) == host) {
-      const auto pid = static_cast<pid_t>(select.Int(2));
-      alive = kill(pid, 0) == 0 || errno == EPERM;
-    } else {
-      alive = now - select.Double(3) < kLeaseSeconds;
+    bool alive = now - select.Double(3) < kLeaseSeconds;
+    if (alive && select.Text(1) == host) {
+      const std::int64_t pid = select.Int(2);
+      const bool pid_exists = pid > 0 && pid <= std::numeric_limits<pid_t>::max() &&
+                              (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+      alive = pid_exists;
+      if (alive && !select.IsNull(4)) {
+        const std::optional<std::int64_t> start = ProcessStartTicks(static_cast<pid_t>(pid));
+        alive = !start || *start == select.Int(4);
+      }
     }
     if (alive) out.push_back(select.Int(0));
   }

@@ -31,6 +31,12 @@ namespace sssp::sweep {
 /// sssp 0.1.0 (a `cases` and a `metrics` table), converted on first open.
 inline constexpr int kResultsSchemaVersion = 2;
 
+/// PRAGMA application_id of every results database sssp writes: "SSSP" in
+/// ASCII (0x53535350 = 1397969744; schemas/results.sql). A database with
+/// another application_id, or none and not our schema, is another
+/// application's: refused, never written.
+inline constexpr std::uint32_t kResultsApplicationId = 0x53535350;
+
 /// The schema text applied to every database (schemas/results.sql).
 std::string_view ResultsSchemaSql();
 
@@ -68,6 +74,9 @@ struct RegisterResult {
   Registration outcome = Registration::kNew;
   std::int64_t study_id = 0;
   std::string message;  ///< for kRefused: what differs and what to do
+  /// Else, when non-empty: what the run should say before it starts (a
+  /// --rerun that found every stored case from this engine already).
+  std::string note;
   std::int64_t added_cases = 0;
   std::int64_t total_cases = 0;  ///< stored cases of the study after registration
 };
@@ -155,6 +164,11 @@ class ResultsStore {
   /// Another run than `writer_id` is alive on the study.
   bool OtherWriterAlive(std::int64_t study_id, std::int64_t writer_id);
   std::int64_t PendingCount(std::int64_t study_id);
+  /// The study's largest case_index (-1 when it has none), and the cases
+  /// after a case_index: those an --extend registered since it was read.
+  /// Both walk the case_index key only (cheap on a study of any size).
+  std::int64_t LastCaseIndex(std::int64_t study_id);
+  std::int64_t CasesAfter(std::int64_t study_id, std::int64_t case_index);
 
   /// Writes finished cases; they become visible to readers at Commit().
   void Begin();
@@ -206,6 +220,8 @@ class ResultsStore {
   /// The writer ids of the study's live runs.
   std::vector<std::int64_t> LiveWriters(std::int64_t study_id);
   StudyWriter& WriterFor(std::int64_t study_id);
+  /// The study's table, read now (throws StoreError for no such study).
+  std::string TableOf(std::int64_t study_id);
   void AddMetricColumn(StudyWriter& w, const std::string& metric);
   /// Inserts every placement as a pending case (a repeated identity is
   /// skipped); *digest receives StudyDigest, computed on the way.
@@ -221,6 +237,13 @@ class ResultsStore {
   std::int64_t committed_cases_ = 0;
   std::int64_t already_stored_ = 0;
 };
+
+/// The study as a database stored it: its definition (studies.definition)
+/// with the stored base case (studies.base_input) inline in place of its
+/// base file. Throws StoreError naming `db` and the study when either is not
+/// JSON or the two are not a study.
+Study ReadStoredStudy(const std::string& name, const std::string& definition,
+                      const std::string& base_input, const std::filesystem::path& db);
 
 /// True when `name` may be a variable (a column) of a study: it matches
 /// [A-Za-z_][A-Za-z0-9_.(),]* (at most 64 characters), is not one of the

@@ -1,6 +1,7 @@
 #include "sweep/store/schema_migration.h"
 
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -176,6 +177,120 @@ int StoredSchemaVersion(Connection& db) {
   return HasTable(db, "cases") && HasTable(db, "metrics") ? 1 : 0;
 }
 
+namespace {
+
+std::int64_t PragmaValue(Connection& db, const std::string& pragma) {
+  Statement read(db, "PRAGMA " + pragma);
+  return read.Step() ? read.Int(0) : 0;
+}
+
+bool HasColumns(Connection& db, const std::string& table,
+                std::initializer_list<const char*> columns) {
+  if (!HasTable(db, table)) return false;
+  for (const char* column : columns) {
+    if (!HasColumn(db, table, column)) return false;
+  }
+  return true;
+}
+
+// The tables of sssp 0.1.0 (schema 1), as tests/data/store/schema1.sqlite has them.
+bool HasSchema1Tables(Connection& db) {
+  return HasColumns(db, "studies",
+                    {"study_id", "name", "definition", "definition_hash", "mode", "variables"}) &&
+         HasColumns(db, "cases", {"study_id", "identity", "case_index", "inputs", "variables"}) &&
+         HasColumns(db, "metrics", {"study_id", "identity", "name", "ordinal", "value"});
+}
+
+// The tables every schema-2 database has had since sssp 0.2.0 wrote the first.
+bool HasSchema2Tables(Connection& db) {
+  return HasColumns(db, "studies",
+                    {"study_id", "name", "canonical_name", "table_name", "definition",
+                     "definition_hash", "base_input", "engine_version"}) &&
+         HasColumns(db, "metric_columns", {"study_id", "metric", "column_name"}) &&
+         HasColumns(db, "writers", {"writer_id", "study_id", "host", "pid", "heartbeat_s"}) &&
+         HasTable(db, "database_info");
+}
+
+std::string HexId(std::uint32_t id) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%08X", id);
+  return text;
+}
+
+// "a, b, c and 4 more": the tables a foreign file holds, for its message.
+std::string SomeTables(Connection& db) {
+  Statement select(db,
+                   "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE"
+                   " 'sqlite\\_%' ESCAPE '\\' ORDER BY name");
+  std::vector<std::string> names;
+  while (select.Step()) names.push_back(select.Text(0));
+  if (names.empty()) return "no tables";
+  constexpr size_t kShown = 5;
+  std::string out = names.size() == 1 ? "the table " : "the tables ";
+  for (size_t i = 0; i < names.size() && i < kShown; ++i) out += (i ? ", " : "") + names[i];
+  if (names.size() > kShown) out += " and " + std::to_string(names.size() - kShown) + " more";
+  return out;
+}
+
+}  // namespace
+
+DatabaseIdentity IdentifyDatabase(Connection& db) {
+  using Kind = DatabaseIdentity::Kind;
+  DatabaseIdentity out;
+  // Reading sqlite_master first tells a file that is not SQLite (or is
+  // damaged) apart: SQLite opens such a file lazily.
+  Statement count(db, "SELECT COUNT(*) FROM sqlite_master");
+  count.Step();
+  const bool holds_nothing = count.Int(0) == 0;
+  const auto application_id = static_cast<std::uint32_t>(PragmaValue(db, "application_id"));
+  const int user_version = static_cast<int>(PragmaValue(db, "user_version"));
+  if (application_id == kResultsApplicationId) {
+    out.kind = holds_nothing ? Kind::kNew : Kind::kOurs;
+    out.has_application_id = true;
+    out.schema_version = user_version != 0 ? user_version : HasSchema1Tables(db) ? 1 : 0;
+    return out;
+  }
+  if (application_id != 0) {
+    out.kind = Kind::kForeign;
+    out.why_foreign = "its application_id is " + HexId(application_id) + ", not sssp's " +
+                      HexId(kResultsApplicationId) + "; it holds " + SomeTables(db);
+    return out;
+  }
+  if (holds_nothing && user_version == 0) return out;  // kNew
+  // No application_id: ours only when written by sssp 0.2.0 or before, told by its schema.
+  if (user_version == 0 && HasSchema1Tables(db)) {
+    out.kind = Kind::kOurs;
+    out.schema_version = 1;
+    return out;
+  }
+  if (user_version >= 2 && HasSchema2Tables(db)) {
+    out.kind = Kind::kOurs;
+    out.schema_version = user_version;
+    return out;
+  }
+  out.kind = Kind::kForeign;
+  out.why_foreign =
+      "it has no sssp application_id, and " + SomeTables(db) +
+      (user_version != 0 ? " (user_version " + std::to_string(user_version) + ")" : std::string()) +
+      ", not the schema of an sssp results database";
+  return out;
+}
+
+DatabaseIdentity ProbeDatabase(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) == 0)
+    return {};
+  Connection probe(path, OpenMode::kProbe);
+  return IdentifyDatabase(probe);
+}
+
+void RefuseForeign(const DatabaseIdentity& identity, const std::filesystem::path& path) {
+  if (identity.kind != DatabaseIdentity::Kind::kForeign) return;
+  throw StoreError(path.string() + ": not an sssp results database (" + identity.why_foreign +
+                   "): sssp neither reads nor changes it; name a new file or an sssp results "
+                   "database");
+}
+
 std::string StoredWriterVersion(Connection& db) {
   try {
     if (HasTable(db, "database_info")) {
@@ -242,6 +357,9 @@ bool HasColumn(Connection& db, const std::string& table, const std::string& colu
 void AddLaterSchema2Columns(Connection& db) {
   if (!HasColumn(db, "studies", "warm_start")) {
     db.Exec("ALTER TABLE studies ADD COLUMN warm_start TEXT");
+  }
+  if (!HasColumn(db, "writers", "pid_start")) {
+    db.Exec("ALTER TABLE writers ADD COLUMN pid_start INTEGER");
   }
 }
 

@@ -3,6 +3,7 @@
 // `metrics` table) into schema 2, in place, after a backup copy beside it.
 #pragma once
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,6 +18,32 @@ std::string LowerAscii(std::string text);
 /// 0 for a file without tables (new), 1 for a schema-1 database, else its
 /// PRAGMA user_version. A file that is not SQLite throws StoreError.
 int StoredSchemaVersion(Connection& db);
+
+/// What a database is to this sssp, told before anything is written to it.
+struct DatabaseIdentity {
+  enum class Kind {
+    kNew,      ///< no file, an empty file, or an SQLite file holding nothing: ours to create
+    kOurs,     ///< an sssp results database (of any schema version)
+    kForeign,  ///< another application's database: never written
+  };
+  Kind kind = Kind::kNew;
+  int schema_version = 0;           ///< kOurs: 1 for schema 1, else its user_version
+  bool has_application_id = false;  ///< kOurs: carries kResultsApplicationId already
+  std::string why_foreign;          ///< kForeign: what tells it apart, for the message
+};
+
+/// Ours by PRAGMA application_id (kResultsApplicationId), or, for the files
+/// of sssp 0.2.0 and before, which carry none, by schema: schema 1 (user_version 0;
+/// `studies`, `cases`, `metrics`) or schema 2 (user_version 2; `studies` with
+/// our columns, `metric_columns`, `writers`, `database_info`). A file that is
+/// not SQLite throws StoreError.
+DatabaseIdentity IdentifyDatabase(Connection& db);
+/// IdentifyDatabase of the file at `path` on a connection of its own that
+/// changes nothing, makes no -wal or -shm and is closed on return
+/// (OpenMode::kProbe); kNew when there is no file or it is empty.
+DatabaseIdentity ProbeDatabase(const std::filesystem::path& path);
+/// Throws StoreError for a foreign database, naming the file and what tells it apart.
+void RefuseForeign(const DatabaseIdentity& identity, const std::filesystem::path& path);
 /// "sssp X" as database_info records it, or "a newer sssp" where it does not.
 std::string StoredWriterVersion(Connection& db);
 void RecordWriterVersion(Connection& db, std::string_view version);
@@ -35,8 +62,9 @@ void ResetForRerun(Connection& db, std::int64_t study_id, const std::string& tab
                    const std::string& engine_version);
 
 /// Adds the columns that schema 2 gained after sssp 0.2.0 wrote it
-/// (studies.warm_start, NULL = cold), so that an older schema-2 database reads
-/// as it did: nullable columns, nothing else changes.
+/// (studies.warm_start, NULL = cold; writers.pid_start, NULL = unknown), so
+/// that an older schema-2 database reads as it did: nullable columns, nothing
+/// else changes.
 void AddLaterSchema2Columns(Connection& db);
 /// Whether `table` has `column` (a read-only database of sssp 0.2.0 may lack one).
 bool HasColumn(Connection& db, const std::string& table, const std::string& column);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <system_error>
 
 namespace sssp::sweep {
@@ -30,6 +31,16 @@ bool DirectoryWritable(const std::filesystem::path& path) {
   return access(dir.c_str(), W_OK) == 0;
 }
 
+// Whether the file's header says WAL mode (bytes 18 and 19, the file format
+// write and read versions, are 2; 1 is a rollback journal).
+bool HeaderSaysWal(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  char header[20] = {};
+  if (!file.read(header, sizeof header)) return false;
+  return std::string_view(header, 16) == std::string_view("SQLite format 3\0", 16) &&
+         header[18] == 2 && header[19] == 2;
+}
+
 }  // namespace
 
 Connection::Connection(const std::filesystem::path& path, OpenMode mode, int busy_timeout_ms)
@@ -52,7 +63,10 @@ Connection::Connection(const std::filesystem::path& path, OpenMode mode, int bus
       throw StoreError(path.string() + ": no such database");
     flags |= SQLITE_OPEN_READONLY;
     const bool wal_files = std::filesystem::exists(path.string() + "-shm", ec);
-    if (DirectoryWritable(path) || wal_files) {
+    if (mode == OpenMode::kProbe && !wal_files &&
+        !std::filesystem::exists(path.string() + "-wal", ec) && HeaderSaysWal(path)) {
+      target = FileUri(path, "mode=ro&immutable=1");
+    } else if (DirectoryWritable(path) || wal_files) {
       target = FileUri(path, "mode=ro");
     } else {
       // No -shm can be made here for a WAL database: read the file as it

@@ -28,6 +28,11 @@ enum class OpenMode {
   kReadWrite,  ///< create when absent; WAL
   kReadOnly,   ///< an existing file; where its directory cannot be written (no -shm can
                ///< be made beside a WAL database), opened immutable (see read_only_note)
+  /// An existing file read only to tell what it is, leaving no trace: a
+  /// reader of a WAL database makes its -wal and -shm files, so a WAL
+  /// database with neither beside it (closed cleanly: the file holds
+  /// everything) is opened immutable; else as kReadOnly.
+  kProbe,
 };
 
 class Connection {
