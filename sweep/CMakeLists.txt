@@ -40,7 +40,7 @@ target_link_libraries(sssp_sweep PUBLIC sssp_engine TBB::tbb SQLite::SQLite3)
 
 add_executable(sssp cli/main.cpp cli/study_command.cpp cli/run_command.cpp
   cli/analysis_command.cpp cli/stop_signals.cpp cli/export_command.cpp
-  cli/report_command.cpp cli/db_command.cpp cli/huge_page_heap.cpp)
+  cli/report_command.cpp cli/db_command.cpp cli/huge_page_heap.cpp cli/output_file.cpp)
 target_link_libraries(sssp PRIVATE sssp_sweep CLI11::CLI11)
 # The CLI is built where the README says: build/sssp.
 set_target_properties(sssp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -23,11 +23,13 @@ sssp_test(model_test
 sssp_test(input_test
   SOURCES engine/input/namelist_test.cpp engine/input/deck_test.cpp
           engine/input/json_case_test.cpp engine/input/round_trip_test.cpp
+          engine/input/input_hardening_test.cpp
   LIBS sssp_engine LABELS unit)
 sssp_test(sweep_test
   SOURCES sweep/case_identity_test.cpp sweep/study_test.cpp sweep/store_test.cpp
           sweep/outcome_wire_test.cpp
           sweep/store_schema_test.cpp sweep/thread_sanitizer_scope.cpp
+          sweep/study_limits_test.cpp
   LIBS sssp_sweep LABELS unit)
 # The CLI's heap placement, built from the CLI's own source.
 sssp_test(huge_page_heap_test
@@ -35,6 +37,11 @@ sssp_test(huge_page_heap_test
   LABELS cli)
 sssp_test(sweep_cli_test
   SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp sweep/shard_test.cpp
+          sweep/study_hardening_test.cpp
+  LIBS sssp_sweep LABELS cli)
+# The store against foreign files, reused pids and mixed results (issue 26).
+sssp_test(store_hardening_test
+  SOURCES sweep/store_hardening_test.cpp
   LIBS sssp_sweep LABELS cli)
 sssp_test(analysis_test
   SOURCES sweep/analysis_sensitivity_test.cpp sweep/analysis_trade_test.cpp
@@ -53,7 +60,14 @@ set_tests_properties(StoreSoak.TwoThousandCasesKilledResumedAndExported PROPERTI
 
 sssp_test(cli_test
   SOURCES cli/cli_test.cpp cli/schema_agreement_test.cpp cli/hostile_input_test.cpp
+          cli/input_hardening_test.cpp
   LIBS sssp_engine LABELS cli)
+# What commands write and how they stop: outputs never over an input, whole or
+# not at all; signals, the report's browser and check's scratch database.
+sssp_test(cli_outputs_test
+  SOURCES cli/outputs_test.cpp cli/signals_test.cpp cli/output_file_test.cpp
+          ${PROJECT_SOURCE_DIR}/sweep/cli/output_file.cpp
+  LIBS sssp_sweep LABELS cli)
 
 
 # Engine subsystems register their own tests (tests/engine/<subsystem>/CMakeLists.txt).

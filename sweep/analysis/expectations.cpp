@@ -242,6 +242,12 @@ ExpectationSet ReadExpectationsFile(const std::filesystem::path& path, std::uint
 }
 
 std::vector<Diagnostic> CheckNames(const ExpectationSet& set, const StoredStudy& study) {
+  return CheckNames(set, study.name, study.variables, &study.metrics);
+}
+
+std::vector<Diagnostic> CheckNames(const ExpectationSet& set, const std::string& study_name,
+                                   const std::vector<std::string>& variables,
+                                   const std::vector<std::string>* metrics) {
   std::vector<Diagnostic> errors;
   auto has = [](const std::vector<std::string>& names, const std::string& n) {
     return std::find(names.begin(), names.end(), n) != names.end();
@@ -251,26 +257,26 @@ std::vector<Diagnostic> CheckNames(const ExpectationSet& set, const StoredStudy&
     for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
     return out;
   };
-  if (!set.study.empty() && set.study != study.name) {
+  if (!set.study.empty() && set.study != study_name) {
     errors.push_back({Severity::kError,
                       {},
                       "",
-                      "the expectations are for study '" + set.study + "', not '" + study.name +
+                      "the expectations are for study '" + set.study + "', not '" + study_name +
                           "' (at /study)"});
   }
   for (const Expectation& e : set.expectations) {
-    if (!has(study.metrics, e.metric)) {
+    if (metrics != nullptr && !has(*metrics, e.metric)) {
       errors.push_back({Severity::kError, e.position, e.metric,
-                        "study '" + study.name + "' has no metric '" + e.metric + "' (at " +
+                        "study '" + study_name + "' has no metric '" + e.metric + "' (at " +
                             e.pointer + "/metric)"});
     }
     const std::vector<std::pair<const char*, const std::string*>> names = {
         {"variable", &e.variable}, {"of", &e.of_variable}, {"per", &e.per_variable}};
     for (const auto& [key, name] : names) {
-      if (name->empty() || has(study.variables, *name)) continue;
+      if (name->empty() || has(variables, *name)) continue;
       errors.push_back({Severity::kError, e.position, *name,
-                        "study '" + study.name + "' has no variable '" + *name + "' (variables: " +
-                            list(study.variables) + ") (at " + e.pointer + "/" + key + ")"});
+                        "study '" + study_name + "' has no variable '" + *name + "' (variables: " +
+                            list(variables) + ") (at " + e.pointer + "/" + key + ")"});
     }
   }
   return errors;

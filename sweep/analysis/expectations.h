@@ -49,6 +49,11 @@ ExpectationSet ReadExpectationsFile(const std::filesystem::path& path,
 /// Names each expectation uses that the study lacks, as diagnostics at the
 /// expectation's position (empty when all exist).
 std::vector<input::Diagnostic> CheckNames(const ExpectationSet& set, const StoredStudy& study);
+/// The same for a study not run yet: its name and variables, and its metrics
+/// only when `metrics` is given (they are known once cases are stored).
+std::vector<input::Diagnostic> CheckNames(const ExpectationSet& set, const std::string& study_name,
+                                          const std::vector<std::string>& variables,
+                                          const std::vector<std::string>* metrics);
 
 struct ExpectationOutcome {
   const Expectation* expectation = nullptr;

@@ -2,19 +2,26 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 
 #include "engine/input/diagnostics.h"
-#include "sweep/cli/exit_codes.h"
 #include "engine/version/build_info.h"
 #include "sweep/analysis/expectations.h"
 #include "sweep/analysis/results_reader.h"
 #include "sweep/analysis/sampled_sensitivity.h"
 #include "sweep/analysis/sensitivity.h"
 #include "sweep/analysis/trade.h"
+#include "sweep/cli/exit_codes.h"
 #include "sweep/cli/input_limits.h"
+#include "sweep/cli/number_option.h"
+#include "sweep/cli/output_file.h"
+#include "sweep/cli/path_option.h"
 #include "sweep/cli/stop_signals.h"
 #include "sweep/cli/study_command.h"
 #include "sweep/runner/study_runner.h"
@@ -35,23 +42,33 @@ void PrintDiagnostics(const std::vector<input::Diagnostic>& errors) {
   for (const input::Diagnostic& d : errors) std::cerr << d.Format() << '\n';
 }
 
-// A database file that exists only for one `sssp check` without --db.
+// The database of one `sssp check` without --db: in a directory of its own,
+// made by mkdtemp (mode 0700, a name no one could know or plant in advance),
+// removed with everything in it on every way out.
 class ScratchDatabase {
  public:
-  ScratchDatabase()
-      : path_(std::filesystem::temp_directory_path() /
-              ("sssp-check-" + std::to_string(getpid()) + ".sqlite")) {
-    Remove();
+  ScratchDatabase() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "sssp-check-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw StoreError(pattern + ": cannot create a scratch directory: " + std::strerror(errno) +
+                       " (give --db FILE)");
+    }
+    directory_ = pattern;
+    path_ = directory_ / "check.sqlite";
+    cli::SetScratchDirectory(directory_.string(), {"check.sqlite", "check.sqlite-wal",
+                                                   "check.sqlite-shm", "check.sqlite-journal"});
   }
-  ~ScratchDatabase() { Remove(); }
+  ~ScratchDatabase() {
+    cli::SetScratchDirectory("", {});
+    std::error_code ignored;
+    std::filesystem::remove_all(directory_, ignored);
+  }
+  ScratchDatabase(const ScratchDatabase&) = delete;
+  ScratchDatabase& operator=(const ScratchDatabase&) = delete;
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  void Remove() const {
-    std::error_code ignored;
-    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
-      std::filesystem::remove(path_.string() + suffix, ignored);
-  }
+  std::filesystem::path directory_;
   std::filesystem::path path_;
 };
 
@@ -111,7 +128,9 @@ AnalysisCommand::AnalysisCommand(CLI::App& app) {
       "the tables sensitivities and exchange_ratios); correlations, regression and Sobol "
       "indices of a latin_hypercube, sobol or saltelli study (sample_sensitivities, "
       "sobol_indices)");
-  sensitivity_->add_option("--db", db_, "SQLite results database")->required();
+  sensitivity_->add_option("--db", db_, "SQLite results database")
+      ->required()
+      ->check(cli::NonEmptyPath());
   sensitivity_->add_option("--study", study_, "The study (default: the only one stored)");
   sensitivity_->add_option("--format", format_, "table (default), csv or json")
       ->check(CLI::IsMember(formats));
@@ -119,7 +138,7 @@ AnalysisCommand::AnalysisCommand(CLI::App& app) {
       ->add_option(
           "--tolerance", tolerance_,
           "Nonlinear when |forward - backward| > T * max(|forward|, |backward|) (default 0.05)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::NonNegativeReal());
   sensitivity_->add_option("--metric", metrics_, "Show only these metrics (repeatable)");
   sensitivity_->add_option(
       "--constrain", constrain_,
@@ -128,7 +147,7 @@ AnalysisCommand::AnalysisCommand(CLI::App& app) {
   sensitivity_
       ->add_option("--bootstrap", bootstrap_,
                    "saltelli: bootstrap resamples of the Sobol indices (default 1000)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::IntegerRange(0, std::numeric_limits<int>::max()));
   sensitivity_
       ->add_option("--confidence", confidence_,
                    "saltelli: level of the bootstrap percentile intervals (default 0.95)")
@@ -140,7 +159,9 @@ AnalysisCommand::AnalysisCommand(CLI::App& app) {
       {kExitBadInput, kExitDatabase}));
 
   trade_ = app.add_subcommand("trade", "A metric across a two-variable grid (carpet-plot data)");
-  trade_->add_option("--db", db_, "SQLite results database")->required();
+  trade_->add_option("--db", db_, "SQLite results database")
+      ->required()
+      ->check(cli::NonEmptyPath());
   trade_->add_option("--study", study_, "The study (default: the only one stored)");
   trade_->add_option("--x", x_, "Variable across the columns")->required();
   trade_->add_option("--y", y_, "Variable down the rows")->required();
@@ -159,9 +180,10 @@ AnalysisCommand::AnalysisCommand(CLI::App& app) {
   check_->add_option("STUDY", file_, "Study definition (JSON, one_at_a_time)")->required();
   check_->add_option("--expect", expect_, "Expectations (schemas/expectations.schema.json)")
       ->required();
-  check_->add_option("--db", db_, "SQLite results database (default: a scratch file)");
+  check_->add_option("--db", db_, "SQLite results database (default: a scratch file)")
+      ->check(cli::NonEmptyPath());
   check_->add_option("--threads", threads_, "Worker threads (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::IntegerRange(0, std::numeric_limits<int>::max()));
   check_->footer(cli::HelpFooter(
       "sssp check studies/ci-sensitivity.json --expect studies/ci-sensitivity.expect.json",
       {kExitBadInput, kExitCheckFailed, kExitDatabase},
@@ -291,9 +313,33 @@ int AnalysisCommand::RunTrade() const {
   return 0;
 }
 
+// Prints the names the expectations use that the study lacks; exit 2 when any.
+int AnalysisCommand::ReportUnknownNames(std::vector<input::Diagnostic> unknown) const {
+  for (input::Diagnostic& d : unknown) {
+    if (d.position.file.empty()) d.position.file = expect_;
+  }
+  if (unknown.empty()) return 0;
+  PrintDiagnostics(unknown);
+  return kExitBadInput;
+}
+
 int AnalysisCommand::RunCheck() const {
   const ExpectationSet expectations = ReadExpectationsFile(expect_, limits_.max_file_bytes());
   const Study study = ReadStudyFile(file_, limits_.study());
+  // Names the study itself settles are checked before it runs: a check of
+  // the wrong study fails in a second, not after the whole study.
+  std::vector<std::string> variable_names;
+  for (const Variable& v : study.variables) variable_names.push_back(v.name);
+  if (const int refused =
+          ReportUnknownNames(CheckNames(expectations, study.name, variable_names, nullptr));
+      refused != 0) {
+    return refused;
+  }
+  if (const std::string refused = cli::RefuseOutputOverInput(db_, {file_, expect_});
+      !refused.empty()) {
+    std::cerr << refused << '\n';
+    return kExitBadInput;
+  }
   std::optional<ScratchDatabase> scratch;
   if (db_.empty()) scratch.emplace();
   const std::filesystem::path db_path = scratch ? scratch->path() : std::filesystem::path(db_);
@@ -308,14 +354,8 @@ int AnalysisCommand::RunCheck() const {
     std::cerr << db_path.string() << ": error: " << error << '\n';
     return kExitDatabase;
   }
-  std::vector<input::Diagnostic> unknown = CheckNames(expectations, *stored);
-  for (input::Diagnostic& d : unknown) {
-    if (d.position.file.empty()) d.position.file = expect_;
-  }
-  if (!unknown.empty()) {
-    PrintDiagnostics(unknown);
-    return kExitBadInput;
-  }
+  if (const int refused = ReportUnknownNames(CheckNames(expectations, *stored)); refused != 0)
+    return refused;
   SensitivityOptions options;
   options.tolerance = expectations.tolerance.value_or(options.tolerance);
   const std::optional<SensitivityTable> table = ComputeSensitivities(*stored, options, &error);

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/input/diagnostics.h"
 #include "sweep/analysis/results_reader.h"
 #include "sweep/cli/input_limits.h"
 
@@ -39,6 +40,7 @@ class AnalysisCommand {
   int RunSampledSensitivity(ResultsStore& store, const StoredStudy& study) const;
   int RunTrade() const;
   int RunCheck() const;
+  int ReportUnknownNames(std::vector<input::Diagnostic> unknown) const;
 
   CLI::App* sensitivity_ = nullptr;
   CLI::App* trade_ = nullptr;

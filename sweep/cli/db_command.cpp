@@ -4,6 +4,7 @@
 #include <map>
 
 #include "sweep/cli/exit_codes.h"
+#include "sweep/cli/path_option.h"
 #include "sweep/store/merge.h"
 #include "sweep/store/results_store.h"
 
@@ -36,8 +37,9 @@ DbCommand::DbCommand(CLI::App& app) {
   merge_ = db_->add_subcommand(
       "merge", "Join the shard databases of one study (sssp study run --shard I/N) into OUT");
   merge_->add_option("OUT", out_, "Merged database (created when absent; merging again is safe)")
-      ->required();
-  merge_->add_option("SHARDS", shards_, "Shard databases")->required();
+      ->required()
+      ->check(cli::NonEmptyPath());
+  merge_->add_option("SHARDS", shards_, "Shard databases")->required()->check(cli::NonEmptyPath());
   merge_->footer(MergeFooter());
 }
 

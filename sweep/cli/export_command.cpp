@@ -1,18 +1,21 @@
 #include "sweep/cli/export_command.h"
 
-#include <fstream>
 #include <iostream>
 
 #include "sweep/analysis/export.h"
 #include "sweep/analysis/results_reader.h"
 #include "sweep/cli/exit_codes.h"
+#include "sweep/cli/output_file.h"
+#include "sweep/cli/path_option.h"
 
 namespace sssp::sweep {
 
 ExportCommand::ExportCommand(CLI::App& app) {
   export_ = app.add_subcommand(
       "export", "Write a stored study as CSV or JSON Lines: one record per case, every metric");
-  export_->add_option("--db", db_, "SQLite results database")->required();
+  export_->add_option("--db", db_, "SQLite results database")
+      ->required()
+      ->check(cli::NonEmptyPath());
   export_->add_option("--study", study_, "The study (default: the only one stored)");
   export_->add_option("--format", format_, "csv (default) or jsonl")
       ->check(CLI::IsMember({"csv", "jsonl"}));
@@ -36,20 +39,14 @@ int ExportCommand::Run() const {
       return cli::kExitBadInput;
     }
     const ExportFormat format = format_ == "jsonl" ? ExportFormat::kJsonLines : ExportFormat::kCsv;
-    std::ofstream file;
-    if (!output_.empty()) {
-      file.open(output_, std::ios::binary | std::ios::trunc);
-      if (!file) {
-        std::cerr << output_ << ": error: cannot write the file\n";
-        return cli::kExitBadInput;
-      }
+    cli::OutputFile out(output_);
+    if (!out.Open({db_}, &error)) {
+      std::cerr << error << '\n';
+      return cli::kExitBadInput;
     }
-    std::ostream& out = output_.empty() ? std::cout : file;
-    const std::int64_t records = ExportStudy(*store, name, format, out);
-    out.flush();
-    if (!out) {
-      std::cerr << (output_.empty() ? "standard output" : output_)
-                << ": error: writing failed (disk full?)\n";
+    const std::int64_t records = ExportStudy(*store, name, format, out.stream());
+    if (!out.Commit(&error)) {
+      std::cerr << error << '\n';
       return cli::kExitBadInput;
     }
     if (!output_.empty()) std::cerr << output_ << ": " << records << " cases\n";

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -23,6 +24,8 @@
 #include "sweep/cli/export_command.h"
 #include "sweep/cli/huge_page_heap.h"
 #include "sweep/cli/input_limits.h"
+#include "sweep/cli/last_resort.h"
+#include "sweep/cli/output_file.h"
 #include "sweep/cli/report_command.h"
 #include "sweep/cli/run_command.h"
 #include "sweep/cli/stop_signals.h"
@@ -44,45 +47,85 @@ void PrintWarnings(const std::vector<Diagnostic>& warnings) {
   for (const Diagnostic& w : warnings) std::cerr << w.Format() << '\n';
 }
 
-// Writes to a file, or to stdout when the path is empty or "-".
-int WriteOutput(const std::string& path, const std::string& text) {
-  if (path.empty() || path == "-") {
-    std::cout << text;
-    return 0;
-  }
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) {
-    std::cerr << path << ": error: cannot write the file\n";
+// Writes `text` whole to a file, never over `input` (sweep/cli/output_file.h),
+// or to standard output when the path is empty or "-".
+int WriteOutput(const std::string& path, const std::string& text, const std::string& input) {
+  std::string error;
+  if (!sssp::cli::WriteWholeFile(path, text, {input}, &error)) {
+    std::cerr << error << '\n';
     return kExitBadInput;
   }
   return 0;
 }
 
+// Writes the cases of `cases` to `output` one at a time, with `write`
+// giving the text of each (its index and the case), as the file is read
+// again: the memory of one case, whatever the file holds.
+int WriteCases(
+    const sssp::input::CaseFile& cases, const std::string& output, const std::string& input,
+    const std::function<void(std::ostream&, std::size_t, const sssp::input::CaseRecord&)>& write,
+    const std::function<void(std::ostream&)>& finish) {
+  sssp::cli::OutputFile out(output);
+  std::string error;
+  if (!out.Open({input}, &error)) {
+    std::cerr << error << '\n';
+    return kExitBadInput;
+  }
+  cases.ForEach([&](std::size_t index, const sssp::input::CaseRecord& record) {
+    write(out.stream(), index, record);
+    return true;
+  });
+  finish(out.stream());
+  if (!out.Commit(&error)) {
+    std::cerr << error << '\n';
+    return kExitBadInput;
+  }
+  return 0;
+}
+
+// The deck commands read a file's cases one at a time (sssp::input::CaseFile):
+// checked whole first, so that nothing is written for a file that does not
+// read, then read again as the output is written.
 int DeckToJson(const std::string& file, const std::string& output, std::uintmax_t max_file_bytes) {
-  std::vector<Diagnostic> warnings;
-  auto cases = sssp::input::ReadCasesFile(file, &warnings, nullptr, max_file_bytes);
-  PrintWarnings(warnings);
-  return WriteOutput(output, sssp::input::CasesToJson(cases).dump(2) + "\n");
+  const sssp::input::CaseFile cases(file, max_file_bytes);
+  PrintWarnings(cases.warnings());
+  std::optional<sssp::input::CasesJsonWriter> writer;
+  return WriteCases(
+      cases, output, file,
+      [&](std::ostream& out, std::size_t, const sssp::input::CaseRecord& record) {
+        if (!writer) writer.emplace(out, cases.case_count());
+        writer->Write(record.input);
+      },
+      [&](std::ostream& out) {
+        if (!writer) writer.emplace(out, cases.case_count());
+        writer->Finish();
+      });
 }
 
 int DeckPunch(const std::string& file, const std::string& output, std::uintmax_t max_file_bytes) {
-  std::vector<Diagnostic> warnings;
-  auto cases = sssp::input::ReadCasesFile(file, &warnings, nullptr, max_file_bytes);
-  PrintWarnings(warnings);
-  return WriteOutput(output, sssp::input::WriteDeck(cases));
+  const sssp::input::CaseFile cases(file, max_file_bytes);
+  PrintWarnings(cases.warnings());
+  sssp::input::DeckWriter writer;
+  return WriteCases(
+      cases, output, file,
+      [&](std::ostream& out, std::size_t index, const sssp::input::CaseRecord& record) {
+        out << writer.Write(record.input, index + 1 == cases.case_count());
+      },
+      [](std::ostream&) {});
 }
 
 int DeckCheck(const std::string& file, std::uintmax_t max_file_bytes) {
-  std::vector<Diagnostic> warnings;
-  auto cases = sssp::input::ReadCasesFile(file, &warnings, nullptr, max_file_bytes);
+  const sssp::input::CaseFile cases(file, max_file_bytes);
+  const std::vector<Diagnostic>& warnings = cases.warnings();
   PrintWarnings(warnings);
-  std::cout << file << ": " << cases.size() << (cases.size() == 1 ? " case" : " cases") << ", "
-            << warnings.size() << (warnings.size() == 1 ? " warning" : " warnings") << '\n';
-  for (size_t i = 0; i < cases.size(); ++i) {
-    std::cout << "  case " << i + 1 << "  identity " << sssp::sweep::CaseIdentity(cases[i])
-              << "  \"" << cases[i].title << "\"\n";
-  }
+  const std::size_t count = cases.case_count();
+  std::cout << file << ": " << count << (count == 1 ? " case" : " cases") << ", " << warnings.size()
+            << (warnings.size() == 1 ? " warning" : " warnings") << '\n';
+  cases.ForEach([](std::size_t index, const sssp::input::CaseRecord& record) {
+    std::cout << "  case " << index + 1 << "  identity " << sssp::sweep::CaseIdentity(record.input)
+              << "  \"" << record.input.title << "\"\n";
+    return true;
+  });
   return 0;
 }
 
@@ -92,44 +135,44 @@ using sssp::cli::CsvRecorder;
 // still fixes the step through its section).
 int FlyTrajectories(const std::string& file, const std::string& csv_path,
                     std::uintmax_t max_file_bytes) {
-  std::vector<Diagnostic> warnings;
-  auto cases = sssp::input::ReadCasesFile(file, &warnings, nullptr, max_file_bytes);
-  PrintWarnings(warnings);
-  std::ofstream csv_file;
-  if (!csv_path.empty() && csv_path != "-") {
-    csv_file.open(csv_path, std::ios::binary);
-    if (!csv_file) {
-      std::cerr << csv_path << ": error: cannot write the file\n";
-      return kExitBadInput;
-    }
+  // One case at a time (sssp::input::CaseFile): the memory of one case,
+  // whatever the file holds.
+  const sssp::input::CaseFile cases(file, max_file_bytes);
+  PrintWarnings(cases.warnings());
+  sssp::cli::OutputFile csv_file(csv_path);
+  std::string error;
+  if (!csv_path.empty() && !csv_file.Open({file}, &error)) {
+    std::cerr << error << '\n';
+    return kExitBadInput;
   }
-  std::ostream& csv = csv_path.empty() ? std::cout : (csv_path == "-" ? std::cout : csv_file);
+  std::ostream& csv = csv_file.stream();
   int exit_code = 0;
   std::optional<CsvRecorder> recorder;
   if (!csv_path.empty()) recorder.emplace(csv);
-  for (size_t c = 0; c < cases.size(); ++c) {
+  cases.ForEach([&](std::size_t c, const sssp::input::CaseRecord& record) {
+    const sssp::model::CaseInput& input = record.input;
     if (recorder) recorder->SetCase(static_cast<int>(c + 1));
-    const int fsec = static_cast<int>(cases[c].synthesis.Get("FSEC") + 0.1);
+    const int fsec = static_cast<int>(input.synthesis.Get("FSEC") + 0.1);
     // Alone, the 1x1 iteration starts from the original's fallback slope, 100.
-    const auto iterated = sssp::trajectory::FlyWithIteration(
-        cases[c].trajectory, fsec, sssp::trajectory::FlightBudget{}, 100.0,
-        recorder ? &*recorder : nullptr);
+    const auto iterated =
+        sssp::trajectory::FlyWithIteration(input.trajectory, fsec, sssp::trajectory::FlightBudget{},
+                                           100.0, recorder ? &*recorder : nullptr);
     const auto& result = iterated.flight;
     for (int block : {3, 4}) {
-      if (cases[c].trajectory.Get("GIS", {block}) > 0.5) {
+      if (input.trajectory.Get("GIS", {block}) > 0.5) {
         std::cerr << "case " << c + 1 << ": warning: GIS(" << block
                   << ") iterates only on the synthesis's integrated booster return (FLYBCK = 5); "
                      "a trajectory flown alone flies the ascent, sections 1..min(SEC, 7)\n";
       }
     }
     std::ostream& report = csv_path.empty() || csv_path == "-" ? std::cerr : std::cout;
-    report << "case " << c + 1 << " \"" << cases[c].title << "\": ";
+    report << "case " << c + 1 << " \"" << input.title << "\": ";
     const std::string input_error =
         !iterated.input_error.empty() ? iterated.input_error : result.input_error;
     if (!input_error.empty()) {
       report << "error: " << input_error << '\n';
       exit_code = std::max(exit_code, kExitBadInput);
-      continue;
+      return true;
     }
     for (const auto& block : iterated.blocks) {
       report << "GIS block " << block.block << ": " << sssp::trajectory::ToString(block.result)
@@ -145,7 +188,7 @@ int FlyTrajectories(const std::string& file, const std::string& csv_path,
       }
       report << '\n';
       exit_code = std::max(exit_code, kExitNotConverged);
-      if (result.sections.empty()) continue;
+      if (result.sections.empty()) return true;
     } else {
       report << "flew " << result.sections.size() << " sections\n";
     }
@@ -158,6 +201,11 @@ int FlyTrajectories(const std::string& file, const std::string& csv_path,
     for (size_t k = 0; k < result.sections.size(); ++k) {
       if (!result.sections[k].message.empty()) report << "  " << result.sections[k].message << '\n';
     }
+    return true;
+  });
+  if (!csv_path.empty() && !csv_file.Commit(&error)) {
+    std::cerr << error << '\n';
+    return kExitBadInput;
   }
   return exit_code;
 }
@@ -229,9 +277,8 @@ int ShowParameters(const std::string& block_name, const std::string& name) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line's work; main() wraps it in the handler of last resort.
+int Main(int argc, char** argv) {
   // `sssp --version` alone is answered before any parser is built: CLI11
   // answers it by throwing, and a process's first exception (unwind tables
   // found and sorted) costs more than the rest of the command.
@@ -242,12 +289,11 @@ int main(int argc, char** argv) {
   // Before anything is allocated: the heap a deck touches on a huge page, not
   // a hundred 4 KiB pages faulted one by one (sweep/cli/huge_page_heap.h).
   sssp::cli::PlaceHeapOnHugePages();
-  sssp::cli::InstallStopSignals();
   CLI::App app{"sssp — the Space Shuttle Synthesis Program as a design-space sweep service"};
   app.require_subcommand(1);
   app.footer(HelpFooter("sssp run studies/decks/baseline-25klb.deck",
                         {kExitBadInput, kExitNotConverged, sssp::cli::kExitInterrupted,
-                         sssp::cli::kExitDatabase}) +
+                         sssp::cli::kExitDatabase, sssp::cli::kExitInternalError}) +
              "Each command's --help gives its own example and exit codes.\n");
   app.set_version_flag("--version", "sssp " + sssp::DescribeBuild());
 
@@ -361,7 +407,7 @@ int main(int argc, char** argv) {
     if (parsed(params)) return ShowParameters(block, name);
     if (parsed(trajectory)) return FlyTrajectories(file, csv_path, limits.max_file_bytes());
     if (parsed(schema)) {
-      return WriteOutput(output, sssp::input::CaseSchema().dump(2) + "\n");
+      return WriteOutput(output, sssp::input::CaseSchema().dump(2) + "\n", "");
     }
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.errors()) std::cerr << d.Format() << '\n';
@@ -371,4 +417,24 @@ int main(int argc, char** argv) {
     return sssp::cli::kExitDatabase;
   }
   return kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  sssp::cli::InstallStopSignals();
+  int code = sssp::cli::RunGuarded([&] { return Main(argc, argv); });
+  // What was written to standard output reached it, or the command says so.
+  const bool closed = sssp::cli::CloseStandardOutput();
+  // A stop signal (a broken pipe among them) that the command wound down
+  // from is an interruption, whatever the command returned.
+  if (sssp::cli::StopRequested() && (code == 0 || code == kExitNotConverged))
+    return sssp::cli::kExitInterrupted;
+  // (A command that failed has said why already.)
+  if (!closed && (code == 0 || code == kExitNotConverged)) {
+    std::cerr << "error: standard output: writing failed (a full disk?); the output is "
+                 "incomplete\n";
+    code = kExitBadInput;
+  }
+  return code;
 }

@@ -8,14 +8,18 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <limits>
 
 #include "engine/version/build_info.h"
 #include "sweep/cli/exit_codes.h"
+#include "sweep/cli/last_resort.h"
+#include "sweep/cli/number_option.h"
+#include "sweep/cli/path_option.h"
 #include "sweep/cli/stop_signals.h"
 #include "sweep/distributed/mpi_study.h"
 
 int main(int argc, char** argv) {
-  // SIGINT/SIGTERM: hand out nothing more, finish and commit what is in
+  // SIGINT/SIGTERM/SIGHUP/SIGPIPE: hand out nothing more, finish and commit what is in
   // flight, exit 4; a second signal exits 4 at once.
   sssp::cli::InstallStopSignals();
   sssp::cli::EnableGracefulStop();
@@ -38,12 +42,14 @@ int main(int argc, char** argv) {
   std::string study, db;
   CLI::App app{"Run a study across MPI ranks: rank 0 writes the database, the others evaluate"};
   app.add_option("STUDY", study, "Study definition (JSON)")->required();
-  app.add_option("--db", db, "Results database (SQLite)")->required();
+  app.add_option("--db", db, "Results database (SQLite)")
+      ->required()
+      ->check(sssp::cli::NonEmptyPath());
   app.add_option("--threads", options.threads, "Worker threads per evaluating rank (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sssp::cli::IntegerRange(0, std::numeric_limits<int>::max()));
   app.add_option("--chunk", options.chunk_cases,
                  "Cases handed to a rank at a time (0, the default: twice its threads, at least 8)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sssp::cli::IntegerRange(0, std::numeric_limits<int>::max()));
   app.add_flag("--extend", options.extend, "Add new cases to a changed study of the same name");
   app.add_flag("--rerun", options.rerun,
                "Evaluate every stored case again under this sssp (after an engine change)");
@@ -53,13 +59,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"off", "base"}));
   app.add_option("--progress-seconds", options.progress_seconds,
                  "Seconds between progress lines when not on a terminal (default 10; 0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sssp::cli::NonNegativeSeconds("none"));
   app.add_option("--max-steps", options.max_steps, "Per-case budget: integration steps")
-      ->check(CLI::PositiveNumber);
+      ->check(sssp::cli::IntegerRange(1, std::numeric_limits<long long>::max()));
   app.add_option("--max-rhs", options.max_rhs, "Per-case budget: equations-of-motion evaluations")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-wall-s", options.max_wall_s, "Per-case budget: wall-clock seconds (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(sssp::cli::IntegerRange(1, std::numeric_limits<long long>::max()));
+  app.add_option("--max-wall-s", options.max_wall_s,
+                 "Per-case budget: wall-clock seconds from a case's start (0: none; the one "
+                 "budget that is not deterministic; a case past it fails wall_time_exceeded)")
+      ->check(sssp::cli::NonNegativeSeconds("no limit"));
   app.set_version_flag("--version", "sssp-mpi " + sssp::DescribeBuild());
   app.footer(sssp::cli::HelpFooter(
       "mpirun -n 5 sssp-mpi studies/baseline-lhs.json --db results.sqlite",
@@ -75,6 +83,12 @@ int main(int argc, char** argv) {
     // Help and version exit 0; a usage error exits 1 (printed by rank 0 only).
     code = rank == 0 ? app.exit(e) : e.get_exit_code();
     if (code != 0) code = sssp::cli::kExitUsage;
+  } catch (...) {
+    // The handler of last resort: one rank cannot go on, and the others would
+    // wait for it for ever, so the whole job ends with the code.
+    code = sssp::cli::RunGuarded([]() -> int { throw; });
+    std::cerr << "sssp-mpi: rank " << rank << " stops the job\n";
+    MPI_Abort(MPI_COMM_WORLD, code);
   }
   MPI_Finalize();
   return code;

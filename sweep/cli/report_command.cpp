@@ -1,15 +1,25 @@
 #include "sweep/cli/report_command.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <limits>
 
 #include "sweep/analysis/results_reader.h"
 #include "sweep/cli/exit_codes.h"
+#include "sweep/cli/number_option.h"
+#include "sweep/cli/output_file.h"
+#include "sweep/cli/path_option.h"
+#include "sweep/cli/stop_signals.h"
 #include "sweep/report/html_report.h"
 
 namespace sssp::sweep {
@@ -23,12 +33,6 @@ using cli::kExitDatabase;
 std::string ChromiumPath() {
   const char* env = std::getenv("SSSP_CHROMIUM");
   return env && *env ? env : "/usr/bin/chromium";
-}
-
-std::string Quote(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 // RFC 4648 base64 (the PNG data URLs); false on a character outside it.
@@ -57,9 +61,83 @@ bool DecodeBase64(const std::string& text, std::string* out) {
   return true;
 }
 
+// A scratch directory of mkdtemp's (mode 0700, a name no one can plant in
+// advance), removed with everything in it when it goes out of scope.
+class ScratchDirectory {
+ public:
+  explicit ScratchDirectory(const std::string& prefix) {
+    std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
+    if (::mkdtemp(pattern.data()) != nullptr) path_ = pattern;
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  const std::filesystem::path& path() const { return path_; }  ///< empty when not made
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Runs `argv` in a process group of its own, its standard error discarded,
+// and returns its standard output. A stop signal kills the whole group (the
+// browser's helpers included, cli::SetChildProcessGroup); so does every way
+// out of here. False with `error` when it cannot be started.
+bool CaptureOutput(const std::vector<std::string>& argv, std::string* output, std::string* error) {
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) {
+    *error = std::string("cannot make a pipe: ") + std::strerror(errno);
+    return false;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+  posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setpgroup(&attributes, 0);  // its own group, led by the child
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t child = 0;
+  const int spawned = posix_spawn(&child, args[0], &actions, &attributes, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  ::close(pipe_fds[1]);
+  if (spawned != 0) {
+    ::close(pipe_fds[0]);
+    *error = argv[0] + ": cannot start: " + std::strerror(spawned);
+    return false;
+  }
+  cli::SetChildProcessGroup(child);
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+    if (n > 0) {
+      output->append(buffer, static_cast<std::size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  ::close(pipe_fds[0]);
+  // The browser is done (or was stopped); whatever of its group is left goes.
+  ::kill(-child, SIGKILL);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  cli::SetChildProcessGroup(0);
+  return true;
+}
+
 // Renders the written report in headless Chromium in its export mode and
 // writes each figure as DIR/<id>.svg and DIR/<id>.png.
-int WriteFigures(const std::filesystem::path& html, const std::filesystem::path& dir) {
+int WriteFigures(const std::filesystem::path& html, const std::filesystem::path& dir,
+                 const std::filesystem::path& db) {
   const std::string chromium = ChromiumPath();
   if (!std::filesystem::exists(chromium)) {
     std::cerr << "error: --figures renders with Chromium, and " << chromium
@@ -68,41 +146,49 @@ int WriteFigures(const std::filesystem::path& html, const std::filesystem::path&
   }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  const std::filesystem::path profile =
-      std::filesystem::temp_directory_path() / ("sssp-report-" + std::to_string(getpid()));
-  const std::string command =
-      Quote(chromium) +
-      " --headless --no-sandbox --disable-gpu --disable-background-networking"
-      " --disable-component-update --disable-sync --no-first-run --virtual-time-budget=120000"
-      " --user-data-dir=" + Quote(profile.string()) + " --dump-dom " +
-      Quote("file://" + std::filesystem::absolute(html).string() + "#export") + " 2>/dev/null";
-  std::string dom;
-  if (FILE* pipe = popen(command.c_str(), "r")) {
-    char buffer[65536];
-    size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) dom.append(buffer, n);
-    pclose(pipe);
+  if (ec) {
+    std::cerr << dir.string() << ": error: cannot make the folder: " << ec.message() << '\n';
+    return kExitBadInput;
   }
-  std::filesystem::remove_all(profile, ec);
-  std::string error;
+  // The report is stopped while the browser runs, not killed: the browser's
+  // group and its profile are removed on the way out.
+  cli::EnableGracefulStop();
+  const ScratchDirectory profile("sssp-report");
+  if (profile.path().empty()) {
+    std::cerr << "error: cannot make a scratch folder for the browser's profile: "
+              << std::strerror(errno) << '\n';
+    return kExitBadInput;
+  }
+  std::string dom, error;
+  const bool ran = CaptureOutput(
+      {chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+       "--disable-component-update", "--disable-sync", "--no-first-run",
+       "--virtual-time-budget=120000", "--user-data-dir=" + profile.path().string(), "--dump-dom",
+       "file://" + std::filesystem::absolute(html).string() + "#export"},
+      &dom, &error);
+  if (cli::StopRequested()) {
+    std::cerr << "interrupted: the figures were not written\n";
+    return cli::kExitInterrupted;
+  }
+  if (!ran) {
+    std::cerr << "error: --figures: " << error << '\n';
+    return kExitBadInput;
+  }
   const auto figures = ParseExportedFigures(dom, &error);
   if (!figures) {
     std::cerr << html.string() << ": error: " << error << '\n';
-    return kExitDatabase;
+    return kExitBadInput;
   }
   for (const ExportedFigure& f : *figures) {
     std::string png;
-    std::ofstream svg_out(dir / (f.id + ".svg"), std::ios::binary);
-    svg_out << f.svg;
-    std::ofstream png_out(dir / (f.id + ".png"), std::ios::binary);
     if (!DecodeBase64(f.png_base64, &png)) {
       std::cerr << "error: figure " << f.id << ": the PNG is not base64\n";
-      return kExitDatabase;
+      return kExitBadInput;
     }
-    png_out << png;
-    if (!svg_out || !png_out) {
-      std::cerr << dir.string() << ": error: cannot write figure " << f.id << '\n';
-      return kExitDatabase;
+    if (!cli::WriteWholeFile((dir / (f.id + ".svg")).string(), f.svg, {db}, &error) ||
+        !cli::WriteWholeFile((dir / (f.id + ".png")).string(), png, {db}, &error)) {
+      std::cerr << error << '\n';
+      return kExitBadInput;
     }
   }
   std::cout << "figures: " << figures->size() << " as SVG and PNG in " << dir.string() << '\n';
@@ -116,7 +202,9 @@ ReportCommand::ReportCommand(CLI::App& app) {
       "report",
       "A self-contained HTML report of stored studies: outcomes, failure maps, convergence, "
       "carpet plots, tornado charts, sensitivities and a re-flown case");
-  report_->add_option("--db", db_, "SQLite results database")->required();
+  report_->add_option("--db", db_, "SQLite results database")
+      ->required()
+      ->check(cli::NonEmptyPath());
   report_->add_option("--study", studies_, "The studies to report (repeatable; default: all)");
   report_->add_option("-o,--output", output_, "The HTML file to write")->required();
   report_->add_option("--figures", figures_,
@@ -125,10 +213,11 @@ ReportCommand::ReportCommand(CLI::App& app) {
   report_->add_option("--metric", metrics_,
                       "Metrics to plot (repeatable; default: glow_lb, booster_gross_lb, "
                       "orbiter_gross_lb, staging_velocity_fps, staging_altitude_ft)");
-  report_->add_option("--case", case_index_,
-                      "The case (case_index) whose time histories are re-flown (default: the "
-                      "base or the first converged case)")
-      ->check(CLI::NonNegativeNumber);
+  report_
+      ->add_option("--case", case_index_,
+                   "The case (case_index) whose time histories are re-flown (default: the "
+                   "base or the first converged case)")
+      ->check(cli::IntegerRange(0, std::numeric_limits<int>::max()));
   report_->add_option("--max-points", max_points_,
                       "Most points in a scatter, line or failure plot; larger studies are "
                       "thinned to every k-th case (default 2000)")
@@ -140,8 +229,15 @@ ReportCommand::ReportCommand(CLI::App& app) {
 }
 
 int ReportCommand::Run() const {
+  // A missing database is a database problem, as in every other command.
   if (!std::filesystem::exists(db_)) {
     std::cerr << db_ << ": error: no such database\n";
+    return kExitDatabase;
+  }
+  cli::OutputFile out(output_);
+  std::string error;
+  if (!out.Open({db_}, &error)) {
+    std::cerr << error << '\n';
     return kExitBadInput;
   }
   const std::unique_ptr<ResultsStore> store = ResultsStore::OpenReadOnly(db_);
@@ -152,7 +248,6 @@ int ReportCommand::Run() const {
   options.metrics = metrics_;
   if (case_index_ >= 0) options.case_index = case_index_;
   options.max_points = max_points_;
-  std::string error;
   const std::string title =
       title_.empty() ? "SSSP report: " + std::filesystem::path(db_).filename().string() : title_;
   const std::optional<Report> report = BuildReport(*store, title, options, &error);
@@ -160,16 +255,14 @@ int ReportCommand::Run() const {
     std::cerr << db_ << ": error: " << error << '\n';
     return kExitBadInput;
   }
-  std::ofstream out(output_, std::ios::binary);
-  out << report->html;
-  out.close();
-  if (!out) {
-    std::cerr << output_ << ": error: cannot write the report\n";
-    return kExitDatabase;
+  out.stream() << report->html;
+  if (!out.Commit(&error)) {
+    std::cerr << error << '\n';
+    return kExitBadInput;
   }
   std::cout << "report: " << output_ << " (" << report->figures.size() << " figures, "
             << (report->html.size() + 512 * 1024) / (1024 * 1024) << " MB)\n";
-  if (!figures_.empty()) return WriteFigures(output_, figures_);
+  if (!figures_.empty()) return WriteFigures(output_, figures_, db_);
   return 0;
 }
 

@@ -18,6 +18,7 @@
 #include "engine/weights/weight_statement.h"
 #include "sweep/cli/csv_recorder.h"
 #include "sweep/cli/exit_codes.h"
+#include "sweep/cli/output_file.h"
 
 namespace sssp::cli {
 
@@ -94,10 +95,10 @@ void PrintInputBlocks(const model::CaseInput& c, const input::IosCard& reads, st
 }  // namespace
 
 int RunCommand::Run() const {
-  std::vector<input::Diagnostic> warnings;
-  std::vector<input::IosCard> reads;
-  const auto cases = input::ReadCasesFile(file_, &warnings, &reads, limits_.max_file_bytes());
-  for (const auto& w : warnings) std::cerr << w.Format() << '\n';
+  // Every case is checked before the first runs; then they are read again
+  // and run one at a time, whatever the file holds (input::CaseFile).
+  const input::CaseFile cases(file_, limits_.max_file_bytes());
+  for (const auto& w : cases.warnings()) std::cerr << w.Format() << '\n';
   std::vector<report::PublishedFigure> figures;
   if (!anchors_path_.empty()) {
     try {
@@ -108,43 +109,45 @@ int RunCommand::Run() const {
     }
   }
   int exit_code = 0;
-  nlohmann::json all = nlohmann::json::array();
-  // An output file asked for (path not empty) that cannot be written is bad input.
-  auto open_output = [](const std::string& path, std::ofstream& out) {
-    if (path.empty()) return true;
-    out.open(path, std::ios::binary);
-    if (!out) std::cerr << path << ": error: cannot write the file\n";
-    return static_cast<bool>(out);
-  };
-  std::ofstream csv, punch_file;
-  if (!open_output(trajectory_path_, csv) || !open_output(punch_path_, punch_file)) {
-    return kExitBadInput;
+  std::size_t json_entries = 0;  // written to --json as each case ends
+  // The output files: refused when one is an input, written whole or not at
+  // all (output_file.h); one that cannot be written is bad input.
+  const std::vector<std::filesystem::path> inputs = {file_, anchors_path_};
+  OutputFile csv(trajectory_path_), punch_file(punch_path_), json_file(json_path_);
+  std::string error;
+  for (OutputFile* out : {&csv, &punch_file, &json_file}) {
+    if (!out->path().empty() && !out->Open(inputs, &error)) {
+      std::cerr << error << '\n';
+      return kExitBadInput;
+    }
   }
   std::optional<CsvRecorder> recorder;
-  if (csv.is_open()) recorder.emplace(csv);
-  for (size_t c = 0; c < cases.size(); ++c) {
+  if (!trajectory_path_.empty()) recorder.emplace(csv.stream());
+  cases.ForEach([&](std::size_t c, const input::CaseRecord& record) {
+    const model::CaseInput& case_input = record.input;
     if (recorder) recorder->SetCase(static_cast<int>(c + 1));
-    const synthesis::SynthesisOptions options = synthesis::ReadSynthesisOptions(cases[c].synthesis);
+    const synthesis::SynthesisOptions options =
+        synthesis::ReadSynthesisOptions(case_input.synthesis);
     if (listing_) {
-      PrintInputBlocks(cases[c], reads[c], std::cout,
-                       punch_file.is_open() ? static_cast<std::ostream&>(punch_file) : std::cout);
-    } else if (punch_file.is_open()) {
+      PrintInputBlocks(case_input, record.ios, std::cout,
+                       punch_path_.empty() ? std::cout : punch_file.stream());
+    } else if (!punch_path_.empty()) {
       std::ostringstream listing;  // the summary sheet or -q: the punch only
-      PrintInputBlocks(cases[c], reads[c], listing, punch_file);
+      PrintInputBlocks(case_input, record.ios, listing, punch_file.stream());
     }
     if (listing_ && options.PRNTX[0] != 0) {
       // PRNTX(1): the $DATA1 input as the compiled profile leaves it, before
       // the synthesis supplies its values; YOUT chooses the tables.
-      model::ParameterSet data1 = cases[c].trajectory;
+      model::ParameterSet data1 = case_input.trajectory;
       synthesis::ApplyAscentProfile(options, data1);
       std::cout << report::FormatTrajectoryInput(data1,
                                                  report::InputPrintFor(data1.Get("YOUT"), c == 0));
     }
     const synthesis::SynthesisResult r = synthesis::Synthesize(
-        cases[c], synthesis::SynthesisBudget{}, recorder ? &*recorder : nullptr);
+        case_input, synthesis::SynthesisBudget{}, recorder ? &*recorder : nullptr);
     nlohmann::json entry;
     entry["case"] = c + 1;
-    entry["title"] = cases[c].title;
+    entry["title"] = case_input.title;
     entry["status"] = r.succeeded() ? "converged" : "failed";
     if (!r.succeeded()) {
       entry["failure_code"] = synthesis::SynthesisFailureName(r.failure);
@@ -170,14 +173,18 @@ int RunCommand::Run() const {
       for (const auto& m : synthesis::SummaryMetrics(r)) metrics[m.name] = m.value;
       entry["metrics"] = metrics;
     }
-    all.push_back(entry);
-    if (!quiet_ && have_vehicle) PrintListing(r, cases[c].title, listing_);
+    // The elements of one array dumped with indent 2, one at a time.
+    if (!json_path_.empty()) {
+      json_file.stream() << (json_entries++ == 0 ? "[\n  " : ",\n  ")
+                         << input::IndentNested(entry.dump(2), 1);
+    }
+    if (!quiet_ && have_vehicle) PrintListing(r, case_input.title, listing_);
     if (!anchors_path_.empty() && r.succeeded()) {
-      std::cout << "\nCase " << c + 1 << " \"" << cases[c].title << "\" beside " << anchors_path_
+      std::cout << "\nCase " << c + 1 << " \"" << case_input.title << "\" beside " << anchors_path_
                 << ":\n\n"
                 << report::FormatFigureComparison(report::CompareWithPublished(r, figures));
     }
-    std::cerr << "case " << c + 1 << " \"" << cases[c].title << "\": ";
+    std::cerr << "case " << c + 1 << " \"" << case_input.title << "\": ";
     if (r.succeeded()) {
       std::cerr << "converged in " << r.passes.size() << " passes";
     } else {
@@ -188,12 +195,12 @@ int RunCommand::Run() const {
     }
     for (const auto& n : r.notes) std::cerr << "; " << n;
     std::cerr << '\n';
-  }
-  if (!json_path_.empty()) {
-    std::ofstream out(json_path_, std::ios::binary);
-    out << all.dump(2) << '\n';
-    if (!out) {
-      std::cerr << json_path_ << ": error: cannot write the file\n";
+    return true;
+  });
+  if (!json_path_.empty()) json_file.stream() << (json_entries == 0 ? "[]" : "\n]") << '\n';
+  for (OutputFile* out : {&csv, &punch_file, &json_file}) {
+    if (!out->path().empty() && !out->Commit(&error)) {
+      std::cerr << error << '\n';
       return kExitBadInput;
     }
   }

@@ -4,13 +4,16 @@
 
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "engine/input/diagnostics.h"
-#include "sweep/cli/exit_codes.h"
-#include "sweep/cli/input_limits.h"
-#include "sweep/cli/stop_signals.h"
 #include "engine/input/json_case.h"
 #include "engine/version/build_info.h"
+#include "sweep/cli/exit_codes.h"
+#include "sweep/cli/input_limits.h"
+#include "sweep/cli/number_option.h"
+#include "sweep/cli/path_option.h"
+#include "sweep/cli/stop_signals.h"
 #include "sweep/runner/study_runner.h"
 #include "sweep/store/results_store.h"
 #include "sweep/study/expansion.h"
@@ -60,14 +63,17 @@ StudyCommand::StudyCommand(CLI::App& app) {
   study_->footer(cli::HelpFooter(
       "sssp study run studies/payload-sweep.json --db results.sqlite",
       {kExitBadInput, kExitNotConverged, kExitInterrupted, kExitDatabase},
-      "interrupted (SIGINT/SIGTERM): finished cases are stored; rerun to resume"));
+      "interrupted (SIGINT, SIGTERM, SIGHUP, a closed pipe): finished cases are stored; rerun to "
+      "resume"));
 
   run_ = study_->add_subcommand(
       "run", "Evaluate a study's cases (resumable: stored cases are not evaluated again)");
   run_->add_option("STUDY", file_, "Study definition (JSON)")->required();
-  run_->add_option("--db", db_, "SQLite results database (created when absent)")->required();
+  run_->add_option("--db", db_, "SQLite results database (created when absent)")
+      ->required()
+      ->check(cli::NonEmptyPath());
   run_->add_option("--threads", threads_, "Worker threads (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::IntegerRange(0, std::numeric_limits<int>::max()));
   run_->add_flag("--extend", extend_,
                  "Accept a changed study of the same name: add its new cases, keep stored ones");
   run_->add_flag("--rerun", rerun_,
@@ -85,24 +91,28 @@ StudyCommand::StudyCommand(CLI::App& app) {
                    "Overrides the study's \"warm_start\" (default off)")
       ->check(CLI::IsMember({"off", "base"}));
   run_->add_option("--commit-every", commit_every_, "Commit after this many cases (default 64)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::IntegerRange(1, std::numeric_limits<int>::max()));
   run_->add_option("--commit-seconds", commit_seconds_,
                    "Commit at least this often, in seconds (default 2)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::NonNegativeSeconds(""));
   run_->add_option("--progress-seconds", progress_seconds_,
                    "Seconds between progress lines when not on a terminal (default 10; 0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::NonNegativeSeconds("none"));
   run_->add_option("--max-steps", max_steps_, "Per-case budget: integration steps")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::IntegerRange(1, std::numeric_limits<long long>::max()));
   run_->add_option("--max-rhs", max_rhs_, "Per-case budget: equations-of-motion evaluations")
-      ->check(CLI::PositiveNumber);
-  run_->add_option("--max-wall-s", max_wall_s_, "Per-case budget: wall-clock seconds (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::IntegerRange(1, std::numeric_limits<long long>::max()));
+  run_->add_option("--max-wall-s", max_wall_s_,
+                   "Per-case budget: wall-clock seconds from a case's start (0: none; the one "
+                   "budget that is not deterministic; a case past it fails wall_time_exceeded)")
+      ->check(cli::NonNegativeSeconds("no limit"));
   run_->footer(study_->get_footer());
   limits_.AddStudyOptions(run_);
 
   status_ = study_->add_subcommand("status", "Counts and definition of the stored studies");
-  status_->add_option("--db", db_, "SQLite results database")->required();
+  status_->add_option("--db", db_, "SQLite results database")
+      ->required()
+      ->check(cli::NonEmptyPath());
   status_->add_option("--study", name_, "Only this study");
   status_->footer(cli::HelpFooter("sssp study status --db results.sqlite --study payload_sweep",
                                   {kExitBadInput, kExitDatabase}));
@@ -113,10 +123,11 @@ StudyCommand::StudyCommand(CLI::App& app) {
   limits_.AddStudyOptions(expand_);
 
   case_ = study_->add_subcommand("case", "Print a stored case's full input as a JSON case");
-  case_->add_option("--db", db_, "SQLite results database")->required();
+  case_->add_option("--db", db_, "SQLite results database")->required()->check(cli::NonEmptyPath());
   case_->add_option("--study", name_, "The study")->required();
-  case_->add_option("--case", case_index_, "The case_index")->required()->check(
-      CLI::NonNegativeNumber);
+  case_->add_option("--case", case_index_, "The case_index")
+      ->required()
+      ->check(cli::IntegerRange(0, std::numeric_limits<long long>::max()));
   case_->footer(cli::HelpFooter(
       "sssp study case --db results.sqlite --study payload_sweep --case 3 > case3.json",
       {kExitBadInput, kExitDatabase}));
@@ -233,6 +244,7 @@ int StudyCommand::RunStudy() const {
     run = RunStudyInStore(
         study, store, registration, options,
         [&](const RegisterResult& registered, std::int64_t to_run) {
+          if (!registered.note.empty()) std::cerr << file_ << ": note: " << registered.note << '\n';
           std::cout << "study " << study.name << " ("
                     << synthesis::EvaluationModeName(study.mode) << ", "
                     << DesignTypeName(study.design.type)

@@ -1,7 +1,7 @@
 // `sssp study run|status|expand|case`: the sweep service's subcommands.
 // Exit codes (sweep/cli/exit_codes.h): 0 every case converged; 1 usage; 2 bad
 // input (file, line, column, JSON path) or a changed study refused; 3 some case
-// failed; 4 interrupted (SIGINT/SIGTERM: finished cases are committed, rerun
+// failed; 4 interrupted (SIGINT/SIGTERM/SIGHUP/SIGPIPE: finished cases are committed, rerun
 // to resume); 5 the database could not be opened or written.
 #pragma once
 

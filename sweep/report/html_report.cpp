@@ -189,6 +189,8 @@ class PageBuilder {
   void AddOverview(const StoredStudy& study, const StudyExtras& extras);
   void AddFailureMap(const StoredStudy& study);
   void AddConvergence(const StoredStudy& study, const StudyExtras& extras);
+  bool AddPlots(const StoredStudy& whole, const StoredStudy& study, const StudyExtras& extras,
+                std::string* error);
   void AddLinePlots(const StoredStudy& study);
   bool AddGrid(const StoredStudy& study);
   void AddOneAtATime(const StoredStudy& study);
@@ -227,8 +229,36 @@ bool PageBuilder::AddStudy(const StoredStudy& study, std::string* error) {
   html_ << "<section class=\"study\" id=\"study-" << prefix_ << "\">\n<h2>Study "
         << Escape(study.name) << "</h2>\n";
   AddOverview(study, *extras);
+  // A case with no stored value of a variable (NULL: a row edited by hand or
+  // written by another tool) has no place on that axis: it is counted above
+  // and left out of the plots.
+  const auto incomplete = [&](const StoredCase& c) {
+    for (const std::string& v : study.variables) {
+      if (c.variables.find(v) == c.variables.end()) return true;
+    }
+    return false;
+  };
+  const auto missing = std::count_if(study.cases.begin(), study.cases.end(), incomplete);
+  std::optional<StoredStudy> complete;
+  if (missing > 0) {
+    complete = study;
+    std::erase_if(complete->cases, incomplete);
+    Note(std::to_string(missing) + (missing == 1 ? " case has" : " cases have") +
+         " no stored value of a variable (NULL) and " + (missing == 1 ? "is" : "are") +
+         " left out of the plots below.");
+  }
+  const StoredStudy& plotted = complete ? *complete : study;
+  if (!AddPlots(study, plotted, *extras, error)) return false;
+  html_ << "</section>\n";
+  return true;
+}
+
+// The figures of a study: `study` whole where no axis is a variable,
+// `plotted` (its cases with every variable stored) where one is.
+bool PageBuilder::AddPlots(const StoredStudy& whole, const StoredStudy& study,
+                           const StudyExtras& extras, std::string* error) {
   AddFailureMap(study);
-  AddConvergence(study, *extras);
+  AddConvergence(whole, extras);
   const std::string& design = study.design_type;
   if (design == "one_at_a_time") {
     AddOneAtATime(study);
@@ -239,9 +269,7 @@ bool PageBuilder::AddStudy(const StoredStudy& study, std::string* error) {
   } else {
     AddLinePlots(study);
   }
-  if (!AddHistory(study, error)) return false;
-  html_ << "</section>\n";
-  return true;
+  return AddHistory(study, error);
 }
 
 void PageBuilder::AddOverview(const StoredStudy& study, const StudyExtras& extras) {

@@ -19,31 +19,37 @@ namespace {
 // one), so that a suite run again and again does not fill the temp dir.
 class ScratchCleaner : public ::testing::EmptyTestEventListener {
  public:
-  void Add(const std::filesystem::path& dir) {
+  /// A directory made outside any test (a suite's SetUpTestSuite) serves
+  /// every test of the suite: it is removed when the program ends.
+  void Add(const std::filesystem::path& dir, bool for_one_test) {
     std::lock_guard<std::mutex> lock(mutex_);
-    dirs_.push_back(dir);
+    (for_one_test ? dirs_ : program_dirs_).push_back(dir);
   }
   void OnTestEnd(const ::testing::TestInfo& info) override {
-    if (!info.result()->Failed()) RemoveAll();
+    if (!info.result()->Failed()) RemoveAll(dirs_);
     std::lock_guard<std::mutex> lock(mutex_);
     dirs_.clear();
   }
   void OnTestProgramEnd(const ::testing::UnitTest& unit) override {
-    if (unit.Passed()) RemoveAll();
+    if (unit.Passed()) {
+      RemoveAll(dirs_);
+      RemoveAll(program_dirs_);
+    }
   }
 
  private:
-  void RemoveAll() {
+  void RemoveAll(const std::vector<std::filesystem::path>& dirs) {
     const char* keep = std::getenv("SSSP_KEEP_SCRATCH");
     if (keep && *keep && std::string(keep) != "0") return;
     std::lock_guard<std::mutex> lock(mutex_);
-    for (const auto& dir : dirs_) {
+    for (const auto& dir : dirs) {
       std::error_code ignored;  // a directory a test left unreadable stays
       std::filesystem::remove_all(dir, ignored);
     }
   }
   std::mutex mutex_;
   std::vector<std::filesystem::path> dirs_;
+  std::vector<std::filesystem::path> program_dirs_;
 };
 
 // Registered once, the first time a test asks for a scratch directory; the
@@ -70,7 +76,13 @@ std::filesystem::path DataFile(const std::string& relative) {
 
 std::filesystem::path TrialDeck() { return DataFile("original/trial-25klb/trial-25klb.deck"); }
 
-std::filesystem::path CliPath() { return SSSP_CLI_PATH; }
+std::filesystem::path CliPath() {
+  // SSSP_TEST_CLI runs the CLI tests against another build of sssp (an older
+  // one, to see a test fail before its fix).
+  if (const char* other = std::getenv("SSSP_TEST_CLI"); other != nullptr && *other != '\0')
+    return other;
+  return SSSP_CLI_PATH;
+}
 
 std::filesystem::path ScratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -83,7 +95,7 @@ std::filesystem::path ScratchDir() {
       std::filesystem::temp_directory_path() / ("sssp-" + name + "-" + std::to_string(seed()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  Cleaner().Add(dir);
+  Cleaner().Add(dir, info != nullptr);
   return dir;
 }
 

@@ -14,6 +14,7 @@ std::filesystem::path SourceDir();
 std::filesystem::path DataFile(const std::string& relative);
 /// The trial deck, tests/data/original/trial-25klb/trial-25klb.deck.
 std::filesystem::path TrialDeck();
+/// The sssp under test: the build's, or $SSSP_TEST_CLI when set.
 std::filesystem::path CliPath();
 /// A new empty directory under the system temp dir, unique to this test. It
 /// is removed when the test passes; a failed test's stays for inspection
