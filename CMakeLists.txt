@@ -45,21 +45,6 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
-# The programs link SQLite's static archive where the distribution ships one
-# (Debian's libsqlite3-dev does): loading and relocating the shared library is
-# most of a millisecond of every process start, and `sssp run` of one deck is
-# measured against the 1970 program's process (docs/performance.md). The
-# installed package's users find SQLite for themselves (sssp-config.cmake).
-option(SSSP_STATIC_SQLITE "Link SQLite's static archive when it is installed" ON)
-if(SSSP_STATIC_SQLITE)
-  get_filename_component(sssp_sqlite_dir "${SQLite3_LIBRARY}" DIRECTORY)
-  find_library(SSSP_SQLITE_ARCHIVE NAMES libsqlite3.a HINTS "${sssp_sqlite_dir}" NO_DEFAULT_PATH)
-  if(SSSP_SQLITE_ARCHIVE)
-    set_target_properties(SQLite::SQLite3 PROPERTIES IMPORTED_LOCATION "${SSSP_SQLITE_ARCHIVE}")
-    set_property(TARGET SQLite::SQLite3 APPEND PROPERTY INTERFACE_LINK_LIBRARIES m)
-    message(STATUS "SQLite: static archive ${SSSP_SQLITE_ARCHIVE}")
-  endif()
-endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 

@@ -1,13 +1,19 @@
 // Engine benchmarks: right-hand-side evaluations per second (the equations of
 // motion alone, the baseline every other figure is a ratio to; then the whole
 // vehicle model), the cost of one reference ascent (steps, evaluations, time),
-// and the input layer's decks read per second. scripts/bench prints the ratios.
+// the input layer's decks read per second and the parameter registry's name
+// look-ups. scripts/bench prints the ratios.
 #include <benchmark/benchmark.h>
 
+#include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/input/deck.h"
+#include "engine/model/parameter_registry.h"
 #include "engine/trajectory/equations_of_motion.h"
 #include "engine/trajectory/flight.h"
 #include "engine/trajectory/gis_flight.h"
@@ -161,6 +167,33 @@ void BM_ReadBaselineDeck(benchmark::State& bench) {
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReadBaselineDeck);
+
+// Every name and alias of the three blocks, as the tables spell them and in
+// lower case, then names no block knows: what the readers and the GIS set-up
+// ask the registry.
+void BM_ParameterLookup(benchmark::State& bench) {
+  using sssp::model::Block;
+  const sssp::model::ParameterRegistry& registry = sssp::model::ParameterRegistry::Get();
+  std::vector<std::pair<Block, std::string>> queries;
+  for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
+    for (const sssp::model::ParameterSpec& spec : registry.Parameters(block)) {
+      queries.emplace_back(block, std::string(spec.name));
+      std::string lower(spec.name);
+      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      queries.emplace_back(block, lower);
+      for (std::string_view alias : spec.aliases) queries.emplace_back(block, std::string(alias));
+    }
+    for (const char* unknown : {"NOSUCH", "XYZZY", "Q9", "LONGERNAME"})
+      queries.emplace_back(block, unknown);
+  }
+  for (auto _ : bench) {
+    for (const auto& [block, name] : queries) {
+      benchmark::DoNotOptimize(registry.Find(block, name));
+    }
+  }
+  bench.SetItemsProcessed(bench.iterations() * static_cast<std::int64_t>(queries.size()));
+}
+BENCHMARK(BM_ParameterLookup);
 
 }  // namespace
 

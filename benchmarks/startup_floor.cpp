@@ -1,7 +1,7 @@
 // The start-up floor of scripts/bench: a bare C++ program linked against the
-// libraries sssp links, as sssp links them (libstdc++ and oneTBB shared;
-// SQLite's static archive where SSSP_STATIC_SQLITE found one), which prints
-// one line naming the two libraries' versions and exits. What a process of
+// libraries sssp links, as sssp links them (libstdc++, oneTBB and SQLite,
+// all shared), which prints one line naming the two libraries' versions and
+// exits. What a process of
 // sssp costs above this program's is sssp's own start-up; what this program
 // costs is the dynamic loader's and the C++ runtime's, which no code of ours
 // can remove while those libraries are shared (docs/performance.md).

@@ -32,7 +32,6 @@ add_library(sssp_engine_input
   ${SSSP_EMBEDDED_TABLES}
   ${SSSP_COMPILED_PARAMETERS}
   ${SSSP_PARAMETER_READER_SOURCES}
-  model/compiled_specs.cpp
   model/parameter_registry.cpp
   model/case_input.cpp
   model/validation.cpp
@@ -42,17 +41,19 @@ add_library(sssp_engine_input
   input/json_positions.cpp
   input/json_document.cpp
   input/json_case.cpp)
-# Headers are included as "engine/<subsystem>/x.h", from the source tree or from
-# include/sssp where installed (cmake/SsspInstall.cmake).
+# In the tree headers are included as "engine/<subsystem>/x.h"; installed, the
+# public ones are <sssp/engine/<subsystem>/x.h> (cmake/SsspInstall.cmake).
 target_include_directories(sssp_engine_input PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sssp>)
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(sssp_engine_input PROPERTIES EXPORT_NAME engine_input)
 add_library(sssp::engine_input ALIAS sssp_engine_input)
-target_link_libraries(sssp_engine_input PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+# Public where a public header includes them: nlohmann::json (engine/input/json_case.h),
+# Eigen (engine/trajectory/equations_of_motion.h and its neighbours).
+target_link_libraries(sssp_engine_input PUBLIC nlohmann_json::nlohmann_json)
 add_library(sssp_engine)
 set_target_properties(sssp_engine PROPERTIES EXPORT_NAME engine)
 add_library(sssp::engine ALIAS sssp_engine)
-target_link_libraries(sssp_engine PUBLIC sssp_engine_input)
+target_link_libraries(sssp_engine PUBLIC sssp_engine_input Eigen3::Eigen)
 
 # Each physics subsystem lists its own sources (engine/<subsystem>/sources.cmake).
 foreach(subsystem earth atmosphere trajectory weights synthesis report version)

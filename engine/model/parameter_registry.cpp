@@ -1,12 +1,14 @@
 #include "engine/model/parameter_registry.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #include "engine/model/compiled_parameters.h"
-#include "engine/model/name_index.h"
 
 namespace sssp::model {
 namespace {
+
+char AsciiUpper(char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c; }
 
 size_t Levenshtein(std::string_view a, std::string_view b) {
   std::vector<size_t> row(b.size() + 1);
@@ -25,10 +27,26 @@ size_t Levenshtein(std::string_view a, std::string_view b) {
 
 }  // namespace
 
+size_t ParameterRegistry::CaseBlindHash::operator()(std::string_view name) const {
+  size_t hash = 0;
+  for (char c : name) hash = hash * 31 + static_cast<unsigned char>(AsciiUpper(c));
+  return hash;
+}
+
+bool ParameterRegistry::CaseBlindEqual::operator()(std::string_view a, std::string_view b) const {
+  return std::ranges::equal(a, b, [](char x, char y) { return AsciiUpper(x) == AsciiUpper(y); });
+}
+
 ParameterRegistry::ParameterRegistry() {
   for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
-    blocks_[static_cast<size_t>(block)] = compiled::Parameters(block);
-    by_name_[static_cast<size_t>(block)] = compiled::NameIndex(block);
+    const std::span<const ParameterSpec> specs = compiled::Parameters(block);
+    blocks_[static_cast<size_t>(block)] = specs;
+    NameTable& names = by_name_[static_cast<size_t>(block)];
+    // emplace keeps the first of equal names: the canonical names go in first.
+    for (const ParameterSpec& spec : specs) names.emplace(spec.name, &spec);
+    for (const ParameterSpec& spec : specs) {
+      for (std::string_view alias : spec.aliases) names.emplace(alias, &spec);
+    }
   }
 }
 
@@ -38,9 +56,9 @@ const ParameterRegistry& ParameterRegistry::Get() {
 }
 
 const ParameterSpec* ParameterRegistry::Find(Block block, std::string_view name) const {
-  const int parameter = FindName(by_name_[static_cast<size_t>(block)], name);
-  return parameter < 0 ? nullptr
-                       : &blocks_[static_cast<size_t>(block)][static_cast<size_t>(parameter)];
+  const NameTable& names = by_name_[static_cast<size_t>(block)];
+  const auto found = names.find(name);
+  return found == names.end() ? nullptr : found->second;
 }
 
 std::optional<Block> ParameterRegistry::BlockOf(std::string_view name) const {

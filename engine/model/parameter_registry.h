@@ -10,11 +10,11 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -104,20 +104,9 @@ struct ParameterSpec {
   bool operator==(const ParameterSpec& other) const;
 };
 
-/// A name packed into an integer, first character lowest, upper-cased
-/// (KeyOf in name_index.h).
-using NameKey = std::uint64_t;
-
-/// One slot of a compiled name table (name_index.h): key 0, which no name
-/// has, marks a free slot.
-struct NameSlot {
-  NameKey key = 0;
-  int parameter = -1;  ///< index of the parameter in its block's table order
-};
-
-/// All parameters of the three blocks: the specs made once from the compiled
-/// rows (views into them: no text or value is parsed or copied) and the
-/// compiled name tables, immutable, safe to share between threads.
+/// All parameters of the three blocks: the compiled specs (no text or value is
+/// parsed or copied) and a name table of each block, made once; immutable,
+/// safe to share between threads.
 class ParameterRegistry {
  public:
   static const ParameterRegistry& Get();
@@ -137,15 +126,27 @@ class ParameterRegistry {
   /// (manual §4.2.3.2): `section_parameter` picks the Q/VQ table.
   const ParameterSpec* FindByCode(int code, bool section_parameter) const;
 
-  /// Points at the compiled specs and name tables.
+  /// Points at the compiled specs and makes the name tables.
   ParameterRegistry();
 
  private:
+  /// Names compare with their ASCII letters upper-cased (other bytes as they
+  /// are), as NAMELIST reads them.
+  struct CaseBlindHash {
+    size_t operator()(std::string_view name) const;
+  };
+  struct CaseBlindEqual {
+    bool operator()(std::string_view a, std::string_view b) const;
+  };
+  /// Every name and alias of one block: canonical names first and the first
+  /// of equal names kept, so an alias never shadows a name. The keys view the
+  /// compiled specs' texts, and a look-up by a std::string_view does not
+  /// allocate: look-ups run in the flight's set-up for every trajectory.
+  using NameTable =
+      std::unordered_map<std::string_view, const ParameterSpec*, CaseBlindHash, CaseBlindEqual>;
+
   std::array<std::span<const ParameterSpec>, 3> blocks_;
-  /// Per block, the name of every parameter and alias in an open-addressed
-  /// table (name_index.h). Look-ups run in the flight's set-up for every
-  /// trajectory, so they do not allocate.
-  std::array<std::span<const NameSlot>, 3> by_name_;
+  std::array<NameTable, 3> by_name_;
 };
 
 }  // namespace sssp::model

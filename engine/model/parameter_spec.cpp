@@ -1,14 +1,9 @@
-// ParameterSpec's own methods, the block and use names and the building of a
-// name table: shared by the engine and the table generator that compiles the
-// parameter tables.
+// ParameterSpec's own methods and the block and use names: shared by the
+// engine and the table generator that compiles the parameter tables.
 #include <algorithm>
-#include <bit>
 #include <cctype>
 #include <cstring>
-#include <stdexcept>
-#include <tuple>
 
-#include "engine/model/name_index.h"
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::model {
@@ -121,37 +116,6 @@ bool ParameterSpec::operator==(const ParameterSpec& other) const {
          code == other.code && internal == other.internal && same_bits(defaults, other.defaults) &&
          unit == other.unit && use == other.use && description == other.description &&
          std::ranges::equal(element_notes, other.element_notes) && offset == other.offset;
-}
-
-std::vector<NameSlot> BuildNameIndex(std::span<const ParameterSpec> parameters) {
-  // (key, order added, parameter): canonical names first, so that (the first
-  // of equal keys kept) an alias never shadows a name. Sorting on the order
-  // as well gives what a stable sort would.
-  std::vector<std::tuple<NameKey, size_t, int>> keyed;
-  const auto add = [&](std::string_view name, size_t parameter) {
-    const std::optional<NameKey> key = KeyOf(name);
-    if (!key) {
-      throw std::runtime_error("parameter table: name longer than " +
-                               std::to_string(kMaxNameLength) +
-                               " characters: " + std::string(name));
-    }
-    keyed.emplace_back(*key, keyed.size(), static_cast<int>(parameter));
-  };
-  for (size_t i = 0; i < parameters.size(); ++i) add(parameters[i].name, i);
-  for (size_t i = 0; i < parameters.size(); ++i) {
-    for (std::string_view alias : parameters[i].aliases) add(alias, i);
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<NameSlot> table(std::bit_ceil(std::max<size_t>(16, 4 * keyed.size())));
-  const size_t mask = table.size() - 1;
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    const auto& [key, order, parameter] = keyed[i];
-    if (i > 0 && std::get<0>(keyed[i - 1]) == key) continue;
-    size_t slot = SlotOf(key, table.size());
-    while (table[slot].key != 0) slot = (slot + 1) & mask;
-    table[slot] = {key, parameter};
-  }
-  return table;
 }
 
 std::string UpperCase(std::string_view text) {

@@ -1,22 +1,21 @@
 // Build-time generator of the compiled parameter tables (compiled_parameters.h):
 //   sssp_parameter_table_gen OUT.cpp DATA1.csv DATA2.csv DATA3.csv ATMOSPHERE.csv
 // parses the tables with the engine's own reader (ReadParameterTables) and
-// writes every parameter, alias, note and compiled value, and each block's
-// name table (name_index.h), as constant arrays of numbers and texts
-// (compiled_rows.h): no pointers, so nothing in them is relocated at start.
+// writes each block's specs as a constant array of ParameterSpec, whose
+// texts are string literals and whose aliases, extents, element notes and
+// compiled values are views into one constant array each of the block.
 // Exit 1 with the reader's message on a malformed table, so the build stops.
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
-#include "engine/model/name_index.h"
 #include "engine/model/parameter_table_reader.h"
 
 namespace {
@@ -86,58 +85,55 @@ const char* UseEnumerator(Use use) {
   throw std::runtime_error("unknown use");
 }
 
-// "{first, second}": a TextAt or a RunAt.
-std::string Pair(size_t first, size_t second) {
-  std::ostringstream pair;
-  pair << '{' << first << ", " << second << '}';
-  return pair.str();
+const char* BlockEnumerator(Block block) {
+  switch (block) {
+    case Block::kData3:
+      return "Block::kData3";
+    case Block::kData2:
+      return "Block::kData2";
+    case Block::kData1:
+      return "Block::kData1";
+  }
+  throw std::runtime_error("unknown block");
 }
 
-// A block's texts, each written once, one after another.
-class TextPool {
- public:
-  // The text's place in the pool, as a TextAt initializer.
-  std::string Add(std::string_view text) {
-    if (text.empty()) return "{0, 0}";
-    auto [place, added] = at_.try_emplace(std::string(text), size_);
-    if (added) {
-      texts_.push_back(std::string(text));
-      size_ += text.size();
-    }
-    return Pair(place->second, text.size());
-  }
-  // The pool as adjacent string literals, one text to a line.
-  void Write(std::ostream& out, const std::string& name) const {
-    out << "constexpr char " << name << "[] =\n";
-    if (texts_.empty()) out << "    \"\"";
-    for (const std::string& text : texts_) out << "    " << Literal(text) << "\n";
-    out << ";\n";
-  }
+// A string_view literal: its length is the literal's, whatever bytes it holds.
+std::string View(std::string_view text) { return Literal(text) + "sv"; }
 
- private:
-  std::map<std::string, size_t> at_;
-  std::vector<std::string> texts_;
-  size_t size_ = 0;
-};
+// "{kDATA1_pool + at, count}": a span of `count` entries of a block's pool.
+std::string Run(const std::string& pool, size_t at, size_t count) {
+  std::ostringstream run;
+  run << '{' << pool << " + " << at << ", " << count << '}';
+  return run.str();
+}
 
+// One block: its compiled values, aliases, extents and element notes, each in
+// one array, and its specs, which view runs of them.
 void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>& specs) {
   const std::string tag = "k" + std::string(sssp::model::BlockName(block));
-  out << "constexpr double " << tag << "_defaults[] = {\n";
-  int column = 0;
+  std::ostringstream defaults, aliases, extents, notes, rows;
+  size_t value_count = 0, alias_count = 0, extent_count = 0, note_count = 0;
   for (const ParameterSpec& spec : specs) {
+    rows << "    {.block = " << BlockEnumerator(block) << ",\n"
+         << "     .name = " << View(spec.name) << ",\n"
+         << "     .aliases = " << Run(tag + "_aliases", alias_count, spec.aliases.size()) << ",\n"
+         << "     .extents = " << Run(tag + "_extents", extent_count, spec.extents.size()) << ",\n"
+         << "     .subscripts = " << View(spec.subscripts) << ",\n"
+         << "     .code = " << (spec.code ? std::to_string(*spec.code) : "std::nullopt") << ",\n"
+         << "     .internal = " << View(spec.internal) << ",\n"
+         << "     .defaults = " << Run(tag + "_defaults", value_count, spec.defaults.size())
+         << ",\n"
+         << "     .unit = " << View(spec.unit) << ",\n"
+         << "     .use = " << UseEnumerator(spec.use) << ",\n"
+         << "     .description = " << View(spec.description) << ",\n"
+         << "     .element_notes = " << Run(tag + "_notes", note_count, spec.element_notes.size())
+         << ",\n"
+         << "     .offset = " << spec.offset << "},\n";
     for (double value : spec.defaults) {
-      out << Number(value) << ',' << (++column % 8 == 0 ? '\n' : ' ');
+      defaults << Number(value) << ',' << (++value_count % 8 == 0 ? '\n' : ' ');
     }
-  }
-  out << "};\n";
-  // Numbers only below: the texts and arrays are runs of the block's pools.
-  TextPool text;
-  std::ostringstream aliases, extents, notes, rows;
-  size_t alias_count = 0, extent_count = 0, note_count = 0;
-  for (const ParameterSpec& spec : specs) {
-    const size_t first_alias = alias_count, first_extent = extent_count, first_note = note_count;
     for (std::string_view alias : spec.aliases) {
-      aliases << text.Add(alias) << ", ";
+      aliases << View(alias) << ", ";
       ++alias_count;
     }
     for (int extent : spec.extents) {
@@ -146,46 +142,22 @@ void WriteBlock(std::ostream& out, Block block, const std::vector<ParameterSpec>
     }
     for (const auto& note : spec.element_notes) {
       notes << "    {" << note.flat_index << ", " << UseEnumerator(note.use) << ", "
-            << text.Add(note.unit) << ", " << text.Add(note.description) << "},\n";
+            << View(note.unit) << ", " << View(note.description) << "},\n";
       ++note_count;
     }
-    rows << "    {" << text.Add(spec.name) << ", " << Pair(first_alias, spec.aliases.size()) << ", "
-         << Pair(first_extent, spec.extents.size()) << ", " << text.Add(spec.subscripts) << ", "
-         << (spec.code ? "true" : "false") << ", " << spec.code.value_or(0) << ", "
-         << text.Add(spec.internal) << ", " << spec.defaults.size() << ", " << text.Add(spec.unit)
-         << ", " << UseEnumerator(spec.use) << ",\n     " << text.Add(spec.description) << ", "
-         << Pair(first_note, spec.element_notes.size()) << ", " << spec.offset << "},  // "
-         << spec.name << "\n";
   }
-  text.Write(out, tag + "_text");
   // A zero-length array is not C++: an empty pool holds one unused entry.
-  out << "constexpr TextAt " << tag << "_aliases[] = {" << aliases.str()
+  out << "constexpr double " << tag << "_defaults[] = {\n"
+      << defaults.str() << (value_count == 0 ? "0.0" : "") << "};\n";
+  out << "constexpr std::string_view " << tag << "_aliases[] = {" << aliases.str()
       << (alias_count == 0 ? "{}" : "") << "};\n";
   out << "constexpr int " << tag << "_extents[] = {" << extents.str()
       << (extent_count == 0 ? "0" : "") << "};\n";
-  out << "constexpr NoteRow " << tag << "_notes[] = {\n"
+  out << "constexpr ElementNote " << tag << "_notes[] = {\n"
       << notes.str() << (note_count == 0 ? "{}" : "") << "};\n";
-  out << "constexpr SpecRow " << tag << "_specs[] = {\n" << rows.str() << "};\n";
-  out << "BlockRows " << tag << "_rows() {\n"
-      << "  return {std::string_view(" << tag << "_text, sizeof " << tag << "_text - 1),\n"
-      << "          std::span<const TextAt>(" << tag << "_aliases, " << alias_count << "),\n"
-      << "          std::span<const int>(" << tag << "_extents, " << extent_count << "),\n"
-      << "          std::span<const NoteRow>(" << tag << "_notes, " << note_count << "),\n"
-      << "          " << tag << "_specs};\n}\n";
-  // Free slots ({}) are most of the table: eight to a line.
-  out << "constexpr NameSlot " << tag << "_names[] = {\n";
-  column = 0;
-  for (const sssp::model::NameSlot& slot : sssp::model::BuildNameIndex(specs)) {
-    if (slot.key == 0) {
-      out << "{}";
-    } else {
-      char key[32];
-      std::snprintf(key, sizeof key, "0x%016llxull", static_cast<unsigned long long>(slot.key));
-      out << '{' << key << ", " << slot.parameter << '}';
-    }
-    out << ',' << (++column % 8 == 0 ? '\n' : ' ');
-  }
-  out << "};\n\n";
+  out << "constexpr ParameterSpec " << tag << "_specs[] = {\n" << rows.str() << "};\n";
+  out << "constexpr std::span<const double> " << tag << "_values(" << tag << "_defaults, "
+      << value_count << ");\n\n";
 }
 
 }  // namespace
@@ -202,31 +174,26 @@ int main(int argc, char** argv) {
     std::ostringstream out;
     out << "// Generated by engine/model/parameter_table_gen.cpp from the parameter tables.\n"
            "// Do not edit.\n"
-           "#include \"engine/model/compiled_parameters.h\"\n"
-           "#include \"engine/model/compiled_rows.h\"\n\n"
+           "#include <optional>\n"
            "#include <string_view>\n\n"
-           "namespace sssp::model::compiled {\nnamespace {\n\n";
+           "#include \"engine/model/compiled_parameters.h\"\n\n"
+           "namespace sssp::model::compiled {\nnamespace {\n\n"
+           "using namespace std::string_view_literals;\n\n";
     for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
       WriteBlock(out, block, blocks[static_cast<size_t>(block)]);
     }
     out << "}  // namespace\n\n"
-           "BlockRows Rows(Block block) {\n"
+           "std::span<const ParameterSpec> Parameters(Block block) {\n"
            "  switch (block) {\n"
-           "    case Block::kData3: return kDATA3_rows();\n"
-           "    case Block::kData2: return kDATA2_rows();\n"
-           "    case Block::kData1: return kDATA1_rows();\n"
+           "    case Block::kData3: return kDATA3_specs;\n"
+           "    case Block::kData2: return kDATA2_specs;\n"
+           "    case Block::kData1: return kDATA1_specs;\n"
            "  }\n  return {};\n}\n\n"
            "std::span<const double> Defaults(Block block) {\n"
            "  switch (block) {\n"
-           "    case Block::kData3: return kDATA3_defaults;\n"
-           "    case Block::kData2: return kDATA2_defaults;\n"
-           "    case Block::kData1: return kDATA1_defaults;\n"
-           "  }\n  return {};\n}\n\n"
-           "std::span<const NameSlot> NameIndex(Block block) {\n"
-           "  switch (block) {\n"
-           "    case Block::kData3: return kDATA3_names;\n"
-           "    case Block::kData2: return kDATA2_names;\n"
-           "    case Block::kData1: return kDATA1_names;\n"
+           "    case Block::kData3: return kDATA3_values;\n"
+           "    case Block::kData2: return kDATA2_values;\n"
+           "    case Block::kData1: return kDATA1_values;\n"
            "  }\n  return {};\n}\n\n"
            "}  // namespace sssp::model::compiled\n";
     std::ofstream file(argv[1], std::ios::binary);

@@ -2,14 +2,12 @@
 // Exit codes: sweep/cli/exit_codes.h.
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
-#include <string_view>
 
 #include "engine/input/deck.h"
 #include "engine/input/json_case.h"
@@ -22,7 +20,6 @@
 #include "sweep/cli/db_command.h"
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/export_command.h"
-#include "sweep/cli/huge_page_heap.h"
 #include "sweep/cli/input_limits.h"
 #include "sweep/cli/last_resort.h"
 #include "sweep/cli/output_file.h"
@@ -279,16 +276,6 @@ int ShowParameters(const std::string& block_name, const std::string& name) {
 
 // The command line's work; main() wraps it in the handler of last resort.
 int Main(int argc, char** argv) {
-  // `sssp --version` alone is answered before any parser is built: CLI11
-  // answers it by throwing, and a process's first exception (unwind tables
-  // found and sorted) costs more than the rest of the command.
-  if (argc == 2 && std::string_view(argv[1]) == "--version") {
-    std::cout << "sssp " << sssp::DescribeBuild() << "\n";
-    return 0;
-  }
-  // Before anything is allocated: the heap a deck touches on a huge page, not
-  // a hundred 4 KiB pages faulted one by one (sweep/cli/huge_page_heap.h).
-  sssp::cli::PlaceHeapOnHugePages();
   CLI::App app{"sssp — the Space Shuttle Synthesis Program as a design-space sweep service"};
   app.require_subcommand(1);
   app.footer(HelpFooter("sssp run studies/decks/baseline-25klb.deck",
@@ -297,90 +284,54 @@ int Main(int argc, char** argv) {
              "Each command's --help gives its own example and exit codes.\n");
   app.set_version_flag("--version", "sssp " + sssp::DescribeBuild());
 
-  // Only the command that argv[1] names is built (all of them for the
-  // top-level help or an unknown word, none for --version): the options of
-  // every command cost more to build than the rest of the program's start.
-  constexpr std::array<std::string_view, 12> kCommands = {
-      "deck", "trajectory", "params", "schema", "study", "run",
-      "sensitivity", "trade", "check", "report", "export", "db"};
-  const std::string_view first = argc > 1 ? argv[1] : "";
-  const bool build_all = first != "--version" &&
-                         std::find(kCommands.begin(), kCommands.end(), first) == kCommands.end();
-  auto wanted = [&](std::initializer_list<std::string_view> names) {
-    if (build_all) return true;
-    for (std::string_view n : names) {
-      if (n == first) return true;
-    }
-    return false;
-  };
-  auto parsed = [](const CLI::App* command) { return command != nullptr && command->parsed(); };
-
+  // Every command is built; CLI11 picks the one the command line names.
   std::string file, output, block, name, schema_kind;
   sssp::cli::InputLimits limits;
-  CLI::App *to_json = nullptr, *punch = nullptr, *check = nullptr;
-  if (wanted({"deck"})) {
-    CLI::App* deck = app.add_subcommand("deck", "Read, check and convert input decks and JSON cases");
-    deck->require_subcommand(1);
-    deck->footer(HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
-    to_json = deck->add_subcommand("to-json", "Write a deck (or JSON case) as JSON");
-    to_json->add_option("FILE", file, "Card deck or JSON case file")->required();
-    to_json->add_option("-o,--output", output, "Output file (default: standard output)");
-    to_json->footer(
-        HelpFooter("sssp deck to-json studies/decks/baseline-25klb.deck -o baseline.json",
-                   {kExitBadInput}));
-    punch =
-        deck->add_subcommand("punch", "Write a JSON case (or deck) as a cleaned NAMELIST deck");
-    punch->add_option("FILE", file, "JSON case file or card deck")->required();
-    punch->add_option("-o,--output", output, "Output file (default: standard output)");
-    punch->footer(HelpFooter("sssp deck punch baseline.json -o cleaned.deck", {kExitBadInput}));
-    check = deck->add_subcommand("check", "Read a deck or JSON case and report problems");
-    check->add_option("FILE", file, "Card deck or JSON case file")->required();
-    check->footer(HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
-    for (CLI::App* reader : {to_json, punch, check}) limits.AddFileOption(reader);
-  }
+  CLI::App* deck = app.add_subcommand("deck", "Read, check and convert input decks and JSON cases");
+  deck->require_subcommand(1);
+  deck->footer(HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
+  CLI::App* to_json = deck->add_subcommand("to-json", "Write a deck (or JSON case) as JSON");
+  to_json->add_option("FILE", file, "Card deck or JSON case file")->required();
+  to_json->add_option("-o,--output", output, "Output file (default: standard output)");
+  to_json->footer(HelpFooter("sssp deck to-json studies/decks/baseline-25klb.deck -o baseline.json",
+                             {kExitBadInput}));
+  CLI::App* punch =
+      deck->add_subcommand("punch", "Write a JSON case (or deck) as a cleaned NAMELIST deck");
+  punch->add_option("FILE", file, "JSON case file or card deck")->required();
+  punch->add_option("-o,--output", output, "Output file (default: standard output)");
+  punch->footer(HelpFooter("sssp deck punch baseline.json -o cleaned.deck", {kExitBadInput}));
+  CLI::App* check = deck->add_subcommand("check", "Read a deck or JSON case and report problems");
+  check->add_option("FILE", file, "Card deck or JSON case file")->required();
+  check->footer(HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
+  for (CLI::App* reader : {to_json, punch, check}) limits.AddFileOption(reader);
 
   std::string csv_path;
-  CLI::App* trajectory = nullptr;
-  if (wanted({"trajectory"})) {
-    trajectory = app.add_subcommand(
-        "trajectory", "Fly the $DATA1 sections of a deck or JSON case as given (GTSM alone)");
-    trajectory->add_option("FILE", file, "Card deck or JSON case file")->required();
-    trajectory->add_option("--csv", csv_path,
-                           "Write the time history as CSV ('-' for standard output)");
-    trajectory->footer(
-        HelpFooter("sssp trajectory studies/decks/gtsm-single-stage.deck --csv flight.csv",
-                   {kExitBadInput, kExitNotConverged}));
-    limits.AddFileOption(trajectory);
-  }
+  CLI::App* trajectory = app.add_subcommand(
+      "trajectory", "Fly the $DATA1 sections of a deck or JSON case as given (GTSM alone)");
+  trajectory->add_option("FILE", file, "Card deck or JSON case file")->required();
+  trajectory->add_option("--csv", csv_path,
+                         "Write the time history as CSV ('-' for standard output)");
+  trajectory->footer(
+      HelpFooter("sssp trajectory studies/decks/gtsm-single-stage.deck --csv flight.csv",
+                 {kExitBadInput, kExitNotConverged}));
+  limits.AddFileOption(trajectory);
 
-  CLI::App* params = nullptr;
-  if (wanted({"params"})) {
-    params = app.add_subcommand("params", "Describe the manual's input parameters");
-    params->add_option("NAME", name, "Parameter name (all parameters when omitted)");
-    params->add_option("-b,--block", block, "DATA1|DATA2|DATA3 (or trajectory|synthesis|orbiter)");
-    params->footer(HelpFooter("sssp params C --block orbiter", {kExitBadInput}));
-  }
+  CLI::App* params = app.add_subcommand("params", "Describe the manual's input parameters");
+  params->add_option("NAME", name, "Parameter name (all parameters when omitted)");
+  params->add_option("-b,--block", block, "DATA1|DATA2|DATA3 (or trajectory|synthesis|orbiter)");
+  params->footer(HelpFooter("sssp params C --block orbiter", {kExitBadInput}));
 
-  CLI::App* schema = nullptr;
-  if (wanted({"schema"})) {
-    schema = app.add_subcommand("schema", "Print a JSON Schema of the input formats");
-    schema->add_option("KIND", schema_kind, "case")->required()->check(CLI::IsMember({"case"}));
-    schema->add_option("-o,--output", output, "Output file (default: standard output)");
-    schema->footer(HelpFooter("sssp schema case -o case.schema.json", {kExitBadInput}));
-  }
+  CLI::App* schema = app.add_subcommand("schema", "Print a JSON Schema of the input formats");
+  schema->add_option("KIND", schema_kind, "case")->required()->check(CLI::IsMember({"case"}));
+  schema->add_option("-o,--output", output, "Output file (default: standard output)");
+  schema->footer(HelpFooter("sssp schema case -o case.schema.json", {kExitBadInput}));
 
-  std::optional<sssp::sweep::StudyCommand> study_command;
-  if (wanted({"study"})) study_command.emplace(app);
-  std::optional<sssp::cli::RunCommand> run_command;
-  if (wanted({"run"})) run_command.emplace(app);
-  std::optional<sssp::sweep::AnalysisCommand> analysis_command;
-  if (wanted({"sensitivity", "trade", "check"})) analysis_command.emplace(app);
-  std::optional<sssp::sweep::ReportCommand> report_command;
-  if (wanted({"report"})) report_command.emplace(app);
-  std::optional<sssp::sweep::ExportCommand> export_command;
-  if (wanted({"export"})) export_command.emplace(app);
-  std::optional<sssp::sweep::DbCommand> db_command;
-  if (wanted({"db"})) db_command.emplace(app);
+  sssp::sweep::StudyCommand study_command(app);
+  sssp::cli::RunCommand run_command(app);
+  sssp::sweep::AnalysisCommand analysis_command(app);
+  sssp::sweep::ReportCommand report_command(app);
+  sssp::sweep::ExportCommand export_command(app);
+  sssp::sweep::DbCommand db_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -395,18 +346,18 @@ int Main(int argc, char** argv) {
   }
 
   try {
-    if (study_command && study_command->parsed()) return study_command->Run();
-    if (run_command && run_command->parsed()) return run_command->Run();
-    if (analysis_command && analysis_command->parsed()) return analysis_command->Run();
-    if (report_command && report_command->parsed()) return report_command->Run();
-    if (export_command && export_command->parsed()) return export_command->Run();
-    if (db_command && db_command->parsed()) return db_command->Run();
-    if (parsed(to_json)) return DeckToJson(file, output, limits.max_file_bytes());
-    if (parsed(punch)) return DeckPunch(file, output, limits.max_file_bytes());
-    if (parsed(check)) return DeckCheck(file, limits.max_file_bytes());
-    if (parsed(params)) return ShowParameters(block, name);
-    if (parsed(trajectory)) return FlyTrajectories(file, csv_path, limits.max_file_bytes());
-    if (parsed(schema)) {
+    if (study_command.parsed()) return study_command.Run();
+    if (run_command.parsed()) return run_command.Run();
+    if (analysis_command.parsed()) return analysis_command.Run();
+    if (report_command.parsed()) return report_command.Run();
+    if (export_command.parsed()) return export_command.Run();
+    if (db_command.parsed()) return db_command.Run();
+    if (to_json->parsed()) return DeckToJson(file, output, limits.max_file_bytes());
+    if (punch->parsed()) return DeckPunch(file, output, limits.max_file_bytes());
+    if (check->parsed()) return DeckCheck(file, limits.max_file_bytes());
+    if (params->parsed()) return ShowParameters(block, name);
+    if (trajectory->parsed()) return FlyTrajectories(file, csv_path, limits.max_file_bytes());
+    if (schema->parsed()) {
       return WriteOutput(output, sssp::input::CaseSchema().dump(2) + "\n", "");
     }
   } catch (const InputError& e) {

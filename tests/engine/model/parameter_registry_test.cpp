@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cctype>
 #include <cstdint>
@@ -10,8 +11,6 @@
 #include <sstream>
 
 #include "engine/model/case_input.h"
-#include "engine/model/compiled_parameters.h"
-#include "engine/model/name_index.h"
 #include "engine/model/parameter_table_reader.h"
 #include "engine/model/text_table.h"
 #include "tests/support/test_paths.h"
@@ -34,9 +33,9 @@ const ParameterRegistry& R() { return ParameterRegistry::Get(); }
 // value bit for bit, and a set of compiled values is the specs' defaults.
 TEST(ParameterRegistry, CompiledTablesAreTheParseOfTheCsvTables) {
   namespace text = sssp::testing::tables;
-  const auto parsed = ReadParameterTables({text::parameters_data1(), text::parameters_data2(),
-                                           text::parameters_data3(),
-                                           text::patrick_1963_atmosphere()});
+  const auto parsed =
+      ReadParameterTables({text::parameters_data1(), text::parameters_data2(),
+                           text::parameters_data3(), text::patrick_1963_atmosphere()});
   for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
     const std::vector<ParameterSpec>& expected = parsed[static_cast<size_t>(block)];
     const std::span<const ParameterSpec> compiled = R().Parameters(block);
@@ -57,21 +56,11 @@ TEST(ParameterRegistry, CompiledTablesAreTheParseOfTheCsvTables) {
   }
 }
 
-// The compiled name tables are the ones BuildNameIndex makes from the parse,
-// slot for slot, and every name and alias, in any case, finds its own spec.
-TEST(ParameterRegistry, CompiledNameTablesFindEveryNameAndAlias) {
-  namespace text = sssp::testing::tables;
-  const auto parsed =
-      ReadParameterTables({text::parameters_data1(), text::parameters_data2(),
-                           text::parameters_data3(), text::patrick_1963_atmosphere()});
+// Every name and alias, in either case, finds its own spec; an alias that is
+// another parameter's name finds that parameter (a name is never shadowed),
+// and of two parameters with the same alias the first in table order wins.
+TEST(ParameterRegistry, EveryNameAndAliasFindsItsSpec) {
   for (Block block : {Block::kData3, Block::kData2, Block::kData1}) {
-    const std::vector<NameSlot> rebuilt = BuildNameIndex(parsed[static_cast<size_t>(block)]);
-    const std::span<const NameSlot> compiled = compiled::NameIndex(block);
-    ASSERT_EQ(compiled.size(), rebuilt.size()) << BlockName(block);
-    for (size_t i = 0; i < rebuilt.size(); ++i) {
-      EXPECT_EQ(compiled[i].key, rebuilt[i].key) << BlockName(block) << " slot " << i;
-      EXPECT_EQ(compiled[i].parameter, rebuilt[i].parameter) << BlockName(block) << " slot " << i;
-    }
     const std::span<const ParameterSpec> specs = R().Parameters(block);
     for (const ParameterSpec& spec : specs) {
       EXPECT_EQ(R().Find(block, spec.name), &spec) << spec.name;
@@ -81,14 +70,31 @@ TEST(ParameterRegistry, CompiledNameTablesFindEveryNameAndAlias) {
       for (std::string_view alias : spec.aliases) {
         const ParameterSpec* found = R().Find(block, alias);
         ASSERT_NE(found, nullptr) << alias;
-        // An alias that is another parameter's name finds that parameter.
-        EXPECT_TRUE(found == &spec || found->name == alias) << alias << " of " << spec.name;
+        const auto named = std::find_if(specs.begin(), specs.end(), [&](const ParameterSpec& s) {
+          return UpperCase(s.name) == UpperCase(alias);
+        });
+        if (named != specs.end()) {
+          EXPECT_EQ(found, &*named) << alias << " of " << spec.name;
+        } else {
+          EXPECT_LE(found, &spec) << alias << " of " << spec.name;
+        }
       }
     }
     EXPECT_EQ(R().Find(block, "NOSUCHNM"), nullptr);
     EXPECT_EQ(R().Find(block, "TOOLONGNAME"), nullptr);
     EXPECT_EQ(R().Find(block, ""), nullptr);
   }
+}
+
+// Only ASCII letters fold: a name with a NUL, a byte past ASCII, or one
+// character more or less is another name.
+TEST(ParameterRegistry, NamesMatchWholeAndFoldOnlyAsciiLetters) {
+  ASSERT_NE(R().Find(Block::kData1, "LAT"), nullptr);
+  EXPECT_EQ(R().Find(Block::kData1, "lAt"), R().Find(Block::kData1, "LAT"));
+  EXPECT_EQ(R().Find(Block::kData1, std::string_view("LAT\0", 4)), nullptr);
+  EXPECT_EQ(R().Find(Block::kData1, "LA"), nullptr);
+  EXPECT_EQ(R().Find(Block::kData1, "LATT"), nullptr);
+  EXPECT_EQ(R().Find(Block::kData1, "L\xc1T"), nullptr);  // 'A' | 0x80
 }
 
 TEST(ParameterRegistry, HoldsEveryNamelistNameOfTheOriginal) {
