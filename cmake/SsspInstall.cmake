@@ -1,6 +1,7 @@
 # Install rules, the exported CMake package and the Debian package (docs/build.md).
 #   cmake --install build --prefix P    P/bin/sssp[-mpi], P/share/sssp/{schemas,studies},
-#                                       P/share/doc/sssp, P/include/sssp, P/lib/…/libsssp_*.a,
+#                                       P/share/doc/sssp, P/include/sssp (the public headers),
+#                                       P/lib/…/libsssp_*.a,
 #                                       P/lib/…/cmake/sssp (find_package(sssp): sssp::engine, sssp::sweep)
 #   scripts/package                     the .deb packages (CPack), into build/package
 include(GNUInstallDirs)
@@ -19,12 +20,88 @@ install(DIRECTORY schemas studies DESTINATION ${CMAKE_INSTALL_DATADIR}/sssp COMP
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
-# The libraries and the headers of their doors; the CLI's own headers stay out.
+# The public API (docs/architecture.md §Public API): what a program of someone
+# else's needs to read decks and JSON cases, synthesize and fly a case, read and
+# expand a study, run it into a results store and read the results back. Every
+# header a public header includes is public itself (tests/architecture checks
+# it); every other header is internal and never installed. Installed as
+# <sssp/engine/...> and <sssp/sweep/...>, with <sssp/sssp.h> including them all.
+set(SSSP_PUBLIC_HEADERS
+  # sssp::engine_input: the case model and its input formats.
+  engine/model/case_input.h
+  engine/model/parameter_registry.h
+  engine/input/diagnostics.h
+  engine/input/deck.h
+  engine/input/json_case.h
+  # sssp::engine: the physics, the summary sheet and the build.
+  engine/earth/earth_model.h
+  engine/atmosphere/atmosphere_table.h
+  engine/weights/stage_sizing.h
+  engine/trajectory/aerodynamics.h
+  engine/trajectory/attitude.h
+  engine/trajectory/control_variables.h
+  engine/trajectory/equations_of_motion.h
+  engine/trajectory/flight.h
+  engine/trajectory/geometry_outputs.h
+  engine/trajectory/gis_flight.h
+  engine/trajectory/gis_solvers.h
+  engine/trajectory/initial_conditions.h
+  engine/trajectory/kutta_merson.h
+  engine/trajectory/orbit_outputs.h
+  engine/trajectory/output_parameters.h
+  engine/trajectory/propulsion.h
+  engine/trajectory/sections.h
+  engine/synthesis/case_evaluation.h
+  engine/synthesis/flyback.h
+  engine/synthesis/synthesis.h
+  engine/synthesis/warm_start.h
+  engine/report/summary_sheet.h
+  engine/version/build_info.h
+  # sssp::sweep: studies, the store, the runner and the results reader.
+  sweep/identity/case_identity.h
+  sweep/study/study.h
+  sweep/study/expansion.h
+  sweep/study/sampling.h
+  sweep/study/shard.h
+  sweep/store/sqlite.h
+  sweep/store/run_lease.h
+  sweep/store/results_store.h
+  sweep/runner/study_runner.h
+  sweep/analysis/results_reader.h)
+# The list as the architecture test reads it, one header a line.
+list(JOIN SSSP_PUBLIC_HEADERS "\n" SSSP_PUBLIC_HEADER_LINES)
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/sssp_public_headers.txt
+     CONTENT "${SSSP_PUBLIC_HEADER_LINES}\n")
+
+# The installed copies, under build/include/sssp: each public header with its
+# includes of the tree ("engine/...", "sweep/...") named as installed
+# ("sssp/engine/...", "sssp/sweep/..."), and the umbrella sssp/sssp.h.
+set(SSSP_PUBLIC_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+set(sssp_public_sources "")
+set(sssp_public_copies ${SSSP_PUBLIC_INCLUDE_DIR}/sssp/sssp.h)
+foreach(header IN LISTS SSSP_PUBLIC_HEADERS)
+  list(APPEND sssp_public_sources ${PROJECT_SOURCE_DIR}/${header})
+  list(APPEND sssp_public_copies ${SSSP_PUBLIC_INCLUDE_DIR}/sssp/${header})
+endforeach()
+add_custom_command(
+  OUTPUT ${sssp_public_copies}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${SSSP_PUBLIC_INCLUDE_DIR}
+          "-DHEADERS=${SSSP_PUBLIC_HEADERS}" -P ${PROJECT_SOURCE_DIR}/cmake/SsspPublicHeadersRun.cmake
+  DEPENDS ${sssp_public_sources} ${PROJECT_SOURCE_DIR}/cmake/SsspPublicHeadersRun.cmake
+  COMMENT "Copying the public headers"
+  VERBATIM)
+add_custom_target(sssp_public_headers ALL DEPENDS ${sssp_public_copies})
+
+# The libraries and their public headers; the internal headers and the CLI's stay out.
 install(TARGETS sssp_engine_input sssp_engine sssp_sweep EXPORT sssp-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT development)
-install(DIRECTORY engine sweep DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sssp COMPONENT development
-        FILES_MATCHING PATTERN "*.h"
-        PATTERN "cli" EXCLUDE PATTERN "distributed" EXCLUDE)
+install(FILES ${SSSP_PUBLIC_INCLUDE_DIR}/sssp/sssp.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sssp COMPONENT development)
+foreach(header IN LISTS SSSP_PUBLIC_HEADERS)
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES ${SSSP_PUBLIC_INCLUDE_DIR}/sssp/${header}
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sssp/${folder} COMPONENT development)
+endforeach()
 install(EXPORT sssp-targets NAMESPACE sssp:: DESTINATION ${SSSP_CMAKE_PACKAGE_DIR}
         COMPONENT development)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/sssp-config.cmake.in

@@ -19,6 +19,7 @@ add_library(sssp_sweep
   store/sqlite.cpp
   store/schema_migration.cpp
   store/results_store.cpp
+  store/run_lease.cpp
   store/merge.cpp
   runner/study_runner.cpp
   runner/progress_line.cpp
@@ -33,15 +34,18 @@ add_library(sssp_sweep
   report/html_report.cpp
   analysis/export.cpp)
 target_include_directories(sssp_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sssp>)
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(sssp_sweep PROPERTIES EXPORT_NAME sweep)
 add_library(sssp::sweep ALIAS sssp_sweep)
-target_link_libraries(sssp_sweep PUBLIC sssp_engine TBB::tbb SQLite::SQLite3)
+# oneTBB and SQLite are the sweep's own business: no public header includes
+# them (sweep/store/sqlite.h declares sqlite3 forward). The static archive still
+# needs them at link time, which the export says as $<LINK_ONLY:...>.
+target_link_libraries(sssp_sweep PUBLIC sssp_engine PRIVATE TBB::tbb SQLite::SQLite3)
 
 add_executable(sssp cli/main.cpp cli/study_command.cpp cli/run_command.cpp
   cli/analysis_command.cpp cli/stop_signals.cpp cli/export_command.cpp
-  cli/report_command.cpp cli/db_command.cpp cli/huge_page_heap.cpp cli/output_file.cpp)
-target_link_libraries(sssp PRIVATE sssp_sweep CLI11::CLI11)
+  cli/report_command.cpp cli/db_command.cpp cli/output_file.cpp)
+target_link_libraries(sssp PRIVATE sssp_sweep CLI11::CLI11 TBB::tbb)
 # The CLI is built where the README says: build/sssp.
 set_target_properties(sssp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -49,7 +53,7 @@ set_target_properties(sssp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
   add_executable(sssp-mpi cli/mpi_main.cpp cli/stop_signals.cpp distributed/mpi_study.cpp)
-  target_link_libraries(sssp-mpi PRIVATE sssp_sweep CLI11::CLI11 MPI::MPI_CXX)
+  target_link_libraries(sssp-mpi PRIVATE sssp_sweep CLI11::CLI11 TBB::tbb MPI::MPI_CXX)
   set_target_properties(sssp-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   set(SSSP_HAVE_MPI ON PARENT_SCOPE)
 endif()

@@ -18,6 +18,28 @@
 #include "sweep/cli/stop_signals.h"
 #include "sweep/distributed/mpi_study.h"
 
+namespace {
+
+// The library says how the study ended; the exit code is the program's.
+int ExitCodeOf(sssp::sweep::MpiStudyOutcome outcome) {
+  using sssp::sweep::MpiStudyOutcome;
+  switch (outcome) {
+    case MpiStudyOutcome::kAllConverged:
+      return sssp::cli::kExitOk;
+    case MpiStudyOutcome::kBadInput:
+      return sssp::cli::kExitBadInput;
+    case MpiStudyOutcome::kSomeCaseFailed:
+      return sssp::cli::kExitNotConverged;
+    case MpiStudyOutcome::kInterrupted:
+      return sssp::cli::kExitInterrupted;
+    case MpiStudyOutcome::kDatabaseError:
+      return sssp::cli::kExitDatabase;
+  }
+  return sssp::cli::kExitInternalError;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   // SIGINT/SIGTERM/SIGHUP/SIGPIPE: hand out nothing more, finish and commit what is in
   // flight, exit 4; a second signal exits 4 at once.
@@ -78,11 +100,15 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     options.study_file = study;
     options.db = db;
-    code = sssp::sweep::RunStudyOnRanks(options);
+    code = ExitCodeOf(sssp::sweep::RunStudyOnRanks(options));
   } catch (const CLI::ParseError& e) {
     // Help and version exit 0; a usage error exits 1 (printed by rank 0 only).
     code = rank == 0 ? app.exit(e) : e.get_exit_code();
     if (code != 0) code = sssp::cli::kExitUsage;
+  } catch (const sssp::sweep::MpiStudyAborted& e) {
+    // Rank 0 cannot go on and the others wait for it: the whole job ends.
+    std::cerr << "error: " << e.what() << '\n';
+    MPI_Abort(MPI_COMM_WORLD, ExitCodeOf(e.outcome()));
   } catch (...) {
     // The handler of last resort: one rank cannot go on, and the others would
     // wait for it for ever, so the whole job ends with the code.

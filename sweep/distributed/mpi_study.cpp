@@ -24,7 +24,6 @@
 #include "engine/input/diagnostics.h"
 #include "engine/synthesis/synthesis.h"
 #include "engine/version/build_info.h"
-#include "sweep/cli/exit_codes.h"
 #include "sweep/distributed/outcome_wire.h"
 #include "sweep/runner/outcome_queue.h"
 #include "sweep/runner/progress_line.h"
@@ -38,11 +37,6 @@ namespace {
 
 constexpr int kTagReport = 1;  // worker -> rank 0: a WorkerReport (JSON text)
 constexpr int kTagChunk = 2;   // rank 0 -> worker: case indices to evaluate (empty: no more)
-
-using cli::kExitBadInput;
-using cli::kExitDatabase;
-using cli::kExitInterrupted;
-using cli::kExitNotConverged;
 
 using Clock = std::chrono::steady_clock;
 
@@ -82,6 +76,13 @@ void AllReduceInt(int* value, MPI_Op op) {
   MPI_Request request;
   MPI_Iallreduce(MPI_IN_PLACE, value, 1, MPI_INT, op, MPI_COMM_WORLD, &request);
   WaitQuietly(&request);
+}
+
+// Rank 0's outcome on every rank.
+void BroadcastOutcome(MpiStudyOutcome* outcome) {
+  int value = static_cast<int>(*outcome);
+  BroadcastInt(&value);
+  *outcome = static_cast<MpiStudyOutcome>(value);
 }
 
 // Rank 0's text on every rank.
@@ -152,12 +153,6 @@ bool StopRequested(const MpiStudyOptions& options) {
   return options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
 }
 
-std::string HostName() {
-  char name[256] = {};
-  if (gethostname(name, sizeof name - 1) != 0) return "?";
-  return name;
-}
-
 double ProcessCpuSeconds() {
   rusage usage = {};
   getrusage(RUSAGE_SELF, &usage);
@@ -187,10 +182,10 @@ size_t ChunkSize(const MpiStudyOptions& options, int worker_threads) {
   return static_cast<size_t>(std::max(8, 2 * worker_threads));
 }
 
-// Rank 0: registers, hands out chunks, stores results. Returns the exit code.
-int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const std::string& digest,
-               const MpiStudyOptions& options, int ranks) {
-  int code = 0;
+// Rank 0: registers, hands out chunks, stores results. Returns the outcome.
+MpiStudyOutcome Coordinate(const Study& study, const std::vector<StudyCase>& cases,
+                           const std::string& digest, const MpiStudyOptions& options, int ranks) {
+  MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
   std::unique_ptr<ResultsStore> store;
   std::int64_t study_id = 0, finished_before = 0, writer_id = 0;
   std::vector<int> pending;
@@ -205,7 +200,7 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
     const RegisterResult registered = store->RegisterStudy(study, Expansion(study), registration);
     if (registered.outcome == Registration::kRefused) {
       std::cerr << options.study_file.string() << ": error: " << registered.message << '\n';
-      code = kExitBadInput;
+      outcome = MpiStudyOutcome::kBadInput;
     } else {
       study_id = registered.study_id;
       std::unordered_map<std::string, int> index_of;
@@ -224,10 +219,10 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
     }
   } catch (const StoreError& e) {
     std::cerr << options.db.string() << ": error: " << e.what() << '\n';
-    code = kExitDatabase;
+    outcome = MpiStudyOutcome::kDatabaseError;
   }
-  BroadcastInt(&code);
-  if (code != 0) return code;
+  BroadcastOutcome(&outcome);
+  if (outcome != MpiStudyOutcome::kAllConverged) return outcome;
   std::cout << "study " << study.name << " on " << ranks - 1
             << " evaluating ranks: " << cases.size() << " cases, " << pending.size() << " to run\n"
             << std::flush;
@@ -279,9 +274,9 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
     try {
       report = DecodeReport(text);
     } catch (const WireError& e) {
-      std::cerr << "error: rank " << from << " sent a report rank 0 cannot read: " << e.what()
-                << '\n';
-      MPI_Abort(MPI_COMM_WORLD, kExitDatabase);
+      throw MpiStudyAborted(
+          MpiStudyOutcome::kDatabaseError,
+          "rank " + std::to_string(from) + " sent a report rank 0 cannot read: " + e.what());
     }
     Worker& worker = workers[static_cast<size_t>(from)];
     worker.threads = std::max(1, report.threads);
@@ -324,7 +319,7 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   const double cpu_s = ProcessCpuSeconds() - cpu_start;
   progress.Update(received, received_failed, true);
-  if (store_failed) return kExitDatabase;
+  if (store_failed) return MpiStudyOutcome::kDatabaseError;
   if (unexpected > 0) {
     std::cerr << "warning: " << unexpected
               << " results were for cases not handed to the rank that sent them; not stored\n";
@@ -345,12 +340,13 @@ int Coordinate(const Study& study, const std::vector<StudyCase>& cases, const st
     if (interrupted) {
       std::cerr << "interrupted: " << Finished(report) - finished_before
                 << " cases committed; run again to resume\n";
-      return kExitInterrupted;
+      return MpiStudyOutcome::kInterrupted;
     }
-    return report && report->failed > 0 ? kExitNotConverged : 0;
+    return report && report->failed > 0 ? MpiStudyOutcome::kSomeCaseFailed
+                                        : MpiStudyOutcome::kAllConverged;
   } catch (const StoreError& e) {
     std::cerr << options.db.string() << ": error: " << e.what() << '\n';
-    return kExitDatabase;
+    return MpiStudyOutcome::kDatabaseError;
   }
 }
 
@@ -438,14 +434,14 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
 
 }  // namespace
 
-int RunStudyOnRanks(const MpiStudyOptions& options) {
+MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   if (ranks < 2) {
     std::cerr << "error: an MPI study needs at least two ranks (rank 0 stores, the others "
                  "evaluate); on one machine use `sssp study run`\n";
-    return kExitBadInput;
+    return MpiStudyOutcome::kBadInput;
   }
   // Every rank reads and expands the study (deterministic: the same cases in
   // the same order everywhere). The lowest rank that cannot read it says why.
@@ -471,7 +467,7 @@ int RunStudyOnRanks(const MpiStudyOptions& options) {
         std::cerr << error << '\n';
       }
     }
-    return kExitBadInput;
+    return MpiStudyOutcome::kBadInput;
   }
   // Rank 0's study and engine are the study's: a rank that read another file
   // (another version of the study or of its base deck) would evaluate other
@@ -488,17 +484,17 @@ int RunStudyOnRanks(const MpiStudyOptions& options) {
                  "nothing was run\n";
   }
   AllReduceInt(&differs, MPI_MAX);
-  if (differs) return kExitBadInput;
+  if (differs) return MpiStudyOutcome::kBadInput;
 
-  int code = 0;
+  MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
   if (rank == 0) {
-    code = Coordinate(study, cases, digest, options, ranks);
+    outcome = Coordinate(study, cases, digest, options, ranks);
   } else {
-    BroadcastInt(&code);
-    if (code == 0) Evaluate(study, cases, options);
+    BroadcastOutcome(&outcome);
+    if (outcome == MpiStudyOutcome::kAllConverged) Evaluate(study, cases, options);
   }
-  BroadcastInt(&code);
-  return code;
+  BroadcastOutcome(&outcome);
+  return outcome;
 }
 
 }  // namespace sssp::sweep

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "engine/synthesis/case_evaluation.h"
@@ -30,16 +31,38 @@ struct MpiStudyOptions {
   std::string warm_start;
   double progress_seconds = 10.0;  ///< rank 0's progress line, as `sssp study run`
   /// Set by SIGINT/SIGTERM on any rank: hand out nothing more, finish and
-  /// commit the chunks in flight, exit 4.
+  /// commit the chunks in flight, end kInterrupted.
   const std::atomic<bool>* stop = nullptr;
+};
+
+/// How a study on ranks ended, the same on every rank. The library says what
+/// happened; the program (sweep/cli/mpi_main.cpp) says which exit code that is.
+enum class MpiStudyOutcome {
+  kAllConverged,  ///< every case converged
+  /// the study cannot be read, a changed study was refused, ranks read
+  /// different studies, or there are fewer than two ranks
+  kBadInput,
+  kSomeCaseFailed,  ///< it ran, but some case did not converge
+  kInterrupted,     ///< stopped (options.stop); what was committed is kept
+  kDatabaseError,   ///< the results database could not be used
+};
+
+/// Thrown on rank 0 when the job cannot go on and the other ranks would wait
+/// for ever (a rank sent a report rank 0 cannot read): the caller ends the
+/// whole job (MPI_Abort) with the exit code of `outcome()`.
+class MpiStudyAborted : public std::runtime_error {
+ public:
+  MpiStudyAborted(MpiStudyOutcome outcome, const std::string& message)
+      : std::runtime_error(message), outcome_(outcome) {}
+  MpiStudyOutcome outcome() const { return outcome_; }
+
+ private:
+  MpiStudyOutcome outcome_;
 };
 
 /// Runs the study on MPI_COMM_WORLD (MPI initialised with at least
 /// MPI_THREAD_FUNNELED: only the main thread of each rank calls MPI; at
-/// least two ranks). Returns the process exit code, the same on every rank:
-/// 0 every case converged, 2 bad input, a changed study refused or ranks
-/// that read different studies, 3 some case failed, 4 interrupted, 5 the
-/// database could not be written.
-int RunStudyOnRanks(const MpiStudyOptions& options);
+/// least two ranks). Returns the outcome, the same on every rank.
+MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options);
 
 }  // namespace sssp::sweep

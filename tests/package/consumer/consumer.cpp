@@ -1,18 +1,18 @@
-// Synthesizes every case of a deck with the installed engine and prints, per
-// case, its identity (sweep) and liftoff weight; exits 1 when the engine's version
-// is not the installed package's or a case does not converge.
+// A program of someone else's, built against the installed package and
+// including only <sssp/...>: synthesizes every case of a deck with the engine
+// and prints, per case, its identity (sweep) and liftoff weight; then runs a
+// study into a results store with two threads and reads its cases back.
+// Exits 1 when the engine's version is not the installed package's or a case
+// does not converge.
+#include <sssp/sssp.h>
+
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "engine/input/json_case.h"
-#include "engine/synthesis/synthesis.h"
-#include "engine/version/build_info.h"
-#include "sweep/identity/case_identity.h"
-
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: sssp_consumer DECK\n");
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: sssp_consumer DECK STUDY DB\n");
     return 1;
   }
   const sssp::BuildInfo& build = sssp::GetBuildInfo();
@@ -29,5 +29,26 @@ int main(int argc, char** argv) {
                 result.succeeded() ? "converged" : "failed");
     if (!result.succeeded()) exit_code = 1;
   }
+
+  // A study into a store (oneTBB and SQLite come linked, never included).
+  const sssp::sweep::Study study = sssp::sweep::ReadStudyFile(argv[2]);
+  sssp::sweep::ResultsStore store(argv[3]);
+  sssp::sweep::RegisterOptions registration;
+  registration.engine_version = std::string(build.version);
+  sssp::sweep::RunOptions run;
+  run.threads = 2;
+  run.mode = study.mode;
+  run.budget = study.budget;
+  const auto outcome = sssp::sweep::RunStudyInStore(study, store, registration, run);
+  std::string error;
+  const auto stored = sssp::sweep::LoadStudy(store, study.name, &error);
+  if (!outcome.complete || !stored) {
+    std::fprintf(stderr, "study %s: %s\n", study.name.c_str(), error.c_str());
+    return 1;
+  }
+  int stored_converged = 0;
+  for (const auto& c : stored->cases) stored_converged += c.converged() ? 1 : 0;
+  std::printf("study %s: %d of %zu stored cases converged\n", study.name.c_str(), stored_converged,
+              stored->cases.size());
   return exit_code;
 }
