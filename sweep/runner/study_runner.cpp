@@ -35,14 +35,15 @@ StoredCaseFeed::StoredCaseFeed(const std::filesystem::path& db, std::int64_t stu
 
 std::vector<PendingCase> StoredCaseFeed::Next(int max_cases) {
   if (writer_id_ == 0) {
-    std::vector<PendingCase> out = store_->PendingCases(study_id_, after_, max_cases);
+    std::vector<PendingCase> out = store_->lease().PendingCases(study_id_, after_, max_cases);
     if (!out.empty()) after_ = out.back().case_index;
     return out;
   }
-  std::vector<PendingCase> out = store_->ClaimPending(study_id_, writer_id_, after_, max_cases);
+  std::vector<PendingCase> out =
+      store_->lease().ClaimPending(study_id_, writer_id_, after_, max_cases);
   if (out.empty() && after_ >= 0) {
     after_ = -1;  // once more from the start: cases a run that died had claimed
-    out = store_->ClaimPending(study_id_, writer_id_, after_, max_cases);
+    out = store_->lease().ClaimPending(study_id_, writer_id_, after_, max_cases);
   }
   if (!out.empty()) after_ = out.back().case_index;
   return out;
@@ -134,6 +135,7 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
     Clock::time_point first_unwritten{}, last_heartbeat = Clock::now();
     const auto commit_age = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(std::max(0.0, options.commit_seconds)));
+    const std::chrono::duration<double> heartbeat_every(kHeartbeatSeconds);
     auto commit = [&] {
       store.Begin();
       for (const CaseOutcome& outcome : unwritten) store.Write(study_id, outcome);
@@ -165,7 +167,7 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
         if (!unwritten.empty() && (!open || Clock::now() - first_unwritten >= commit_age)) {
           commit();
         } else if (unwritten.empty() && writer_id > 0 &&
-                   Clock::now() - last_heartbeat > std::chrono::seconds(10)) {
+                   Clock::now() - last_heartbeat > heartbeat_every) {
           // Long cases: the lease on this run's study stays fresh without a result.
           commit();
         }

@@ -186,7 +186,8 @@ MergeResult MergeShards(const std::filesystem::path& out_path,
   result.failed = after->failed;
   result.already = after->converged + after->failed - result.copied;
   for (std::int64_t after_index = -1;;) {
-    const std::vector<PendingCase> piece = out.PendingCases(registered.study_id, after_index, 4096);
+    const std::vector<PendingCase> piece =
+        out.lease().PendingCases(registered.study_id, after_index, 4096);
     if (piece.empty()) break;
     for (const PendingCase& c : piece) result.missing.push_back(c.case_index);
     after_index = piece.back().case_index;

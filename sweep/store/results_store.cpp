@@ -1,6 +1,5 @@
 #include "sweep/store/results_store.h"
 
-#include <signal.h>
 #include <tbb/parallel_for.h>
 #include <unistd.h>
 
@@ -28,48 +27,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
-// A writer whose heartbeat is older than this holds nothing, on any host: a
-// live run commits (and so beats) at least every 10 s. On its own host a
-// writer is dead sooner, as soon as its pid is gone or names a process that
-// started at another time (the pid was reused).
-constexpr double kLeaseSeconds = 120.0;
-
-// When process `pid` started: field 22 of /proc/PID/stat, in clock ticks
-// since boot; nullopt where there is no such process or no /proc.
-std::optional<std::int64_t> ProcessStartTicks(pid_t pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text;
-  if (!std::getline(stat, text)) return std::nullopt;
-  // Field 2, the command name, is in parentheses and may hold spaces or
-  // parentheses itself: count from the last ')', which ends it (field 3 follows).
-  const size_t end = text.rfind(')');
-  if (end == std::string::npos) return std::nullopt;
-  std::istringstream fields(text.substr(end + 1));
-  std::string field;
-  for (int number = 3; fields >> field; ++number) {
-    if (number == 22) {
-      try {
-        return std::stoll(field);
-      } catch (const std::exception&) {
-        return std::nullopt;
-      }
-    }
-  }
-  return std::nullopt;
-}
-
-double UnixSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
-std::string HostName() {
-  char host[256] = {};
-  if (gethostname(host, sizeof host - 1) != 0) return "unknown";
-  return host;
-}
-
 std::vector<std::string> JsonStrings(const std::string& text) {
   std::vector<std::string> out;
   const json j = json::parse(text, nullptr, false);
@@ -87,37 +44,6 @@ model::CaseInput ParseStoredCase(const std::string& text, const std::string& whe
     throw StoreError(where + ": the stored base case is not one JSON case");
   }
   return std::move(read.cases.front());
-}
-
-// The rows of a pending-case query: case_index, identity, role,
-// role_variable, inputs.
-// Up to ?2 pending cases after case_index ?1 that satisfy `also`, in
-// case_index order. "+status" keeps SQLite walking the table from the cursor:
-// with the status index it would sort every pending row for each piece,
-// quadratic in the study's size.
-std::string PendingSql(const std::string& table, const std::string& also) {
-  return "SELECT case_index, identity, COALESCE(role, ''), role_variable, COALESCE(inputs, '')"
-         " FROM " + QuotedIdentifier(table) + " WHERE +status = 'pending' AND case_index > ?1"
-         " AND (" + also + ") ORDER BY case_index LIMIT ?2";
-}
-
-std::vector<PendingCase> ReadPending(Statement& select, const StudyInfo& info) {
-  std::vector<PendingCase> out;
-  while (select.Step()) {
-    PendingCase c;
-    c.case_index = select.Int(0);
-    c.identity = select.Text(1);
-    c.role = CaseRoleFromName(select.Text(2));
-    if (!select.IsNull(3)) {
-      const std::string variable = select.Text(3);
-      for (size_t k = 0; k < info.variables.size(); ++k) {
-        if (info.variables[k] == variable) c.role_variable = static_cast<int>(k);
-      }
-    }
-    c.inputs = select.Text(4);
-    out.push_back(std::move(c));
-  }
-  return out;
 }
 
 // WAL is a property of the file, set once. Converting takes an exclusive
@@ -148,19 +74,6 @@ void SwitchToWal(Connection& db) {
 }  // namespace
 
 std::string_view ResultsSchemaSql() { return embedded::results(); }
-
-Provenance CurrentProvenance(int threads, int ranks) {
-  Provenance p;
-  const BuildInfo& build = GetBuildInfo();
-  p.sssp_version = std::string(build.version);
-  p.sssp_commit = std::string(build.commit);
-  p.build_type = std::string(build.build_type);
-  p.compiler = std::string(build.compiler);
-  p.host = HostName();
-  p.threads = threads;
-  p.ranks = ranks;
-  return p;
-}
 
 Study ReadStoredStudy(const std::string& name, const std::string& definition,
                       const std::string& base_input, const std::filesystem::path& db) {
@@ -268,14 +181,8 @@ std::unique_ptr<ResultsStore> ResultsStore::OpenReadOnly(const std::filesystem::
 }
 
 ResultsStore::~ResultsStore() {
+  batch_.reset();
   writers_.clear();
-  if (in_transaction_) {
-    try {
-      db_->Exec("ROLLBACK");
-    } catch (const StoreError&) {
-      // Closing the connection rolls back what is left.
-    }
-  }
 }
 
 void ResultsStore::Open(bool writable) {
@@ -308,7 +215,7 @@ void ResultsStore::Open(bool writable) {
   // After a checkpoint the WAL file is cut back to 64 MiB: a registration of
   // a million cases writes its whole table through the WAL in one transaction.
   db_->Exec("PRAGMA journal_size_limit = 67108864");
-  db_->Exec("PRAGMA foreign_keys = ON");
+  db_->SetForeignKeys(true);
   if (version == 1) ConvertSchema1(*db_);
   db_->Exec(std::string(ResultsSchemaSql()));
   AddLaterSchema2Columns(*db_);
@@ -480,9 +387,8 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
   const std::string key = StudyKey(study);
   const std::string base_identity = CaseIdentity(study.base);
 
-  db_->Exec("BEGIN IMMEDIATE");
-  in_transaction_ = true;
-  try {
+  Transaction transaction(*db_);
+  {
     std::string stored_name, stored_digest, stored_variables, stored_base, stored_engine,
         stored_key, stored_warm, stored_definition, stored_base_input;
     Shard stored_shard;
@@ -508,14 +414,12 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
       }
     }
     if (out.study_id != 0 && stored_name != study.name) {
-      Rollback();
       return refuse("study '" + study.name + "' would share the table " + table +
                     " with the stored study '" + stored_name +
                     "' (names are compared in lower case, with every character outside "
                     "[a-z0-9] as '_'): give it another name or database");
     }
     if (out.study_id != 0 && !(stored_shard == options.shard)) {
-      Rollback();
       auto as = [](const Shard& s) {
         return s.count > 1 ? "as shard " + s.Name() : std::string("as the whole study");
       };
@@ -528,7 +432,6 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
     }
     const std::string warm = WarmStartModeName(study.warm_start);
     if (out.study_id != 0 && stored_warm != warm) {
-      Rollback();
       auto how = [](const std::string& w) {
         return w == "base" ? std::string(
                                  "warm (warm_start \"base\": every case seeded from the "
@@ -586,7 +489,6 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
     } else {
       if (stored_engine != options.engine_version) {
         if (!options.rerun) {
-          Rollback();
           return refuse("study '" + study.name + "' was evaluated by sssp " + stored_engine +
                         " and this is sssp " + options.engine_version +
                         ": results of two engines never share a study. Run it into a new "
@@ -613,7 +515,6 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
       }
       if (stored_digest != digest) {
         if (!options.extend) {
-          Rollback();
           return refuse("study '" + study.name +
                         "' is already stored with another definition (digest " + stored_digest +
                         ", this one " + digest +
@@ -621,13 +522,11 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
                         "or give it another name or database");
         }
         if (stored_variables != variable_names.dump()) {
-          Rollback();
           return refuse("--extend cannot change the variables of study '" + study.name +
                         "' (stored " + stored_variables + ", this one " + variable_names.dump() +
                         "): give the changed study another name or database");
         }
         if (!stored_base.empty() && stored_base != base_identity) {
-          Rollback();
           return refuse("--extend cannot change the base case of study '" + study.name +
                         "' (stored identity " + stored_base + ", this one " + base_identity +
                         "): cases of two bases would look alike; give it another name or "
@@ -636,7 +535,6 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
         const std::string changed = ChangedBeyondLevels(
             ReadStoredStudy(stored_name, stored_definition, stored_base_input, db_->path()), study);
         if (!changed.empty()) {
-          Rollback();
           return refuse("--extend adds new levels only, and study '" + study.name + "' changed " +
                         changed +
                         ": its stored cases would mean something else beside the new ones; "
@@ -645,7 +543,7 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
         Statement update(*db_,
                          std::string("UPDATE studies SET definition = ?2, definition_hash = ?3,"
                                      " definition_key = ?4, updated = ") +
-                             kNow + " WHERE study_id = ?1");
+                             kSqlNow + " WHERE study_id = ?1");
         update.Bind(1, out.study_id).Bind(2, study.definition.dump()).Bind(3, digest).Bind(4, key);
         update.Run();
         std::int64_t next = 0;
@@ -665,97 +563,15 @@ RegisterResult ResultsStore::RegisterStudy(const Study& study, const Expansion& 
       count.Step();
       out.total_cases = count.Int(0);
     }
-    db_->Exec("COMMIT");
-    in_transaction_ = false;
-  } catch (...) {
-    Rollback();
-    throw;
+    transaction.Commit();
   }
   writers_.erase(out.study_id);
   return out;
 }
 
-template <typename Body>
-auto ResultsStore::InImmediateTransaction(Body&& body) {
-  db_->Exec("BEGIN IMMEDIATE");
-  in_transaction_ = true;
-  try {
-    auto result = body();
-    db_->Exec("COMMIT");
-    in_transaction_ = false;
-    return result;
-  } catch (...) {
-    Rollback();
-    throw;
-  }
-}
-
-std::int64_t ResultsStore::StartRun(std::int64_t study_id, const Provenance& p) {
-  return InImmediateTransaction([&] {
-    Statement writer(*db_,
-                     "INSERT INTO writers (study_id, host, pid, heartbeat_s, pid_start)"
-                     " VALUES (?1, ?2, ?3, ?4, ?5)");
-    writer.Bind(1, study_id).Bind(2, p.host).Bind(3, static_cast<std::int64_t>(getpid()))
-        .Bind(4, UnixSeconds());
-    if (const std::optional<std::int64_t> start = ProcessStartTicks(getpid()))
-      writer.Bind(5, *start);
-    else
-      writer.BindNull(5);
-    writer.Run();
-    const std::int64_t writer_id = db_->LastInsertRowId();
-    Statement update(*db_, std::string("UPDATE studies SET status = 'running', sssp_version = ?2,"
-                                       " sssp_commit = ?3, build_type = ?4, compiler = ?5,"
-                                       " host = ?6, threads = ?7, ranks = ?8, started = ") +
-                               kNow + ", finished = NULL, updated = " + kNow +
-                               " WHERE study_id = ?1");
-    update.Bind(1, study_id)
-        .Bind(2, p.sssp_version)
-        .Bind(3, p.sssp_commit)
-        .Bind(4, p.build_type)
-        .Bind(5, p.compiler)
-        .Bind(6, p.host)
-        .Bind(7, p.threads)
-        .Bind(8, p.ranks);
-    update.Run();
-    return writer_id;
-  });
-}
-
 bool ResultsStore::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool ran_clean) {
-  if (in_transaction_) Rollback();
-  // One transaction: two runs finishing together must not interleave their
-  // "is anything left?" and their status, or the one that saw the other alive
-  // could write "running" over the other's "complete".
-  return InImmediateTransaction([&] {
-    Statement writer(*db_, std::string("UPDATE writers SET finished = ") + kNow +
-                               " WHERE writer_id = ?1");
-    writer.Bind(1, writer_id).Run();
-    // Cases claimed by this run and not stored are free again for any run.
-    const std::optional<StudyInfo> info = InfoById(study_id);
-    Statement release(*db_, "UPDATE " + QuotedIdentifier(info->table) +
-                                " SET claim = NULL WHERE claim = ?1");
-    release.Bind(1, writer_id).Run();
-    Statement pending(*db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(info->table) +
-                                " WHERE status = 'pending'");
-    pending.Step();
-    const bool complete = ran_clean && pending.Int(0) == 0;
-    const char* status = complete                                  ? "complete"
-                         : OtherWriterAlive(study_id, writer_id) ? "running"
-                                                                   : "interrupted";
-    Statement update(*db_, std::string("UPDATE studies SET status = ?2, finished = ") + kNow +
-                               ", updated = " + kNow + " WHERE study_id = ?1");
-    update.Bind(1, study_id).Bind(2, std::string_view(status));
-    update.Run();
-    return complete;
-  });
-}
-
-std::vector<PendingCase> ResultsStore::PendingCases(std::int64_t study_id,
-                                                    std::int64_t after_index, int max_cases) {
-  StudyWriter& w = WriterFor(study_id);
-  Statement select(*db_, PendingSql(w.table, "1"));
-  select.Bind(1, after_index).Bind(2, max_cases);
-  return ReadPending(select, *InfoById(study_id));
+  Rollback();
+  return lease_.FinishRun(study_id, writer_id, ran_clean);
 }
 
 std::int64_t ResultsStore::PendingCount(std::int64_t study_id) {
@@ -830,33 +646,21 @@ void ResultsStore::AddMetricColumn(StudyWriter& w, const std::string& metric) {
 }
 
 void ResultsStore::Begin() {
-  db_->Exec("BEGIN IMMEDIATE");
-  in_transaction_ = true;
+  batch_.emplace(*db_);
   in_transaction_cases_ = 0;
 }
 
 void ResultsStore::Commit(std::int64_t writer_id) {
-  if (writer_id > 0) {
-    if (!heartbeat_)
-      heartbeat_ = std::make_unique<Statement>(
-          *db_, "UPDATE writers SET heartbeat_s = ?2 WHERE writer_id = ?1");
-    heartbeat_->Bind(1, writer_id).Bind(2, UnixSeconds()).Run();
-  }
-  db_->Exec("COMMIT");
-  in_transaction_ = false;
+  if (writer_id > 0) lease_.Heartbeat(writer_id);
+  batch_->Commit();
+  batch_.reset();
   committed_cases_ += in_transaction_cases_;
   in_transaction_cases_ = 0;
 }
 
 void ResultsStore::Rollback() {
-  if (!in_transaction_) return;
-  in_transaction_ = false;
+  batch_.reset();
   in_transaction_cases_ = 0;
-  // After a full disk SQLite may have rolled back already; that is no error.
-  try {
-    db_->Exec("ROLLBACK");
-  } catch (const StoreError&) {
-  }
 }
 
 void ResultsStore::Write(std::int64_t study_id, const CaseOutcome& outcome) {
@@ -947,7 +751,7 @@ void ResultsStore::RecordMerge(std::int64_t study_id, const std::vector<MergedSo
                                      " sssp_commit = ?4, build_type = ?5, compiler = ?6,"
                                      " host = ?7, threads = ?8, ranks = ?9, started = ?10,"
                                      " finished = ?11, updated = ") +
-                             kNow + " WHERE study_id = ?1");
+                             kSqlNow + " WHERE study_id = ?1");
   const StudyReport& first = sources.front().report;
   update.Bind(1, study_id)
       .Bind(2, std::string_view(complete ? "complete" : "interrupted"))
@@ -1002,63 +806,6 @@ std::optional<StudyInfo> ResultsStore::Info(const std::string& name) {
   return info;
 }
 
-std::vector<std::int64_t> ResultsStore::LiveWriters(std::int64_t study_id) {
-  // A read-only database of sssp 0.2.0 has no pid_start: the heartbeat decides.
-  Statement select(*db_, std::string("SELECT writer_id, host, pid, heartbeat_s, ") +
-                             (HasColumn(*db_, "writers", "pid_start") ? "pid_start" : "NULL") +
-                             " FROM writers WHERE study_id = ?1 AND finished IS NULL");
-  select.Bind(1, study_id);
-  const std::string host = HostName();
-  const double now = UnixSeconds();
-  std::vector<std::int64_t> out;
-  while (select.Step()) {
-    bool alive = now - select.Double(3) < kLeaseSeconds;
-    if (alive && select.Text(1) == host) {
-      const std::int64_t pid = select.Int(2);
-      const bool pid_exists = pid > 0 && pid <= std::numeric_limits<pid_t>::max() &&
-                              (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
-      alive = pid_exists;
-      if (alive && !select.IsNull(4)) {
-        const std::optional<std::int64_t> start = ProcessStartTicks(static_cast<pid_t>(pid));
-        alive = !start || *start == select.Int(4);
-      }
-    }
-    if (alive) out.push_back(select.Int(0));
-  }
-  return out;
-}
-
-bool ResultsStore::WriterAlive(std::int64_t study_id) { return !LiveWriters(study_id).empty(); }
-
-bool ResultsStore::OtherWriterAlive(std::int64_t study_id, std::int64_t writer_id) {
-  for (std::int64_t id : LiveWriters(study_id)) {
-    if (id != writer_id) return true;
-  }
-  return false;
-}
-
-std::vector<PendingCase> ResultsStore::ClaimPending(std::int64_t study_id, std::int64_t writer_id,
-                                                    std::int64_t after_index, int max_cases) {
-  StudyWriter& w = WriterFor(study_id);
-  const std::optional<StudyInfo> info = InfoById(study_id);
-  return InImmediateTransaction([&] {
-    // Free: unclaimed, or claimed by a run that is gone. This run's own
-    // claims are in flight (the cursor has passed them): never again.
-    std::string live = std::to_string(writer_id);
-    for (std::int64_t id : LiveWriters(study_id)) {
-      if (id != writer_id) live += ", " + std::to_string(id);
-    }
-    const std::string held = "claim IS NULL OR claim NOT IN (" + live + ")";
-    Statement select(*db_, PendingSql(w.table, held));
-    select.Bind(1, after_index).Bind(2, max_cases);
-    Statement claim(*db_, "UPDATE " + QuotedIdentifier(w.table) +
-                              " SET claim = ?2 WHERE case_index = ?1");
-    std::vector<PendingCase> out = ReadPending(select, *info);
-    for (const PendingCase& c : out) claim.Bind(1, c.case_index).Bind(2, writer_id).Run();
-    return out;
-  });
-}
-
 std::optional<StudyReport> ResultsStore::Report(const std::string& name) {
   const std::optional<StudyInfo> info = Info(name);
   if (!info) return std::nullopt;
@@ -1091,7 +838,7 @@ std::optional<StudyReport> ResultsStore::Report(const std::string& name) {
   }
   report.shard = info->shard;
   report.warm_start = info->warm_start;
-  report.writer_alive = WriterAlive(info->study_id);
+  report.writer_alive = lease_.WriterAlive(info->study_id);
   if (report.status == "running" && !report.writer_alive) report.status = "interrupted";
   Statement counts(*db_, "SELECT status, COALESCE(failure_code, ''), COUNT(*) FROM " +
                              QuotedIdentifier(info->table) + " GROUP BY 1, 2 ORDER BY 1, 2");

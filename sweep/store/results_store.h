@@ -20,9 +20,10 @@
 #include <vector>
 
 #include "engine/synthesis/case_evaluation.h"
+#include "sweep/store/run_lease.h"
 #include "sweep/store/sqlite.h"
-#include "sweep/study/shard.h"
 #include "sweep/study/expansion.h"
+#include "sweep/study/shard.h"
 #include "sweep/study/study.h"
 
 namespace sssp::sweep {
@@ -39,17 +40,6 @@ inline constexpr std::uint32_t kResultsApplicationId = 0x53535350;
 
 /// The schema text applied to every database (schemas/results.sql).
 std::string_view ResultsSchemaSql();
-
-/// Who evaluates: recorded on the study row for each run.
-struct Provenance {
-  std::string sssp_version;  ///< also the engine version a study is checked against
-  std::string sssp_commit, build_type, compiler, host;
-  int threads = 0;
-  int ranks = 1;
-};
-
-/// This process's provenance (version and build from the build, the host name).
-Provenance CurrentProvenance(int threads, int ranks);
 
 /// What registering a study found.
 enum class Registration {
@@ -87,15 +77,6 @@ struct CaseOutcome {
   std::string identity;
   synthesis::CaseResult result;
   double wall_s = 0.0;
-};
-
-/// A pending case to evaluate, as stored.
-struct PendingCase {
-  std::int64_t case_index = 0;
-  std::string identity;
-  CaseRole role = CaseRole::kNone;
-  int role_variable = -1;
-  std::string inputs;  ///< JSON delta from the base ("" when none)
 };
 
 /// Counts and definition of one stored study (`sssp study status`).
@@ -143,26 +124,14 @@ class ResultsStore {
   RegisterResult RegisterStudy(const Study& study, const Expansion& expansion,
                                const RegisterOptions& options);
 
-  /// Records a run of this process on the study (status running, the
-  /// provenance, a writer row whose heartbeat is every commit). Returns the writer id.
-  std::int64_t StartRun(std::int64_t study_id, const Provenance& provenance);
-  /// Ends the run in one transaction: status complete when the run ended
-  /// cleanly (`ran_clean`: not interrupted, no store error) and no case is
-  /// pending, else running while another live run is on the study, else
-  /// interrupted; finished time. Returns whether the study is complete.
+  /// The leases and claims of this database's studies (run_lease.h).
+  RunLease& lease() { return lease_; }
+  /// RunLease::StartRun; FinishRun rolls back an open batch first.
+  std::int64_t StartRun(std::int64_t study_id, const Provenance& provenance) {
+    return lease_.StartRun(study_id, provenance);
+  }
   bool FinishRun(std::int64_t study_id, std::int64_t writer_id, bool ran_clean);
 
-  /// Up to `max_cases` pending cases after `after_index`, in case_index order
-  /// (a cursor in pieces: memory is bounded by the piece).
-  std::vector<PendingCase> PendingCases(std::int64_t study_id, std::int64_t after_index,
-                                        int max_cases);
-  /// The same, claimed for `writer_id` in one transaction: cases claimed by
-  /// another live writer are left to it, those of a dead one are taken over.
-  /// Two runs on one study so split the work.
-  std::vector<PendingCase> ClaimPending(std::int64_t study_id, std::int64_t writer_id,
-                                        std::int64_t after_index, int max_cases);
-  /// Another run than `writer_id` is alive on the study.
-  bool OtherWriterAlive(std::int64_t study_id, std::int64_t writer_id);
   std::int64_t PendingCount(std::int64_t study_id);
   /// The study's largest case_index (-1 when it has none), and the cases
   /// after a case_index: those an --extend registered since it was read.
@@ -176,7 +145,6 @@ class ResultsStore {
   /// Commits, refreshing the heartbeat of `writer_id` (0: none).
   void Commit(std::int64_t writer_id = 0);
   void Rollback();
-  bool InTransaction() const { return in_transaction_; }
   /// Cases committed by Commit() so far, and outcomes Write() found stored already.
   std::int64_t committed_cases() const { return committed_cases_; }
   std::int64_t already_stored() const { return already_stored_; }
@@ -210,15 +178,8 @@ class ResultsStore {
  private:
   ResultsStore(std::unique_ptr<Connection> db, bool writable);
   void Open(bool writable);
-  /// `body()` inside a BEGIN IMMEDIATE transaction that commits when it
-  /// returns and rolls back when it throws; its result is returned.
-  template <typename Body>
-  auto InImmediateTransaction(Body&& body);
   struct StudyWriter;
   std::optional<StudyInfo> InfoById(std::int64_t study_id);
-  bool WriterAlive(std::int64_t study_id);
-  /// The writer ids of the study's live runs.
-  std::vector<std::int64_t> LiveWriters(std::int64_t study_id);
   StudyWriter& WriterFor(std::int64_t study_id);
   /// The study's table, read now (throws StoreError for no such study).
   std::string TableOf(std::int64_t study_id);
@@ -231,8 +192,8 @@ class ResultsStore {
 
   std::unique_ptr<Connection> db_;
   std::map<std::int64_t, std::unique_ptr<StudyWriter>> writers_;
-  std::unique_ptr<Statement> heartbeat_;  ///< Commit's, prepared once
-  bool in_transaction_ = false;
+  RunLease lease_{*db_};
+  std::optional<Transaction> batch_;  ///< the open batch of Begin()
   std::int64_t in_transaction_cases_ = 0;
   std::int64_t committed_cases_ = 0;
   std::int64_t already_stored_ = 0;

@@ -22,12 +22,6 @@ bool HasTable(Connection& db, const std::string& name) {
   return find.Step();
 }
 
-std::string SqlLiteral(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 model::CaseInput ReadOne(const std::string& text, const std::string& where) {
   input::JsonCases read = input::ReadJsonCases(text, where);
   if (read.cases.size() != 1) throw StoreError(where + ": not one JSON case");
@@ -145,10 +139,11 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
     Statement record(db, "INSERT INTO metric_columns (study_id, position, metric, column_name)"
                          " VALUES (?1, ?2, ?3, ?4)");
     record.Bind(1, study_id).Bind(2, position++).Bind(3, metric).Bind(4, column).Run();
-    db.Exec("UPDATE " + QuotedIdentifier(table) + " SET " + QuotedIdentifier(column) +
-            " = (SELECT m.value FROM metrics m WHERE m.study_id = " + std::to_string(old_id) +
-            " AND m.identity = " + QuotedIdentifier(table) + ".identity AND m.name = " +
-            SqlLiteral(metric) + ")");
+    Statement fill(db, "UPDATE " + QuotedIdentifier(table) + " SET " + QuotedIdentifier(column) +
+                           " = (SELECT m.value FROM metrics m WHERE m.study_id = ?1"
+                           " AND m.identity = " +
+                           QuotedIdentifier(table) + ".identity AND m.name = ?2)");
+    fill.Bind(1, old_id).Bind(2, metric).Run();
   }
 }
 
@@ -368,9 +363,15 @@ void ConvertSchema1(Connection& db) {
   std::string backup = path + ".schema1.bak";
   for (int n = 2; std::filesystem::exists(backup); ++n)
     backup = path + ".schema1.bak." + std::to_string(n);
-  db.Exec("VACUUM INTO " + SqlLiteral(backup));
-  db.Exec("BEGIN IMMEDIATE");
-  try {
+  {
+    Statement vacuum(db, "VACUUM INTO ?1");
+    vacuum.Bind(1, backup).Run();
+  }
+  // Outside the transaction: SQLite ignores PRAGMA foreign_keys inside one.
+  // The old tables go while the new ones refer to `studies`.
+  db.SetForeignKeys(false);
+  {
+    Transaction transaction(db);
     std::vector<std::string> views;
     {
       Statement s(db, "SELECT name FROM sqlite_master WHERE type = 'view' AND name LIKE 'study\\_%'"
@@ -378,7 +379,6 @@ void ConvertSchema1(Connection& db) {
       while (s.Step()) views.push_back(s.Text(0));
     }
     for (const std::string& v : views) db.Exec("DROP VIEW " + QuotedIdentifier(v));
-    db.Exec("PRAGMA foreign_keys = OFF");
     db.Exec("ALTER TABLE studies RENAME TO schema1_studies");
     db.Exec(std::string(ResultsSchemaSql()));
     std::vector<std::int64_t> ids;
@@ -392,14 +392,14 @@ void ConvertSchema1(Connection& db) {
     db.Exec("DROP TABLE cases");
     db.Exec("DROP TABLE schema1_studies");
     db.Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
-    db.Exec("COMMIT");
-  } catch (...) {
-    try {
-      db.Exec("ROLLBACK");
-    } catch (const StoreError&) {
+    Statement violations(db, "PRAGMA foreign_key_check");
+    if (violations.Step()) {
+      throw StoreError(path + ": converting from results schema 1 left a row of " +
+                       violations.Text(0) + " without its study; the database is unchanged");
     }
-    throw;
+    transaction.Commit();
   }
+  db.SetForeignKeys(true);
   std::cerr << "note: " << path << ": converted from results schema 1 to "
             << kResultsSchemaVersion << "; the original is kept as " << backup << '\n';
 }

@@ -45,13 +45,6 @@ bool HeaderSaysWal(const std::filesystem::path& path) {
 
 Connection::Connection(const std::filesystem::path& path, OpenMode mode, int busy_timeout_ms)
     : path_(path) {
-  // SQLite's memory statistics take a process-wide mutex on every allocation
-  // (a tenth of the writer's instructions); nothing here reads them. This is
-  // only accepted before SQLite initializes, so it is set before the first
-  // open, and a refusal (another part of the process opened SQLite first)
-  // leaves the default.
-  static const int memory_statistics_off = sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0);
-  (void)memory_statistics_off;
   std::string target = path.string();
   int flags = SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_URI;
   if (mode == OpenMode::kReadWrite) {
@@ -77,11 +70,13 @@ Connection::Connection(const std::filesystem::path& path, OpenMode mode, int bus
                         " running elsewhere are not seen)";
     }
   }
-  if (sqlite3_open_v2(target.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+  const int opened = sqlite3_open_v2(target.c_str(), &db_, flags, nullptr);
+  if (opened != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    const int code = db_ ? sqlite3_extended_errcode(db_) : opened;
     sqlite3_close(db_);
     db_ = nullptr;
-    throw StoreError(path.string() + ": cannot open the database: " + why);
+    throw StoreError(path.string() + ": cannot open the database: " + why, code);
   }
   sqlite3_extended_result_codes(db_, 1);
   sqlite3_busy_timeout(db_, busy_timeout_ms);
@@ -94,19 +89,33 @@ void Connection::Exec(const std::string& sql) {
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
     const std::string why = error ? error : sqlite3_errmsg(db_);
     sqlite3_free(error);
-    throw StoreError(path_.string() + ": " + why);
+    throw StoreError(path_.string() + ": " + why, sqlite3_extended_errcode(db_));
   }
 }
 
 std::int64_t Connection::LastInsertRowId() const { return sqlite3_last_insert_rowid(db_); }
 int Connection::Changes() const { return sqlite3_changes(db_); }
-std::string Connection::ErrorMessage() const { return sqlite3_errmsg(db_); }
+bool Connection::InTransaction() const { return sqlite3_get_autocommit(db_) == 0; }
 
-void Connection::Fail(const std::string& what) const {
-  throw StoreError(path_.string() + ": " + what + ": " + sqlite3_errmsg(db_));
+void Connection::SetForeignKeys(bool on) {
+  if (InTransaction()) {
+    throw StoreError(path_.string() +
+                     ": PRAGMA foreign_keys inside a transaction (SQLite ignores it there)");
+  }
+  Exec(on ? "PRAGMA foreign_keys = ON" : "PRAGMA foreign_keys = OFF");
 }
 
-Statement::Statement(Connection& db, const std::string& sql) : db_(db), sql_(sql) {
+void Connection::Fail(const std::string& what) const {
+  throw StoreError(path_.string() + ": " + what + ": " + sqlite3_errmsg(db_),
+                   sqlite3_extended_errcode(db_));
+}
+
+void Connection::Fail(const std::string& what, int extended_code) const {
+  throw StoreError(path_.string() + ": " + what + ": " + sqlite3_errstr(extended_code),
+                   extended_code);
+}
+
+Statement::Statement(Connection& db, const std::string& sql) : db_(db) {
   if (sqlite3_prepare_v2(db.handle(), sql.c_str(), -1, &stmt_, nullptr) != SQLITE_OK) {
     sqlite3_finalize(stmt_);
     stmt_ = nullptr;
@@ -116,32 +125,32 @@ Statement::Statement(Connection& db, const std::string& sql) : db_(db), sql_(sql
 
 Statement::~Statement() { sqlite3_finalize(stmt_); }
 
-Statement& Statement::Bind(int index, std::string_view text) {
-  sqlite3_bind_text(stmt_, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
+Statement& Statement::Bound(int rc, int index) {
+  if (rc != SQLITE_OK) db_.Fail("cannot bind parameter ?" + std::to_string(index), rc);
   return *this;
+}
+
+Statement& Statement::Bind(int index, std::string_view text) {
+  // Not a size_t past INT_MAX: sqlite3_bind_text64 refuses it with SQLITE_TOOBIG.
+  return Bound(
+      sqlite3_bind_text64(stmt_, index, text.data(), text.size(), SQLITE_TRANSIENT, SQLITE_UTF8),
+      index);
 }
 
 Statement& Statement::Bind(int index, std::int64_t value) {
-  sqlite3_bind_int64(stmt_, index, value);
-  return *this;
+  return Bound(sqlite3_bind_int64(stmt_, index, value), index);
 }
 
 Statement& Statement::Bind(int index, double value) {
-  if (std::isfinite(value))
-    sqlite3_bind_double(stmt_, index, value);
-  else
-    sqlite3_bind_null(stmt_, index);
-  return *this;
+  if (!std::isfinite(value)) return BindNull(index);
+  return Bound(sqlite3_bind_double(stmt_, index, value), index);
 }
 
 Statement& Statement::Bind(int index, std::optional<double> value) {
   return value ? Bind(index, *value) : BindNull(index);
 }
 
-Statement& Statement::BindNull(int index) {
-  sqlite3_bind_null(stmt_, index);
-  return *this;
-}
+Statement& Statement::BindNull(int index) { return Bound(sqlite3_bind_null(stmt_, index), index); }
 
 void Statement::Reset() { sqlite3_reset(stmt_); }
 
@@ -150,8 +159,9 @@ bool Statement::Step() {
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
   const std::string why = sqlite3_errmsg(db_.handle());
+  const int code = sqlite3_extended_errcode(db_.handle());
   sqlite3_reset(stmt_);
-  throw StoreError(db_.path().string() + ": " + why);
+  throw StoreError(db_.path().string() + ": " + why, code);
 }
 
 void Statement::Run() {
@@ -175,26 +185,32 @@ std::optional<double> Statement::OptionalDouble(int column) const {
   if (IsNull(column)) return std::nullopt;
   return Double(column);
 }
-int Statement::ColumnCount() const { return sqlite3_column_count(stmt_); }
-std::string Statement::ColumnName(int column) const {
-  const char* name = sqlite3_column_name(stmt_, column);
-  return name ? name : "";
+Transaction::Transaction(Connection& db, TransactionKind kind) : db_(db) {
+  db_.Exec(kind == TransactionKind::kImmediate ? "BEGIN IMMEDIATE" : "BEGIN DEFERRED");
 }
 
-Transaction::Transaction(Connection& db) : db_(db) { db_.Exec("BEGIN IMMEDIATE"); }
+Transaction::~Transaction() { Rollback(); }
 
-Transaction::~Transaction() {
+void Transaction::Commit() {
+  try {
+    db_.Exec("COMMIT");
+  } catch (const StoreError&) {
+    Rollback();
+    throw;
+  }
+  open_ = false;
+}
+
+void Transaction::Rollback() noexcept {
   if (!open_) return;
+  open_ = false;
+  // After a full disk SQLite may have rolled back already: nothing is left to undo.
+  if (!db_.InTransaction()) return;
   try {
     db_.Exec("ROLLBACK");
   } catch (const StoreError&) {
     // The failure that ended the transaction is the one to report.
   }
-}
-
-void Transaction::Commit() {
-  db_.Exec("COMMIT");
-  open_ = false;
 }
 
 std::string QuotedIdentifier(std::string_view identifier) {

@@ -20,7 +20,18 @@ namespace sssp::sweep {
 /// or a file that is not a results database; exit 5).
 class StoreError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// `extended_code`: SQLite's extended result code of the failure
+  /// (sqlite3_extended_errcode), 0 where the failure is not SQLite's own.
+  explicit StoreError(const std::string& message, int extended_code = 0)
+      : std::runtime_error(message), extended_code_(extended_code) {}
+  /// SQLITE_BUSY_SNAPSHOT, SQLITE_FULL, SQLITE_CORRUPT, SQLITE_CONSTRAINT_UNIQUE, ...:
+  /// what a caller tells a busy database from a full disk or a damaged file by.
+  int extended_code() const { return extended_code_; }
+  /// The primary result code (SQLITE_BUSY, SQLITE_FULL, ...): the low byte of the extended one.
+  int primary_code() const { return extended_code_ & 0xff; }
+
+ private:
+  int extended_code_ = 0;
 };
 
 /// How a connection opens its file.
@@ -47,13 +58,21 @@ class Connection {
   /// Non-empty when the file was opened immutable because its place is read-only.
   const std::string& read_only_note() const { return read_only_note_; }
 
-  /// Runs statements without results.
+  /// Runs statements without results (no values: those are bound through a Statement).
   void Exec(const std::string& sql);
   std::int64_t LastInsertRowId() const;
   int Changes() const;
-  /// The message of the last failure on this connection.
-  std::string ErrorMessage() const;
+  /// Inside a transaction (not in autocommit mode).
+  bool InTransaction() const;
+  /// PRAGMA foreign_keys, which SQLite ignores inside a transaction: refused
+  /// there (StoreError) rather than silently doing nothing.
+  void SetForeignKeys(bool on);
+  /// Throws StoreError naming `what`, with the connection's last failure
+  /// (its message and sqlite3_extended_errcode).
   [[noreturn]] void Fail(const std::string& what) const;
+  /// The same for a failure whose code `extended_code` SQLite returned
+  /// without recording it on the connection.
+  [[noreturn]] void Fail(const std::string& what, int extended_code) const;
 
  private:
   sqlite3* db_ = nullptr;
@@ -86,29 +105,47 @@ class Statement {
   double Double(int column) const;
   bool IsNull(int column) const;
   std::optional<double> OptionalDouble(int column) const;
-  int ColumnCount() const;
-  std::string ColumnName(int column) const;
 
  private:
+  /// Throws StoreError for a bind that returned `rc` != SQLITE_OK.
+  Statement& Bound(int rc, int index);
+
   Connection& db_;
   sqlite3_stmt* stmt_ = nullptr;
-  std::string sql_;
 };
 
-/// A BEGIN IMMEDIATE transaction that rolls back unless Commit() was called
-/// (a failure between the two leaves nothing half written).
+/// How a transaction takes its locks.
+enum class TransactionKind {
+  /// BEGIN IMMEDIATE: the write lock now, so that what is read inside is
+  /// still true when it is written (every transaction that writes).
+  kImmediate,
+  /// BEGIN DEFERRED: a consistent snapshot for reads; the write lock only
+  /// at the first write.
+  kDeferred,
+};
+
+/// The one way the project writes a transaction: begun on construction,
+/// rolled back on destruction unless Commit() was called (a failure between
+/// the two leaves nothing half written).
 class Transaction {
  public:
-  explicit Transaction(Connection& db);
+  explicit Transaction(Connection& db, TransactionKind kind = TransactionKind::kImmediate);
   ~Transaction();
   Transaction(const Transaction&) = delete;
   Transaction& operator=(const Transaction&) = delete;
+  /// Throws StoreError when the commit fails; the transaction is then rolled back.
   void Commit();
+  /// Rolls back now; never throws (after a full disk SQLite may have rolled back already).
+  void Rollback() noexcept;
 
  private:
   Connection& db_;
   bool open_ = true;
 };
+
+/// The SQL expression of the current time, as every timestamp column holds
+/// it (ISO 8601 UTC with milliseconds): part of the statement, not a value.
+inline constexpr const char* kSqlNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 
 /// "name" with embedded quotes doubled: an SQL identifier.
 std::string QuotedIdentifier(std::string_view identifier);

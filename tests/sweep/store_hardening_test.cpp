@@ -358,7 +358,7 @@ TEST(StoreHardening, ALeaseHeldByAReusedPidIsTakenOver) {
     ResultsStore store(db);
     const RegisterResult r = store.RegisterStudy(study, Expansion(study), Engine("t"));
     const std::int64_t dead = store.StartRun(r.study_id, CurrentProvenance(1, 1));
-    ASSERT_EQ(store.ClaimPending(r.study_id, dead, -1, 100).size(), 3u);
+    ASSERT_EQ(store.lease().ClaimPending(r.study_id, dead, -1, 100).size(), 3u);
     // The test's own pid: alive for as long as the test runs, and no sssp writer.
     const double heartbeat =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() -
@@ -367,7 +367,7 @@ TEST(StoreHardening, ALeaseHeldByAReusedPidIsTakenOver) {
                             ", pid_start = " + planted.pid_start +
                             ", heartbeat_s = " + std::to_string(heartbeat) +
                             " WHERE writer_id = " + std::to_string(dead));
-    EXPECT_EQ(store.OtherWriterAlive(r.study_id, dead + 1), planted.alive);
+    EXPECT_EQ(store.lease().OtherWriterAlive(r.study_id, dead + 1), planted.alive);
     EXPECT_EQ(store.Report("lease")->status, planted.alive ? "running" : "interrupted");
     if (planted.alive) continue;
     RunOptions options;

@@ -262,7 +262,7 @@ TEST(StoreSchema, TheLastOfTwoRunsToFinishCompletesTheStudy) {
     const RegisterResult r = store.RegisterStudy(study, Expansion(study), Engine("t"));
     const std::int64_t a = store.StartRun(r.study_id, CurrentProvenance(1, 1));
     const std::int64_t b = store.StartRun(r.study_id, CurrentProvenance(1, 1));
-    const std::vector<PendingCase> cases = store.PendingCases(r.study_id, -1, 10);
+    const std::vector<PendingCase> cases = store.lease().PendingCases(r.study_id, -1, 10);
     ASSERT_EQ(cases.size(), 2u);
     auto store_case = [&](const PendingCase& c, std::int64_t writer) {
       store.Begin();
