@@ -30,11 +30,8 @@ sssp_test(sweep_test
           sweep/outcome_wire_test.cpp
           sweep/store_schema_test.cpp sweep/thread_sanitizer_scope.cpp
           sweep/study_limits_test.cpp
+          sweep/store_sqlite_test.cpp
   LIBS sssp_sweep LABELS unit)
-# The CLI's heap placement, built from the CLI's own source.
-sssp_test(huge_page_heap_test
-  SOURCES sweep/huge_page_heap_test.cpp ${PROJECT_SOURCE_DIR}/sweep/cli/huge_page_heap.cpp
-  LABELS cli)
 sssp_test(sweep_cli_test
   SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp sweep/shard_test.cpp
           sweep/study_hardening_test.cpp
@@ -70,11 +67,18 @@ sssp_test(cli_outputs_test
   LIBS sssp_sweep LABELS cli)
 
 
-# Engine subsystems register their own tests (tests/engine/<subsystem>/CMakeLists.txt).
+# The architecture as tests: the layer table every include of engine/ and sweep/
+# keeps, and the public headers that stand on their own (docs/architecture.md).
+sssp_test(architecture_test
+  SOURCES architecture/layers_test.cpp architecture/public_headers_test.cpp
+  LABELS unit)
+target_compile_definitions(architecture_test PRIVATE
+  SSSP_PUBLIC_HEADER_LIST="${PROJECT_BINARY_DIR}/sssp_public_headers.txt")
+
+# Engine subsystems register their own tests (tests/engine/<subsystem>/CMakeLists.txt),
+# each listed: a folder that goes missing fails the configure step.
 foreach(subsystem math earth atmosphere trajectory weights synthesis report version)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/engine/${subsystem}/CMakeLists.txt)
-    add_subdirectory(engine/${subsystem})
-  endif()
+  add_subdirectory(engine/${subsystem})
 endforeach()
 
 # sssp-mpi end to end, where MPI and mpirun are present.

@@ -502,9 +502,6 @@ JsonCases ReadJsonCases(std::string_view text, const std::string& file) {
   return GuardReader(file, [&] { return ReadJsonCasesUnguarded(text, file); });
 }
 
-JsonCases ReadJsonCaseFile(const std::filesystem::path& path, std::uintmax_t max_bytes) {
-  return ReadJsonCases(ReadTextFile(path, max_bytes), path.string());
-}
 std::vector<CaseInput> ReadCasesFile(const std::filesystem::path& path,
                                      std::vector<Diagnostic>* warnings, std::vector<IosCard>* ios,
                                      std::uintmax_t max_bytes) {

@@ -42,8 +42,6 @@ struct JsonCases {
 /// Parses and checks a JSON case file. Throws InputError with each problem
 /// positioned at the line and column of its key and named by its JSON path.
 JsonCases ReadJsonCases(std::string_view text, const std::string& file);
-JsonCases ReadJsonCaseFile(const std::filesystem::path& path,
-                           std::uintmax_t max_bytes = kDefaultMaxFileBytes);
 
 /// The cases of a deck or JSON case file, read one at a time, so that a file
 /// of any number of cases is read in the memory of one or two (a deck's

@@ -93,10 +93,6 @@ SobolIndices IndicesFrom(const Moments& m, Eigen::Index rows) {
   return out;
 }
 
-bool Shown(const std::vector<std::string>& names, const std::string& name) {
-  return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
-}
-
 std::optional<double> Value(const StoredCase& c, const std::string& metric) {
   if (!c.converged()) return std::nullopt;
   auto it = c.metrics.find(metric);
@@ -138,10 +134,6 @@ std::optional<std::vector<SaltelliGroup>> Groups(const StoredStudy& study, std::
     k += d + 2;
   }
   return groups;
-}
-
-nlohmann::ordered_json Json(std::optional<double> value) {
-  return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
 }  // namespace
@@ -520,10 +512,14 @@ std::string FormatSampledJson(const SampledSensitivityTable& table,
     const SampledSensitivity& s = table.rows[k];
     if (!Shown(metrics, s.metric)) continue;
     const size_t m = k / d;
-    json row = {{"metric", s.metric},         {"variable", s.variable},
-                {"samples", table.samples[m]}, {"pearson", Json(s.pearson)},
-                {"spearman", Json(s.spearman)}, {"src", Json(s.src)},
-                {"prcc", Json(s.prcc)},         {"r2", Json(s.r2)}};
+    json row = {{"metric", s.metric},
+                {"variable", s.variable},
+                {"samples", table.samples[m]},
+                {"pearson", JsonMeasure(s.pearson)},
+                {"spearman", JsonMeasure(s.spearman)},
+                {"src", JsonMeasure(s.src)},
+                {"prcc", JsonMeasure(s.prcc)},
+                {"r2", JsonMeasure(s.r2)}};
     if (table.design == "saltelli") {
       row["groups"] = table.groups[m];
       row["first_order"] = estimate(s.first_order);

@@ -68,10 +68,6 @@ Sensitivity Differentiate(const std::string& metric, const std::string& variable
   return s;
 }
 
-bool Shown(const std::vector<std::string>& names, const std::string& name) {
-  return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
-}
-
 bool RatioShown(const SensitivityFilter& filter, const std::string& metric) {
   if (std::find(filter.constrained.begin(), filter.constrained.end(), "all") !=
       filter.constrained.end()) {
@@ -79,10 +75,6 @@ bool RatioShown(const SensitivityFilter& filter, const std::string& metric) {
   }
   return std::find(filter.constrained.begin(), filter.constrained.end(), metric) !=
          filter.constrained.end();
-}
-
-nlohmann::ordered_json Json(std::optional<double> value) {
-  return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
 }  // namespace
@@ -332,12 +324,12 @@ std::string FormatSensitivityJson(const SensitivityTable& table, const Sensitivi
                                     {"variable", s.variable},
                                     {"base_value", s.base_value},
                                     {"step", s.step},
-                                    {"base_metric", Json(s.base_metric)},
-                                    {"derivative", Json(s.derivative)},
-                                    {"elasticity", Json(s.elasticity)},
-                                    {"forward", Json(s.forward)},
-                                    {"backward", Json(s.backward)},
-                                    {"second_derivative", Json(s.second_derivative)},
+                                    {"base_metric", JsonMeasure(s.base_metric)},
+                                    {"derivative", JsonMeasure(s.derivative)},
+                                    {"elasticity", JsonMeasure(s.elasticity)},
+                                    {"forward", JsonMeasure(s.forward)},
+                                    {"backward", JsonMeasure(s.backward)},
+                                    {"second_derivative", JsonMeasure(s.second_derivative)},
                                     {"flag", DifferenceFlagName(s.flag)}});
   }
   for (const ExchangeRatio& r : table.exchange_ratios) {
@@ -345,7 +337,7 @@ std::string FormatSensitivityJson(const SensitivityTable& table, const Sensitivi
     doc["exchange_ratios"].push_back({{"metric", r.metric},
                                       {"of", r.of_variable},
                                       {"per", r.per_variable},
-                                      {"ratio", Json(r.ratio)},
+                                      {"ratio", JsonMeasure(r.ratio)},
                                       {"flag", r.flag}});
   }
   return doc.dump(2) + "\n";

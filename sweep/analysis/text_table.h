@@ -1,12 +1,25 @@
-// A plain-text table for a terminal: left-aligned columns two spaces apart,
-// a header and a rule.
+// What the analysis tables are printed with: a plain-text table for a
+// terminal (left-aligned columns two spaces apart, a header and a rule), the
+// --metric filter, and a measure that may be missing as JSON.
 #pragma once
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace sssp::sweep {
+
+/// Whether `name` passes a --metric filter (`names` empty: every name does).
+inline bool Shown(const std::vector<std::string>& names, const std::string& name) {
+  return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
+}
+
+/// A measure as JSON: its number, or null where it could not be computed.
+inline nlohmann::ordered_json JsonMeasure(std::optional<double> value) {
+  return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+}
 
 class TextTable {
  public:

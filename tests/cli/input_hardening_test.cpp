@@ -24,8 +24,7 @@ CommandResult Sssp(const std::string& args) { return RunCommand(CliPath().string
 
 // sssp with its address space limited to `mib` MiB.
 CommandResult SsspWithin(int mib, const std::string& args) {
-  return RunCommand("ulimit -v " + std::to_string(mib * 1024) + " && " + CliPath().string() + " " +
-                    args);
+  return RunCommand(testing::AddressSpaceLimit(mib) + CliPath().string() + " " + args);
 }
 
 std::string ReadFile(const std::filesystem::path& path) {

@@ -65,9 +65,9 @@ std::vector<Document> Corpus() {
 }
 
 TEST(SchemaAgreement, SchemaAndReaderAgreeOnTheCorpus) {
-  if (!testing::HaveJsonSchema()) {
-    GTEST_SKIP() << "python3-jsonschema is not installed (scripts/setup installs it)";
-  }
+  // The schema side needs python3-jsonschema (scripts/setup installs it): a
+  // machine without it fails here, it does not skip.
+  ASSERT_TRUE(testing::HaveJsonSchema()) << "python3-jsonschema is not installed";
   testing::ExpectSchemaAndReaderAgree(
       testing::SourceDir() / "schemas" / "case.schema.json", Corpus(),
       [](const std::filesystem::path& path) { ReadJsonCases(ReadTextFile(path), path.string()); });
@@ -75,9 +75,8 @@ TEST(SchemaAgreement, SchemaAndReaderAgreeOnTheCorpus) {
 
 // Everything the JSON writer produces is valid under the schema.
 TEST(SchemaAgreement, WrittenCasesAreSchemaValid) {
-  if (testing::RunCommand("/usr/bin/python3 -c 'import jsonschema'").exit_code != 0) {
-    GTEST_SKIP() << "python3-jsonschema is not installed (scripts/setup installs it)";
-  }
+  ASSERT_TRUE(testing::HaveJsonSchema())
+      << "python3-jsonschema is not installed (scripts/setup installs it)";
   const auto dir = testing::ScratchDir();
   const auto out = dir / "two-case.json";
   const auto deck = testing::SourceDir() / "studies" / "decks" / "two-case-example.deck";

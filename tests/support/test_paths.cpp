@@ -99,6 +99,25 @@ std::filesystem::path ScratchDir() {
   return dir;
 }
 
+bool AddressSpaceCanBeLimited() {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  return false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+  return false;
+#else
+  return true;
+#endif
+#else
+  return true;
+#endif
+}
+
+std::string AddressSpaceLimit(int mib) {
+  if (!AddressSpaceCanBeLimited()) return "";
+  return "ulimit -v " + std::to_string(static_cast<long long>(mib) * 1024) + "; ";
+}
+
 CommandResult RunCommand(const std::string& command) {
   CommandResult result;
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");

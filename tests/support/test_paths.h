@@ -21,6 +21,14 @@ std::filesystem::path CliPath();
 /// (SSSP_KEEP_SCRATCH=1 keeps every one).
 std::filesystem::path ScratchDir();
 
+/// Whether a process of this build can run with its address space capped: not
+/// under AddressSanitizer, whose shadow memory reserves terabytes of it.
+bool AddressSpaceCanBeLimited();
+/// "ulimit -v KIB; ", the start of a shell command line that caps its address
+/// space at `mib` MiB; "" where it cannot be capped (a sanitizer build runs the
+/// same commands for everything else they check; the normal build holds the bound).
+std::string AddressSpaceLimit(int mib);
+
 struct CommandResult {
   int exit_code = -1;
   std::string output;  ///< stdout and stderr together

@@ -82,9 +82,9 @@ std::vector<Document> Corpus() {
 }
 
 TEST(ExpectationsSchemaAgreement, SchemaAndReaderAgreeOnTheCorpus) {
-  if (!testing::HaveJsonSchema()) {
-    GTEST_SKIP() << "python3-jsonschema is not installed (scripts/setup installs it)";
-  }
+  // The schema side needs python3-jsonschema (scripts/setup installs it): a
+  // machine without it fails here, it does not skip.
+  ASSERT_TRUE(testing::HaveJsonSchema()) << "python3-jsonschema is not installed";
   std::vector<Document> documents = Corpus();
   documents.push_back({"ci-sensitivity.expect.json", "", Expect::kBothAccept,
                        testing::SourceDir() / "studies" / "ci-sensitivity.expect.json"});

@@ -24,7 +24,7 @@ std::string Deck() {
 // `sssp ARGS`, stdout and stderr together, in a shell whose address space is
 // capped at 1 GiB.
 std::string SsspWithin1GiB(const std::string& args) {
-  return "ulimit -v 1048576; " + CliPath().string() + " " + args + " 2>&1";
+  return testing::AddressSpaceLimit(1024) + CliPath().string() + " " + args + " 2>&1";
 }
 
 // Writes a trajectory-mode study on the single-stage deck.

@@ -237,8 +237,12 @@ template <typename Body>
 int ExitCodeWithin1GiB(Body body) {
   const pid_t pid = fork();
   if (pid == 0) {
-    const rlimit limit{rlim_t{1} << 30, rlim_t{1} << 30};
-    setrlimit(RLIMIT_AS, &limit);
+    // (Not under a sanitizer, whose shadow memory needs terabytes of address
+    // space; the normal build holds the bound.)
+    if (testing::AddressSpaceCanBeLimited()) {
+      const rlimit limit{rlim_t{1} << 30, rlim_t{1} << 30};
+      setrlimit(RLIMIT_AS, &limit);
+    }
     try {
       body();
     } catch (...) {

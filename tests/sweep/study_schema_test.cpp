@@ -115,9 +115,9 @@ std::vector<Document> Corpus() {
 }
 
 TEST(StudySchemaAgreement, SchemaAndReaderAgreeOnTheCorpus) {
-  if (!testing::HaveJsonSchema()) {
-    GTEST_SKIP() << "python3-jsonschema is not installed (scripts/setup installs it)";
-  }
+  // The schema side needs python3-jsonschema (scripts/setup installs it): a
+  // machine without it fails here, it does not skip.
+  ASSERT_TRUE(testing::HaveJsonSchema()) << "python3-jsonschema is not installed";
   std::vector<Document> documents = Corpus();
   for (const char* example :
        {"payload-sweep.json", "tw-isp-grid.json", "staging-q-sweep.json", "baseline-lhs.json",
