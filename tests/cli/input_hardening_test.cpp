@@ -147,40 +147,50 @@ void ExpectWithinOneGiB(const std::string& args, const std::string& needle, int 
 // commands now hold one case (a deck two: the next starts from the last).
 TEST(InputHardening, ManyCaseFilesAreReadOneCaseAtATimeInBoundedMemory) {
   const auto dir = ScratchDir();
-  // The sizes are those that took more than 1 GiB before.
-  const auto deck = WriteManyCaseDeck(dir / "many.deck", 30000);
-  ExpectWithinOneGiB("deck check " + deck.string(), "many.deck: 30000 cases, 0 warnings");
+  // The sizes are those that took more than 1 GiB before. Under a sanitizer
+  // the address space cannot be capped (testing::AddressSpaceCanBeLimited),
+  // so there the same commands run on a tenth of the cases: what they print
+  // is checked in the time a sanitizer build has, and the normal build holds
+  // the bound on the sizes that broke it.
+  const int scale = testing::AddressSpaceCanBeLimited() ? 1 : 10;
+  const int deck_cases = 30000 / scale, json_cases = 100000 / scale;
+  const std::string deck_count = std::to_string(deck_cases) + " cases";
+  const std::string json_count = std::to_string(json_cases) + " cases";
+  const auto deck = WriteManyCaseDeck(dir / "many.deck", deck_cases);
+  ExpectWithinOneGiB("deck check " + deck.string(), "many.deck: " + deck_count + ", 0 warnings");
   ExpectWithinOneGiB("deck punch " + deck.string() + " -o " + (dir / "p.deck").string(), "");
-  ExpectWithinOneGiB("deck check " + (dir / "p.deck").string(), "p.deck: 30000 cases");
+  ExpectWithinOneGiB("deck check " + (dir / "p.deck").string(), "p.deck: " + deck_count);
   ExpectWithinOneGiB("deck to-json " + deck.string() + " -o " + (dir / "many.json").string(), "");
   // (The JSON of 30,000 full cases is past the default size limit.)
   ExpectWithinOneGiB("deck check --max-file-mib 512 " + (dir / "many.json").string(),
-                     "many.json: 30000 cases");
+                     "many.json: " + deck_count);
 
   const auto empty = dir / "empty.json";
   {
     std::ofstream out(empty);
     out << "{\"cases\": [{}";
-    for (int c = 1; c < 100000; ++c) out << ",{}";
+    for (int c = 1; c < json_cases; ++c) out << ",{}";
     out << "]}\n";
   }
-  // An empty case lacks IDVEL: 100,000 errors, of which the first 100 are kept and said.
-  const std::string refused = "... and 99,900 more errors";
+  // An empty case lacks IDVEL: an error each, of which the first 100 are kept and said.
+  const std::string refused =
+      "... and " + (json_cases == 100000 ? std::string("99,900") : std::string("9,900")) +
+      " more errors";
   ExpectWithinOneGiB("deck check " + empty.string(), refused, 2);
   ExpectWithinOneGiB("deck to-json " + empty.string() + " -o " + (dir / "e.json").string(), refused,
                      2);
   ExpectWithinOneGiB("deck punch " + empty.string(), refused, 2);
   ExpectWithinOneGiB("run " + empty.string(), refused, 2);
   {
-    // 100,000 cases that read: each sets IDVEL.
+    // Cases that read: each sets IDVEL.
     std::ofstream out(empty);
     out << "{\"cases\": [{\"synthesis\": {\"IDVEL\": 1}}";
-    for (int c = 1; c < 100000; ++c) out << ",{\"synthesis\": {\"IDVEL\": 1}}";
+    for (int c = 1; c < json_cases; ++c) out << ",{\"synthesis\": {\"IDVEL\": 1}}";
     out << "]}\n";
   }
-  ExpectWithinOneGiB("deck check " + empty.string(), "empty.json: 100000 cases, 0 warnings");
+  ExpectWithinOneGiB("deck check " + empty.string(), "empty.json: " + json_count + ", 0 warnings");
   ExpectWithinOneGiB("deck punch " + empty.string() + " -o " + (dir / "e.deck").string(), "");
-  ExpectWithinOneGiB("deck check " + (dir / "e.deck").string(), "e.deck: 100000 cases");
+  ExpectWithinOneGiB("deck check " + (dir / "e.deck").string(), "e.deck: " + json_count);
 
   // A study whose base is the first case of the deck reads that case only.
   const auto study = WriteStudy(dir / "s.json", deck);
