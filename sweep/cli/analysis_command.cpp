@@ -22,6 +22,7 @@
 #include "sweep/cli/number_option.h"
 #include "sweep/cli/output_file.h"
 #include "sweep/cli/path_option.h"
+#include "sweep/cli/scratch_directory.h"
 #include "sweep/cli/stop_signals.h"
 #include "sweep/cli/study_command.h"
 #include "sweep/runner/study_runner.h"
@@ -42,33 +43,28 @@ void PrintDiagnostics(const std::vector<input::Diagnostic>& errors) {
   for (const input::Diagnostic& d : errors) std::cerr << d.Format() << '\n';
 }
 
-// The database of one `sssp check` without --db: in a directory of its own,
-// made by mkdtemp (mode 0700, a name no one could know or plant in advance),
-// removed with everything in it on every way out.
+// The database of one `sssp check` without --db, in a scratch directory of
+// its own (scratch_directory.h); the handler removes its files on a second
+// signal.
 class ScratchDatabase {
  public:
-  ScratchDatabase() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "sssp-check-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) {
-      throw StoreError(pattern + ": cannot create a scratch directory: " + std::strerror(errno) +
+  ScratchDatabase() : directory_("sssp-check") {
+    if (directory_.path().empty()) {
+      throw StoreError("cannot create a scratch directory: " + std::string(std::strerror(errno)) +
                        " (give --db FILE)");
     }
-    directory_ = pattern;
-    path_ = directory_ / "check.sqlite";
-    cli::SetScratchDirectory(directory_.string(), {"check.sqlite", "check.sqlite-wal",
-                                                   "check.sqlite-shm", "check.sqlite-journal"});
+    path_ = directory_.path() / "check.sqlite";
+    cli::SetScratchDirectory(
+        directory_.path().string(),
+        {"check.sqlite", "check.sqlite-wal", "check.sqlite-shm", "check.sqlite-journal"});
   }
-  ~ScratchDatabase() {
-    cli::SetScratchDirectory("", {});
-    std::error_code ignored;
-    std::filesystem::remove_all(directory_, ignored);
-  }
+  ~ScratchDatabase() { cli::SetScratchDirectory("", {}); }
   ScratchDatabase(const ScratchDatabase&) = delete;
   ScratchDatabase& operator=(const ScratchDatabase&) = delete;
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  std::filesystem::path directory_;
+  cli::ScratchDirectory directory_;
   std::filesystem::path path_;
 };
 

@@ -19,6 +19,7 @@
 #include "sweep/cli/number_option.h"
 #include "sweep/cli/output_file.h"
 #include "sweep/cli/path_option.h"
+#include "sweep/cli/scratch_directory.h"
 #include "sweep/cli/stop_signals.h"
 #include "sweep/report/html_report.h"
 
@@ -60,26 +61,6 @@ bool DecodeBase64(const std::string& text, std::string* out) {
   }
   return true;
 }
-
-// A scratch directory of mkdtemp's (mode 0700, a name no one can plant in
-// advance), removed with everything in it when it goes out of scope.
-class ScratchDirectory {
- public:
-  explicit ScratchDirectory(const std::string& prefix) {
-    std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX")).string();
-    if (::mkdtemp(pattern.data()) != nullptr) path_ = pattern;
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    if (!path_.empty()) std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-  const std::filesystem::path& path() const { return path_; }  ///< empty when not made
-
- private:
-  std::filesystem::path path_;
-};
 
 // Runs `argv` in a process group of its own, its standard error discarded,
 // and returns its standard output. A stop signal kills the whole group (the
@@ -153,7 +134,7 @@ int WriteFigures(const std::filesystem::path& html, const std::filesystem::path&
   // The report is stopped while the browser runs, not killed: the browser's
   // group and its profile are removed on the way out.
   cli::EnableGracefulStop();
-  const ScratchDirectory profile("sssp-report");
+  const cli::ScratchDirectory profile("sssp-report");
   if (profile.path().empty()) {
     std::cerr << "error: cannot make a scratch folder for the browser's profile: "
               << std::strerror(errno) << '\n';

@@ -19,7 +19,7 @@ using testing::RunCommand;
 using testing::ScratchDir;
 using testing::SourceDir;
 
-CommandResult Sssp(const std::string& args) { return RunCommand(CliPath().string() + " " + args); }
+using testing::Sssp;
 
 std::string Deck() {
   return (SourceDir() / "studies" / "decks" / "gtsm-single-stage.deck").string();

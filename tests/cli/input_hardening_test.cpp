@@ -20,16 +20,11 @@ using testing::RunCommand;
 using testing::ScratchDir;
 using testing::SourceDir;
 
-CommandResult Sssp(const std::string& args) { return RunCommand(CliPath().string() + " " + args); }
+using testing::Sssp;
 
 // sssp with its address space limited to `mib` MiB.
 CommandResult SsspWithin(int mib, const std::string& args) {
   return RunCommand(testing::AddressSpaceLimit(mib) + CliPath().string() + " " + args);
-}
-
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::filesystem::path SingleStageDeck() {
@@ -88,7 +83,7 @@ TEST(InputHardening, ALatinOneTitleIsRefusedAlikeByEveryCommand) {
   const auto dir = ScratchDir();
   const auto deck = dir / "latin1.deck";
   {
-    std::string text = ReadFile(SingleStageDeck());
+    std::string text = testing::FileText(SingleStageDeck());
     // Both TITLES cards: the booster's is the title a case keeps.
     for (std::size_t at; (at = text.find("GTSM ALONE")) != std::string::npos;)
       text.replace(at, 4, "CAF\xE9");
@@ -123,7 +118,7 @@ TEST(InputHardening, AJsonKeyGivenTwiceIsAWarning) {
 // The 10,000-case shape of the issue (a full first case, then cases that
 // change only MULT), at `cases` cases.
 std::filesystem::path WriteManyCaseDeck(const std::filesystem::path& path, int cases) {
-  std::string first = ReadFile(SingleStageDeck());
+  std::string first = testing::FileText(SingleStageDeck());
   first.insert(first.find(" LAT=28.5"), " MULT=1.,\n");
   std::ofstream out(path);
   out << first;
@@ -206,7 +201,7 @@ TEST(InputHardening, RunWritesItsJsonAsEachCaseEnds) {
   const CommandResult r = SsspWithin(1024, "run -q " + deck.string() + " --json " + json.string());
   // (The single-stage deck is a trajectory deck: its synthesis is invalid input.)
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  const std::string text = ReadFile(json);
+  const std::string text = testing::FileText(json);
   const nlohmann::json parsed = nlohmann::json::parse(text);
   ASSERT_EQ(parsed.size(), 3u);
   EXPECT_EQ(parsed[2]["case"], 3);

@@ -20,14 +20,7 @@ using testing::RunCommand;
 using testing::ScratchDir;
 using testing::SourceDir;
 
-CommandResult Sssp(const std::string& args) { return RunCommand(CliPath().string() + " " + args); }
-
-std::string Contents(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::Sssp;
 
 std::string Deck(const std::string& name) {
   return (SourceDir() / "studies" / "decks" / name).string();
@@ -45,12 +38,12 @@ std::filesystem::path PayloadDatabase(const std::filesystem::path& dir) {
 
 void ExpectRefusedOverInput(const std::string& args, const std::filesystem::path& input) {
   SCOPED_TRACE(args);
-  const std::string before = Contents(input);
+  const std::string before = testing::FileText(input);
   ASSERT_FALSE(before.empty());
   const CommandResult r = Sssp(args);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("the output is the input"), std::string::npos) << r.output;
-  EXPECT_EQ(Contents(input), before) << input << " was changed";
+  EXPECT_EQ(testing::FileText(input), before) << input << " was changed";
 }
 
 TEST(Outputs, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
@@ -119,10 +112,10 @@ TEST(Outputs, AFailedCommandKeepsTheOldOutputAndLeavesNoPartialFile) {
   const CommandResult r =
       Sssp("report --db " + db.string() + " --study no_such_study -o " + report.string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(Contents(report), "the report of yesterday\n");
+  EXPECT_EQ(testing::FileText(report), "the report of yesterday\n");
   const CommandResult ok = Sssp("report --db " + db.string() + " -o " + report.string());
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
-  EXPECT_NE(Contents(report).find("<html"), std::string::npos);
+  EXPECT_NE(testing::FileText(report).find("<html"), std::string::npos);
   const CommandResult csv = Sssp("export --db " + db.string() + " -o " + (out / "a.csv").string());
   EXPECT_EQ(csv.exit_code, 0) << csv.output;
   std::vector<std::string> names;
@@ -186,7 +179,7 @@ TEST(Outputs, AReportOfACaseWithoutAVariableValueLeavesItOutOfThePlots) {
   }
   const CommandResult r = Sssp("report --db " + db.string() + " -o " + (dir / "r.html").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(Contents(dir / "r.html").find("1 case has no stored value of a variable"),
+  EXPECT_NE(testing::FileText(dir / "r.html").find("1 case has no stored value of a variable"),
             std::string::npos);
 }
 

@@ -35,5 +35,9 @@ struct CommandResult {
 };
 /// Runs a shell command and captures its output.
 CommandResult RunCommand(const std::string& command);
+/// Runs `sssp ARGS` (CliPath()) in a shell and captures its output.
+CommandResult Sssp(const std::string& args);
+/// The bytes of a file ("" when it cannot be read).
+std::string FileText(const std::filesystem::path& path);
 
 }  // namespace sssp::testing
