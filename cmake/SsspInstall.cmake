@@ -66,8 +66,11 @@ set(SSSP_PUBLIC_HEADERS
   sweep/store/sqlite.h
   sweep/store/run_lease.h
   sweep/store/results_store.h
+  sweep/store/case_status.h
   sweep/runner/study_runner.h
-  sweep/analysis/results_reader.h)
+  sweep/analysis/results_reader.h
+  sweep/analysis/constraint.h
+  sweep/analysis/pareto.h)
 # The list as the architecture test reads it, one header a line.
 list(JOIN SSSP_PUBLIC_HEADERS "\n" SSSP_PUBLIC_HEADER_LINES)
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/sssp_public_headers.txt

@@ -21,6 +21,7 @@ add_library(sssp_sweep
   store/results_store.cpp
   store/run_lease.cpp
   store/merge.cpp
+  store/case_status.cpp
   runner/study_runner.cpp
   runner/progress_line.cpp
   distributed/outcome_wire.cpp
@@ -28,6 +29,8 @@ add_library(sssp_sweep
   analysis/sensitivity.cpp
   analysis/sampled_sensitivity.cpp
   analysis/trade.cpp
+  analysis/constraint.cpp
+  analysis/pareto.cpp
   analysis/expectations.cpp
   report/charts.cpp
   report/case_history.cpp

@@ -44,6 +44,11 @@ sssp_test(analysis_test
   SOURCES sweep/analysis_sensitivity_test.cpp sweep/analysis_trade_test.cpp
           sweep/analysis_sampled_test.cpp
   LIBS sssp_sweep LABELS unit)
+# Stored status words, metric constraints and the Pareto front (sssp best,
+# the report's shading and the optimizer share them).
+sssp_test(decision_primitives_test
+  SOURCES sweep/decision_primitives_test.cpp
+  LIBS sssp_sweep LABELS unit)
 sssp_test(analysis_cli_test
   SOURCES sweep/analysis_check_test.cpp sweep/analysis_schema_test.cpp
   LIBS sssp_sweep LABELS cli)
