@@ -105,7 +105,11 @@ int main(int argc, char** argv) {
   const std::int64_t writer_id = store.StartRun(registered.study_id, CurrentProvenance(threads, 1));
   StoredCaseFeed feed(db, registered.study_id);
   t = Clock::now();
-  const RunSummary run = RunCases(feed, study.base, registered.study_id, store, options, writer_id);
+  RunSummary run;
+  {
+    CaseWriter sink(store.connection(), registered.study_id, writer_id);
+    run = RunCases(feed, study.base, sink, options);
+  }
   const double run_s = Since(t);
   store.FinishRun(registered.study_id, writer_id, true);
   const double rss_run = PeakRssMb();
@@ -144,17 +148,17 @@ int main(int argc, char** argv) {
     outcome.result = base;
     const std::int64_t fresh_writer = fresh.StartRun(registered.study_id, CurrentProvenance(1, 1));
     const auto batch = static_cast<size_t>(options.commit_every);
+    CaseWriter writer(fresh.connection(), registered.study_id, fresh_writer);
     t = Clock::now();
     for (size_t i = 0; i < keys.size(); ++i) {
-      if (i % batch == 0) fresh.Begin();
       outcome.case_index = keys[i].first;
       outcome.identity = keys[i].second;
-      fresh.Write(registered.study_id, outcome);
-      if (i % batch == batch - 1 || i + 1 == keys.size()) fresh.Commit(fresh_writer);
+      writer.Write(outcome);
+      if (i % batch == batch - 1 || i + 1 == keys.size()) writer.Commit();
     }
     writer_s = Since(t);
-    if (fresh.committed_cases() != static_cast<std::int64_t>(keys.size())) {
-      std::cerr << "store_benchmark: the writer stored " << fresh.committed_cases() << " of "
+    if (writer.committed_cases() != static_cast<std::int64_t>(keys.size())) {
+      std::cerr << "store_benchmark: the writer stored " << writer.committed_cases() << " of "
                 << keys.size() << " cases\n";
       return 1;
     }

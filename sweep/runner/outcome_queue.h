@@ -7,7 +7,7 @@
 #include <deque>
 #include <mutex>
 
-#include "sweep/store/results_store.h"
+#include "sweep/store/case_sink.h"
 
 namespace sssp::sweep {
 

@@ -15,6 +15,7 @@
 #include "engine/synthesis/synthesis.h"
 #include "sweep/runner/outcome_queue.h"
 #include "sweep/runner/progress_line.h"
+#include "sweep/store/case_writer.h"
 
 namespace sssp::sweep {
 namespace {
@@ -30,20 +31,26 @@ StoredCaseFeed::StoredCaseFeed(const std::filesystem::path& db, std::int64_t stu
     : store_(writer_id > 0 ? std::make_unique<ResultsStore>(db) : ResultsStore::OpenReadOnly(db)),
       study_id_(study_id),
       writer_id_(writer_id) {
-  total_ = store_->PendingCount(study_id);
+  RunLease& lease = store_->lease();
+  first_total_ = lease.PendingCount(study_id);
+  total_ = first_total_;
+  if (writer_id_ > 0) last_index_ = lease.LastCaseIndex(study_id);
 }
 
 std::vector<PendingCase> StoredCaseFeed::Next(int max_cases) {
+  RunLease& lease = store_->lease();
   if (writer_id_ == 0) {
-    std::vector<PendingCase> out = store_->lease().PendingCases(study_id_, after_, max_cases);
+    std::vector<PendingCase> out = lease.PendingCases(study_id_, after_, max_cases);
     if (!out.empty()) after_ = out.back().case_index;
     return out;
   }
-  std::vector<PendingCase> out =
-      store_->lease().ClaimPending(study_id_, writer_id_, after_, max_cases);
+  // Cases an --extend registered since the feed began are claimed too: the
+  // total counts them before they are handed out.
+  total_ = first_total_ + lease.CasesAfter(study_id_, last_index_);
+  std::vector<PendingCase> out = lease.ClaimPending(study_id_, writer_id_, after_, max_cases);
   if (out.empty() && after_ >= 0) {
     after_ = -1;  // once more from the start: cases a run that died had claimed
-    out = store_->lease().ClaimPending(study_id_, writer_id_, after_, max_cases);
+    out = lease.ClaimPending(study_id_, writer_id_, after_, max_cases);
   }
   if (!out.empty()) after_ = out.back().case_index;
   return out;
@@ -98,8 +105,121 @@ CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base
   return out;
 }
 
-RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t study_id,
-                    ResultsStore& store, const RunOptions& options, std::int64_t writer_id) {
+namespace {
+
+// The writer: the only thread that touches the sink during a run. Outcomes
+// wait here, not in an open transaction, so that the write lock is held only
+// while a batch is written: another run on the same study (and this run's
+// own claims) never wait for a batch to fill. Its counts are of committed
+// cases: what a resume will not evaluate again.
+class BatchWriter {
+ public:
+  BatchWriter(CaseSink& sink, const RunOptions& options, RunSummary& summary)
+      : sink_(sink),
+        options_(options),
+        summary_(summary),
+        committed_before_(sink.committed_cases()),
+        commit_age_(std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(std::max(0.0, options.commit_seconds)))),
+        last_heartbeat_(Clock::now()) {}
+
+  /// Takes outcomes from `queue` until it is closed and drained, committing
+  /// as RunOptions says; `progress` is updated after every take.
+  void Drain(OutcomeQueue& queue, ProgressLine& progress);
+
+ private:
+  void Take(CaseOutcome outcome);
+  void Commit();
+
+  CaseSink& sink_;
+  const RunOptions& options_;
+  RunSummary& summary_;
+  const std::int64_t committed_before_;
+  const Clock::duration commit_age_;
+  std::vector<CaseOutcome> unwritten_;
+  std::int64_t unwritten_converged_ = 0;
+  std::map<std::string, std::int64_t> unwritten_failures_;
+  Clock::time_point first_unwritten_{}, last_heartbeat_;
+};
+
+void BatchWriter::Drain(OutcomeQueue& queue, ProgressLine& progress) {
+  const std::chrono::duration<double> heartbeat_every(kHeartbeatSeconds);
+  std::deque<CaseOutcome> batch;
+  for (bool open = true; open;) {
+    open = queue.PopAll(batch, std::chrono::milliseconds(100));
+    for (CaseOutcome& outcome : batch) Take(std::move(outcome));
+    batch.clear();
+    if (!unwritten_.empty() && (!open || Clock::now() - first_unwritten_ >= commit_age_)) {
+      Commit();
+    } else if (unwritten_.empty() && Clock::now() - last_heartbeat_ > heartbeat_every) {
+      // Long cases: the lease on this run's study stays fresh without a result.
+      Commit();
+    }
+    progress.Update(summary_.evaluated, summary_.failed, false);
+  }
+  progress.Update(summary_.evaluated, summary_.failed, true);
+}
+
+void BatchWriter::Take(CaseOutcome outcome) {
+  if (unwritten_.empty()) first_unwritten_ = Clock::now();
+  if (outcome.result.succeeded())
+    ++unwritten_converged_;
+  else
+    ++unwritten_failures_[outcome.result.failure_code];
+  unwritten_.push_back(std::move(outcome));
+  if (static_cast<int>(unwritten_.size()) >= std::max(1, options_.commit_every)) Commit();
+}
+
+void BatchWriter::Commit() {
+  for (const CaseOutcome& outcome : unwritten_) sink_.Write(outcome);
+  sink_.Commit();
+  unwritten_.clear();
+  last_heartbeat_ = Clock::now();
+  summary_.evaluated = sink_.committed_cases() - committed_before_;
+  summary_.converged += unwritten_converged_;
+  for (const auto& [code, n] : unwritten_failures_) {
+    summary_.failed += n;
+    summary_.failures[code] += n;
+  }
+  unwritten_converged_ = 0;
+  unwritten_failures_.clear();
+}
+
+// Evaluates the feed's cases on `threads` workers into `queue` until the
+// feed is exhausted (returns true) or `stopping` says so (false). Pieces of
+// references; each worker builds the input of the case it takes.
+template <typename Stopping>
+bool EvaluateFeed(CaseFeed& feed, const model::CaseInput& base, const RunOptions& options,
+                  int threads, OutcomeQueue& queue, const Stopping& stopping) {
+  const int piece = std::max(256, 64 * threads);
+  tbb::task_arena arena(threads);
+  // One engine workspace per worker thread, carried from case to case.
+  tbb::enumerable_thread_specific<synthesis::SynthesisWorkspace> workspaces;
+  bool exhausted = false;
+  arena.execute([&] {
+    while (!stopping()) {
+      const std::vector<PendingCase> cases = feed.Next(piece);
+      if (cases.empty()) {
+        exhausted = true;
+        break;
+      }
+      tbb::parallel_for(
+          tbb::blocked_range<size_t>(0, cases.size(), 1),
+          [&](const tbb::blocked_range<size_t>& range) {
+            for (size_t i = range.begin(); i != range.end(); ++i) {
+              if (stopping()) return;
+              queue.Push(EvaluateContained(cases[i], base, options, &workspaces.local()));
+            }
+          });
+    }
+  });
+  return exhausted;
+}
+
+}  // namespace
+
+RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, CaseSink& sink,
+                    const RunOptions& options) {
   RunSummary summary;
   summary.to_run = feed.Total();
   const Clock::time_point start = Clock::now();
@@ -111,111 +231,33 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t s
   };
   const int threads =
       options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-  bool exhausted = false;
-  const std::int64_t already_before = store.already_stored();
-  const std::int64_t committed_before = store.committed_cases();
-  // A recorded run claims every pending case, those an --extend in another
-  // process registers while it goes too: the progress counts them.
-  const std::int64_t last_index = writer_id > 0 ? store.LastCaseIndex(study_id) : -1;
-
-  // The writer: the only thread that touches the connection during the run.
-  // Counts are of committed cases: what a resume will not evaluate again.
+  const std::int64_t already_before = sink.already_stored();
   std::thread writer([&] {
-    ProgressLine progress(options, summary.to_run, [&]() -> std::int64_t {
-      return writer_id > 0 ? summary.to_run + store.CasesAfter(study_id, last_index)
-                           : summary.to_run;
-    });
-    std::deque<CaseOutcome> batch;
-    // Outcomes wait here, not in an open transaction, so that the write lock
-    // is held only while a batch is written: another run on the same study
-    // (and this run's own claims) never wait for a batch to fill.
-    std::vector<CaseOutcome> unwritten;
-    std::int64_t pending_converged = 0;
-    std::map<std::string, std::int64_t> pending_failures;
-    Clock::time_point first_unwritten{}, last_heartbeat = Clock::now();
-    const auto commit_age = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(std::max(0.0, options.commit_seconds)));
-    const std::chrono::duration<double> heartbeat_every(kHeartbeatSeconds);
-    auto commit = [&] {
-      store.Begin();
-      for (const CaseOutcome& outcome : unwritten) store.Write(study_id, outcome);
-      store.Commit(writer_id);
-      unwritten.clear();
-      last_heartbeat = Clock::now();
-      summary.evaluated = store.committed_cases() - committed_before;
-      summary.converged += pending_converged;
-      for (const auto& [code, n] : pending_failures) {
-        summary.failed += n;
-        summary.failures[code] += n;
-      }
-      pending_converged = 0;
-      pending_failures.clear();
-    };
+    // The feed's total grows when an --extend in another process registers
+    // cases this run claims too.
+    ProgressLine progress(options, summary.to_run, [&] { return feed.Total(); });
     try {
-      for (bool open = true; open;) {
-        open = queue.PopAll(batch, std::chrono::milliseconds(100));
-        for (CaseOutcome& outcome : batch) {
-          if (unwritten.empty()) first_unwritten = Clock::now();
-          if (outcome.result.succeeded())
-            ++pending_converged;
-          else
-            ++pending_failures[outcome.result.failure_code];
-          unwritten.push_back(std::move(outcome));
-          if (static_cast<int>(unwritten.size()) >= std::max(1, options.commit_every)) commit();
-        }
-        batch.clear();
-        if (!unwritten.empty() && (!open || Clock::now() - first_unwritten >= commit_age)) {
-          commit();
-        } else if (unwritten.empty() && writer_id > 0 &&
-                   Clock::now() - last_heartbeat > heartbeat_every) {
-          // Long cases: the lease on this run's study stays fresh without a result.
-          commit();
-        }
-        progress.Update(summary.evaluated, summary.failed, false);
-      }
-      progress.Update(summary.evaluated, summary.failed, true);
+      BatchWriter(sink, options, summary).Drain(queue, progress);
     } catch (const std::exception& e) {
       summary.store_error = e.what();
-      store.Rollback();
+      sink.Rollback();
       writer_failed = true;
       // Drain so that the workers never block; what is lost was never committed.
+      std::deque<CaseOutcome> batch;
       while (queue.PopAll(batch, std::chrono::milliseconds(100))) batch.clear();
     }
   });
-
-  {
-    // Pieces of references; each worker builds the input of the case it takes.
-    const int piece = std::max(256, 64 * threads);
-    tbb::task_arena arena(threads);
-    // One engine workspace per worker thread, carried from case to case.
-    tbb::enumerable_thread_specific<synthesis::SynthesisWorkspace> workspaces;
-    try {
-      arena.execute([&] {
-        while (!stopping()) {
-          const std::vector<PendingCase> cases = feed.Next(piece);
-          if (cases.empty()) {
-            exhausted = true;
-            break;
-          }
-          tbb::parallel_for(tbb::blocked_range<size_t>(0, cases.size(), 1),
-                            [&](const tbb::blocked_range<size_t>& range) {
-                              for (size_t i = range.begin(); i != range.end(); ++i) {
-                                if (stopping()) return;
-                                queue.Push(EvaluateContained(cases[i], base, options,
-                                                             &workspaces.local()));
-                              }
-                            });
-        }
-      });
-    } catch (const std::exception& e) {
-      // The feed could not read the database: stop, keep what is committed.
-      summary.store_error = e.what();
-    }
+  bool exhausted = false;
+  try {
+    exhausted = EvaluateFeed(feed, base, options, threads, queue, stopping);
+  } catch (const std::exception& e) {
+    // The feed could not read the database: stop, keep what is committed.
+    summary.store_error = e.what();
   }
   queue.Close();
   writer.join();
   if (summary.to_run < 0) summary.to_run = summary.evaluated;
-  summary.already_stored = store.already_stored() - already_before;
+  summary.already_stored = sink.already_stored() - already_before;
   summary.interrupted = !exhausted && summary.store_error.empty();
   summary.wall_s = Seconds(Clock::now() - start);
   return summary;
@@ -253,7 +295,10 @@ StudyRunOutcome RunStudyInStore(
   if (study.warm_start == WarmStartMode::kBase && out.to_run > 0 && !run.warm_start) {
     run.warm_start = BaseWarmStart(study, run.budget, &out.warm_start_note);
   }
-  out.summary = RunCases(feed, study.base, study_id, store, run, writer_id);
+  {
+    CaseWriter writer(store.connection(), study_id, writer_id);
+    out.summary = RunCases(feed, study.base, writer, run);
+  }
   try {
     out.complete = store.FinishRun(study_id, writer_id,
                                    !out.summary.interrupted && out.summary.store_error.empty());

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "engine/synthesis/case_evaluation.h"
+#include "sweep/store/case_sink.h"
 #include "sweep/store/results_store.h"
 #include "sweep/study/expansion.h"
 
@@ -75,6 +76,8 @@ class CaseFeed {
   /// Up to `max_cases` further cases; empty when there are no more.
   virtual std::vector<PendingCase> Next(int max_cases) = 0;
   /// Cases this feed will hand out in all (for progress; -1 when unknown).
+  /// Asked from another thread than Next's while a run goes: safe to call
+  /// beside Next.
   virtual std::int64_t Total() const { return -1; }
 };
 
@@ -82,20 +85,24 @@ class CaseFeed {
 /// connection of the feed's own (the writer keeps the store's). With a
 /// `writer_id` (ResultsStore::StartRun) each piece is claimed for that run,
 /// so that another run on the same study takes other cases; at the end the
-/// feed looks once more from the start for cases a dead run left.
+/// feed looks once more from the start for cases a dead run left. Such a
+/// feed also claims the cases an --extend in another process registers while
+/// it goes, and its Total() grows by them before they are handed out.
 class StoredCaseFeed : public CaseFeed {
  public:
   StoredCaseFeed(const std::filesystem::path& db, std::int64_t study_id,
                  std::int64_t writer_id = 0);
   std::vector<PendingCase> Next(int max_cases) override;
-  std::int64_t Total() const override { return total_; }
+  std::int64_t Total() const override { return total_.load(std::memory_order_relaxed); }
 
  private:
   std::unique_ptr<ResultsStore> store_;
   std::int64_t study_id_ = 0;
   std::int64_t writer_id_ = 0;
   std::int64_t after_ = -1;
-  std::int64_t total_ = 0;
+  std::int64_t first_total_ = 0;  ///< pending when the feed began
+  std::int64_t last_index_ = -1;  ///< the study's largest case_index then
+  std::atomic<std::int64_t> total_{0};
 };
 
 /// Fixed cases (tests, small studies): each with its inputs as a delta from `base`.
@@ -110,11 +117,14 @@ class ListCaseFeed : public CaseFeed {
   size_t next_ = 0;
 };
 
-/// Evaluates the cases of `feed` (built on `base`) and writes them to `store`
-/// under `study_id`; `writer_id` (StartRun) gets a heartbeat at every commit.
-/// The store must not be used elsewhere until this returns.
-RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, std::int64_t study_id,
-                    ResultsStore& store, const RunOptions& options, std::int64_t writer_id = 0);
+/// Evaluates the cases of `feed` (built on `base`) and writes them through
+/// `sink`, from one writer thread of its own, in batches as `options` says
+/// (commit_every, commit_seconds); with no outcome to write for
+/// kHeartbeatSeconds it commits an empty batch, which beats the run's
+/// heartbeat. Nothing else may use the sink (or the connection under it)
+/// until this returns. A sink that throws stops the run (store_error).
+RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, CaseSink& sink,
+                    const RunOptions& options);
 
 /// Builds one case's input and evaluates it, containing anything either
 /// throws: an exception becomes the failure "internal_error" with its what().

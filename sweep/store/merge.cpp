@@ -7,6 +7,8 @@
 #include <set>
 #include <tuple>
 
+#include "sweep/store/case_status.h"
+#include "sweep/store/case_writer.h"
 #include "sweep/store/results_store.h"
 #include "sweep/store/sqlite.h"
 #include "sweep/study/expansion.h"
@@ -81,25 +83,24 @@ Study StoredStudy(const Input& in) {
 }
 
 // Writes the finished cases of `in` that are pending in `out`; returns how many.
-std::int64_t CopyFinished(Input& in, ResultsStore& out, std::int64_t study_id) {
+std::int64_t CopyFinished(Input& in, CaseSink& out) {
   std::string sql =
       "SELECT case_index, identity, status, COALESCE(failure_code, ''),"
       " COALESCE(failure_message, ''), iterations, rhs_evaluations, integration_steps, wall_s,"
       " COALESCE(notes, '')";
   for (const auto& [metric, column] : in.info.metric_columns)
     sql += ", " + QuotedIdentifier(column);
-  sql += " FROM " + QuotedIdentifier(in.info.table) +
-         " WHERE status != 'pending' ORDER BY case_index";
+  sql += " FROM " + QuotedIdentifier(in.info.table) + " WHERE status != ?1 ORDER BY case_index";
   Statement select(in.store->connection(), sql);
+  select.Bind(1, StatusText(CaseStatus::kPending));
   constexpr int kBatch = 1000;
   const std::int64_t before = out.committed_cases();
   int in_batch = 0;
   while (select.Step()) {
-    if (in_batch == 0) out.Begin();
     CaseOutcome o;
     o.case_index = select.Int(0);
     o.identity = select.Text(1);
-    if (select.Text(2) != "converged") {
+    if (ParseStatus(select.Text(2)) != CaseStatus::kConverged) {
       o.result.failure_code = select.Text(3);
       o.result.message = select.Text(4);
     }
@@ -123,7 +124,7 @@ std::int64_t CopyFinished(Input& in, ResultsStore& out, std::int64_t study_id) {
                                   select.IsNull(column) ? std::numeric_limits<double>::quiet_NaN()
                                                         : select.Double(column)});
     }
-    out.Write(study_id, o);
+    out.Write(o);
     if (++in_batch == kBatch) {
       out.Commit();
       in_batch = 0;
@@ -131,6 +132,72 @@ std::int64_t CopyFinished(Input& in, ResultsStore& out, std::int64_t study_id) {
   }
   if (in_batch > 0) out.Commit();
   return out.committed_cases() - before;
+}
+
+// A merge has written the study: records its sources (merged_shards, one
+// row per source, replaced on a later merge), sets the study's provenance
+// to the first source's and its status to complete when no case is pending.
+struct MergedSource {
+  std::string source;
+  Shard shard;  ///< {1, 1}: a whole-study database
+  std::int64_t cases = 0, copied = 0;
+  StudyReport report;  ///< the source's study, for its provenance
+};
+
+void RecordSources(Connection& db, std::int64_t study_id,
+                   const std::vector<MergedSource>& sources) {
+  Statement row(db,
+                "INSERT OR REPLACE INTO merged_shards (study_id, source, shard_index,"
+                " shard_count, cases, copied, engine_version, sssp_commit, build_type, compiler,"
+                " host, threads, ranks, started, finished) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7,"
+                " ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15)");
+  for (const MergedSource& m : sources) {
+    const StudyReport& r = m.report;
+    row.Bind(1, study_id).Bind(2, m.source);
+    if (m.shard.count > 1)
+      row.Bind(3, m.shard.index).Bind(4, m.shard.count);
+    else
+      row.BindNull(3).BindNull(4);
+    row.Bind(5, m.cases)
+        .Bind(6, m.copied)
+        .Bind(7, r.engine_version)
+        .Bind(8, r.sssp_commit)
+        .Bind(9, r.build_type)
+        .Bind(10, r.compiler)
+        .Bind(11, r.host)
+        .Bind(12, r.threads)
+        .Bind(13, r.ranks)
+        .Bind(14, r.started)
+        .Bind(15, r.finished)
+        .Run();
+  }
+}
+
+void RecordMerge(ResultsStore& out, std::int64_t study_id,
+                 const std::vector<MergedSource>& sources) {
+  Connection& db = out.connection();
+  Transaction transaction(db);
+  RecordSources(db, study_id, sources);
+  const bool complete = out.lease().PendingCount(study_id) == 0;
+  Statement update(db, std::string("UPDATE studies SET status = ?2, sssp_version = ?3,"
+                                   " sssp_commit = ?4, build_type = ?5, compiler = ?6,"
+                                   " host = ?7, threads = ?8, ranks = ?9, started = ?10,"
+                                   " finished = ?11, updated = ") +
+                           kSqlNow + " WHERE study_id = ?1");
+  const StudyReport& first = sources.front().report;
+  update.Bind(1, study_id)
+      .Bind(2, std::string_view(complete ? "complete" : "interrupted"))
+      .Bind(3, first.engine_version)
+      .Bind(4, first.sssp_commit)
+      .Bind(5, first.build_type)
+      .Bind(6, first.compiler)
+      .Bind(7, first.host)
+      .Bind(8, first.threads)
+      .Bind(9, first.ranks)
+      .Bind(10, first.started)
+      .Bind(11, first.finished)
+      .Run();
+  transaction.Commit();
 }
 
 }  // namespace
@@ -169,18 +236,19 @@ MergeResult MergeShards(const std::filesystem::path& out_path,
   }
   result.total = before->total;
 
-  std::vector<ResultsStore::MergedSource> sources;
+  std::vector<MergedSource> sources;
+  CaseWriter writer(out.connection(), registered.study_id);
   for (Input& in : inputs) {
-    ResultsStore::MergedSource source;
+    MergedSource source;
     source.source = in.path.string();
     source.shard = in.info.shard;
     source.cases = in.report.converged + in.report.failed;
-    source.copied = CopyFinished(in, out, registered.study_id);
+    source.copied = CopyFinished(in, writer);
     source.report = in.report;
     result.copied += source.copied;
     sources.push_back(std::move(source));
   }
-  out.RecordMerge(registered.study_id, sources);
+  RecordMerge(out, registered.study_id, sources);
 
   const std::optional<StudyReport> after = out.Report(study.name);
   result.failed = after->failed;

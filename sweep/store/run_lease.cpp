@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "engine/version/build_info.h"
+#include "sweep/store/case_status.h"
 #include "sweep/store/schema_migration.h"
 
 namespace sssp::sweep {
@@ -79,9 +80,16 @@ std::string PendingSql(const std::string& table, const std::string& also) {
   return "SELECT case_index, identity, COALESCE(role, ''), role_variable, COALESCE(inputs, '')"
          " FROM " +
          QuotedIdentifier(table) +
-         " WHERE +status = 'pending' AND case_index > ?1"
+         " WHERE +status = ?4 AND case_index > ?1"
          " AND (" +
          also + ") ORDER BY case_index LIMIT ?2";
+}
+
+std::int64_t CountPending(Connection& db, const std::string& table) {
+  Statement pending(db, "SELECT COUNT(*) FROM " + QuotedIdentifier(table) + " WHERE status = ?1");
+  pending.Bind(1, StatusText(CaseStatus::kPending));
+  pending.Step();
+  return pending.Int(0);
 }
 
 std::vector<PendingCase> ReadPending(Statement& select, const StudyTable& study) {
@@ -90,7 +98,7 @@ std::vector<PendingCase> ReadPending(Statement& select, const StudyTable& study)
     PendingCase c;
     c.case_index = select.Int(0);
     c.identity = select.Text(1);
-    c.role = CaseRoleFromName(select.Text(2));
+    c.role = ParseRole(select.Text(2)).value_or(CaseRole::kNone);
     if (!select.IsNull(3)) {
       const std::string variable = select.Text(3);
       for (size_t k = 0; k < study.variables.size(); ++k) {
@@ -166,12 +174,11 @@ bool RunLease::FinishRun(std::int64_t study_id, std::int64_t writer_id, bool ran
       db_, std::string("UPDATE writers SET finished = ") + kSqlNow + " WHERE writer_id = ?1");
   writer.Bind(1, writer_id).Run();
   // Cases claimed by this run and not stored are free again for any run.
-  const std::string table = QuotedIdentifier(TableOf(db_, study_id).table);
-  Statement release(db_, "UPDATE " + table + " SET claim = NULL WHERE claim = ?1");
+  const std::string table = TableOf(db_, study_id).table;
+  Statement release(db_,
+                    "UPDATE " + QuotedIdentifier(table) + " SET claim = NULL WHERE claim = ?1");
   release.Bind(1, writer_id).Run();
-  Statement pending(db_, "SELECT COUNT(*) FROM " + table + " WHERE status = 'pending'");
-  pending.Step();
-  const bool complete = ran_clean && pending.Int(0) == 0;
+  const bool complete = ran_clean && CountPending(db_, table) == 0;
   const char* status = complete                                ? "complete"
                        : OtherWriterAlive(study_id, writer_id) ? "running"
                                                                : "interrupted";
@@ -194,7 +201,7 @@ std::vector<PendingCase> RunLease::PendingCases(std::int64_t study_id, std::int6
                                                 int max_cases) {
   const StudyTable study = TableOf(db_, study_id);
   Statement select(db_, PendingSql(study.table, "1"));
-  select.Bind(1, after_index).Bind(2, max_cases);
+  select.Bind(1, after_index).Bind(2, max_cases).Bind(4, StatusText(CaseStatus::kPending));
   return ReadPending(select, study);
 }
 
@@ -212,6 +219,7 @@ std::vector<PendingCase> RunLease::ClaimPending(std::int64_t study_id, std::int6
                                    "claim IS NULL OR claim NOT IN"
                                    " (SELECT value FROM json_each(?3))"));
   select.Bind(1, after_index).Bind(2, max_cases).Bind(3, live.dump());
+  select.Bind(4, StatusText(CaseStatus::kPending));
   Statement claim(
       db_, "UPDATE " + QuotedIdentifier(study.table) + " SET claim = ?2 WHERE case_index = ?1");
   std::vector<PendingCase> out = ReadPending(select, study);
@@ -244,6 +252,25 @@ std::vector<std::int64_t> RunLease::LiveWriters(std::int64_t study_id) {
     if (alive) out.push_back(select.Int(0));
   }
   return out;
+}
+
+std::int64_t RunLease::PendingCount(std::int64_t study_id) {
+  return CountPending(db_, TableOf(db_, study_id).table);
+}
+
+std::int64_t RunLease::LastCaseIndex(std::int64_t study_id) {
+  Statement last(db_, "SELECT COALESCE(MAX(case_index), -1) FROM " +
+                          QuotedIdentifier(TableOf(db_, study_id).table));
+  last.Step();
+  return last.Int(0);
+}
+
+std::int64_t RunLease::CasesAfter(std::int64_t study_id, std::int64_t case_index) {
+  Statement count(db_, "SELECT COUNT(*) FROM " + QuotedIdentifier(TableOf(db_, study_id).table) +
+                           " WHERE case_index > ?1");
+  count.Bind(1, case_index);
+  count.Step();
+  return count.Int(0);
 }
 
 bool RunLease::WriterAlive(std::int64_t study_id) { return !LiveWriters(study_id).empty(); }

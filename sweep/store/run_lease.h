@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "sweep/store/sqlite.h"
-#include "sweep/study/expansion.h"
+#include "sweep/study/case_role.h"
 
 namespace sssp::sweep {
 
@@ -71,6 +71,14 @@ class RunLease {
   /// Two runs on one study so split the work.
   std::vector<PendingCase> ClaimPending(std::int64_t study_id, std::int64_t writer_id,
                                         std::int64_t after_index, int max_cases);
+
+  /// The study's pending cases.
+  std::int64_t PendingCount(std::int64_t study_id);
+  /// The study's largest case_index (-1 when it has none), and the cases
+  /// after a case_index: those an --extend registered since it was read.
+  /// Both walk the case_index key only (cheap on a study of any size).
+  std::int64_t LastCaseIndex(std::int64_t study_id);
+  std::int64_t CasesAfter(std::int64_t study_id, std::int64_t case_index);
 
   /// A live run holds the study; another run than `writer_id` does.
   bool WriterAlive(std::int64_t study_id);

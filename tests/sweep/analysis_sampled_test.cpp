@@ -54,7 +54,7 @@ SampledSensitivityTable RunAndAnalyse(const Study& study, const Function& f,
   {
     ResultsStore store(path);
     const RegisterResult registered = store.RegisterStudy(study, expansion, RegisterOptions{});
-    store.Begin();
+    CaseWriter writer(store.connection(), registered.study_id);
     for (std::int64_t i = 0; i < expansion.size(); ++i) {
       const StudyCase c = expansion.At(i);
       CaseOutcome outcome;
@@ -63,9 +63,9 @@ SampledSensitivityTable RunAndAnalyse(const Study& study, const Function& f,
       const bool failed = fails && fails(static_cast<int>(c.index));
       if (failed) outcome.result.failure_code = "synthesis_iterations_exhausted";
       outcome.result.metrics.push_back({"y", failed ? 1e30 : f(c.values)});
-      store.Write(registered.study_id, outcome);
+      writer.Write(outcome);
     }
-    store.Commit();
+    writer.Commit();
   }
   ResultsStore store(path);
   std::string error;
@@ -222,10 +222,10 @@ TEST(SampledSensitivity, OtherDesignsAreRefused) {
   study.design_type = "saltelli";
   study.variables = {"x"};
   study.cases.resize(3);
-  study.cases[0].role = "sample_a";
-  study.cases[1].role = "sample_ab";
+  study.cases[0].role = CaseRole::kSampleA;
+  study.cases[1].role = CaseRole::kSampleAB;
   study.cases[1].role_variable = "x";
-  study.cases[2].role = "sample_b";
+  study.cases[2].role = CaseRole::kSampleB;
   EXPECT_FALSE(ComputeSampledSensitivities(study, {}, &error));
   EXPECT_NE(error.find("expected sample_b"), std::string::npos) << error;
 }

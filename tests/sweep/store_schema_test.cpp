@@ -135,7 +135,8 @@ TEST(StoreSchema, AnotherEngineVersionIsRefusedUnlessRerun) {
   options.threads = 1;
   options.mode = study.mode;
   StoredCaseFeed feed(db, 1);
-  EXPECT_EQ(RunCases(feed, study.base, 1, store, options).evaluated, 2);
+  CaseWriter sink(store.connection(), 1);
+  EXPECT_EQ(RunCases(feed, study.base, sink, options).evaluated, 2);
   // The engine "changed": the stored study names 1.0.0, this run 1.1.0.
   const RegisterResult refused = store.RegisterStudy(study, expansion, Engine("1.1.0"));
   EXPECT_EQ(refused.outcome, Registration::kRefused);
@@ -265,9 +266,9 @@ TEST(StoreSchema, TheLastOfTwoRunsToFinishCompletesTheStudy) {
     const std::vector<PendingCase> cases = store.lease().PendingCases(r.study_id, -1, 10);
     ASSERT_EQ(cases.size(), 2u);
     auto store_case = [&](const PendingCase& c, std::int64_t writer) {
-      store.Begin();
-      store.Write(r.study_id, CaseOutcome{c.case_index, c.identity, synthesis::CaseResult{}, 0.0});
-      store.Commit(writer);
+      CaseWriter sink(store.connection(), r.study_id, writer);
+      sink.Write(CaseOutcome{c.case_index, c.identity, synthesis::CaseResult{}, 0.0});
+      sink.Commit();
     };
     store_case(cases[0], a);
     // A ends with a case still pending: not complete, and B is alive.
@@ -300,7 +301,8 @@ TEST(StoreSchema, AFullDiskReportsItsErrorAndWhatWasCommitted) {
     return result;
   };
   StoredCaseFeed feed(db, r.study_id);
-  const RunSummary summary = RunCases(feed, study.base, r.study_id, store, options);
+  CaseWriter sink(store.connection(), r.study_id);
+  const RunSummary summary = RunCases(feed, study.base, sink, options);
   EXPECT_NE(summary.store_error.find("full"), std::string::npos) << summary.store_error;
   EXPECT_EQ(summary.store_error.find("no transaction"), std::string::npos) << summary.store_error;
   store.connection().Exec("PRAGMA max_page_count = 1000000");
@@ -356,7 +358,10 @@ TEST(StoreSchema, ASchema2DatabaseWithoutWarmStartReadsAsCold) {
     ResultsStore store(db);
     ASSERT_NE(store.RegisterStudy(study, Expansion(study), Engine("test")).outcome,
               Registration::kRefused);
+    // As sssp 0.2.0 wrote it: schema 2, before warm_start (the migration to
+    // schema 3 adds it back; tests/sweep/store_migration_test.cpp).
     store.connection().Exec("ALTER TABLE studies DROP COLUMN warm_start");
+    store.connection().Exec("PRAGMA user_version = 2");
   }
   {
     const std::unique_ptr<ResultsStore> reader = ResultsStore::OpenReadOnly(db);

@@ -48,7 +48,8 @@ inline void WriteSyntheticStudy(const std::filesystem::path& db, const std::stri
     values += ", ?" + std::to_string(5 + k);
   }
   Statement insert(c, sql + ") VALUES (" + values + ")");
-  store.Begin();
+  CaseWriter writer(c, study_id);
+  writer.Begin();  // the rows and their outcomes in one transaction
   for (size_t i = 0; i < rows.size(); ++i) {
     const SyntheticRow& r = rows[i];
     insert.Bind(1, static_cast<std::int64_t>(i)).Bind(2, r.identity);
@@ -67,9 +68,9 @@ inline void WriteSyntheticStudy(const std::filesystem::path& db, const std::stri
     outcome.identity = r.identity;
     outcome.result.failure_code = r.failure_code;
     outcome.result.metrics = r.metrics;
-    store.Write(study_id, outcome);
+    writer.Write(outcome);
   }
-  store.Commit();
+  writer.Commit();
 }
 
 }  // namespace sssp::sweep
