@@ -1,7 +1,12 @@
--- The SSSP results database, schema version 2 (PRAGMA user_version; docs/sweep.md).
--- Applied by every command that writes a database; every statement is idempotent.
--- A database of schema 1 (user_version 0 with a `cases` table) is converted
--- in place on first open, after a backup copy beside it.
+-- The SSSP results database, schema version 3 (PRAGMA user_version; docs/sweep.md).
+-- Every table sssp writes is here, the analysis tables included; applied by
+-- every command that writes a database; every statement is idempotent.
+-- Older databases are brought to this schema by the first command that
+-- writes them (sweep/store/schema_migration.h): schema 1 (sssp 0.1.0:
+-- user_version 0 with a `cases` table) is converted in place after a backup
+-- copy beside it; schema 2 (sssp 0.2.0, and the columns it gained after its
+-- release: studies.warm_start, writers.pid_start) is migrated in one
+-- transaction, each of these tables rebuilt as written here with its rows kept.
 --
 -- PRAGMA application_id = 1397969744 (0x53535350, "SSSP" in ASCII) marks the
 -- file as ours; it is set before anything else when a database is created,
@@ -16,7 +21,11 @@
 --
 --   case_index INTEGER PRIMARY KEY  -- position in the study's expansion
 --   identity   TEXT UNIQUE          -- CaseIdentity: FNV-1a of the canonical inputs
---   role, role_variable TEXT        -- one-at-a-time: 'base'/'minus'/'plus' and the variable moved
+--   role TEXT                       -- the case's part in its design (CaseRole), NULL for none:
+--                                   --   'base', 'minus', 'plus' (one at a time), 'sample_a',
+--                                   --   'sample_b', 'sample_ab' (saltelli), 'optimizer' (an
+--                                   --   optimizer's evaluation)
+--   role_variable TEXT              -- the variable a minus/plus case moves, i of a sample_ab case
 --   "<variable>" REAL ...           -- one column per study variable, in its unit
 --   status TEXT                     -- pending, converged, failed
 --   failure_code, failure_message TEXT
@@ -25,6 +34,9 @@
 --                                   -- differs from the base ("orbiter.C(103)": 30000); NULL: none
 --   claim INTEGER                   -- writers.writer_id holding the pending case
 --   "<metric>" REAL ...             -- one column per metric, added as the engine first reports it
+--   optimizer_start INTEGER         -- role 'optimizer' only (NULL elsewhere): the optimizer's
+--   optimizer_iteration INTEGER     -- start and iteration; added to a study's table by the
+--                                   -- optimizer when it first stores an evaluation
 --
 -- Non-finite metrics are NULL. A metric named like a variable is stored as
 -- metric_<name>; metric_columns maps every metric to its column, in the
@@ -114,4 +126,88 @@ CREATE TABLE IF NOT EXISTS writers (
 CREATE TABLE IF NOT EXISTS database_info (
   key   TEXT PRIMARY KEY,
   value TEXT NOT NULL
+) WITHOUT ROWID;
+
+-- The result of an optimize study (docs/optimize.md), replaced by every run
+-- that ends: the optimum (its case_index, variables, objective), each start's
+-- end and reason, and every constraint's value, margin and whether it is
+-- active, as one JSON document. The evaluations themselves are the study's
+-- cases of role 'optimizer' (columns optimizer_start, optimizer_iteration).
+CREATE TABLE IF NOT EXISTS optimizer_results (
+  study_id INTEGER PRIMARY KEY REFERENCES studies (study_id),
+  result   TEXT NOT NULL,  -- JSON: {"found", "case_index", "values", "objective", "starts", ...}
+  updated  TEXT NOT NULL
+);
+
+-- The analysis tables: what `sssp sensitivity` computed of a study, replaced
+-- for that study by each run of it (docs/sensitivity.md).
+
+-- One-at-a-time derivatives of each metric in each variable.
+CREATE TABLE IF NOT EXISTS sensitivities (
+  study_id          INTEGER NOT NULL REFERENCES studies (study_id),
+  study             TEXT NOT NULL,
+  metric            TEXT NOT NULL,
+  variable          TEXT NOT NULL,
+  base_value        REAL,
+  step              REAL,
+  base_metric       REAL,
+  derivative        REAL,
+  elasticity        REAL,
+  forward           REAL,
+  backward          REAL,
+  second_derivative REAL,
+  flag              TEXT NOT NULL,
+  tolerance         REAL NOT NULL,
+  computed          TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  PRIMARY KEY (study_id, metric, variable)
+) WITHOUT ROWID;
+
+-- Exchange ratios of a metric between two variables of a one-at-a-time study.
+CREATE TABLE IF NOT EXISTS exchange_ratios (
+  study_id     INTEGER NOT NULL REFERENCES studies (study_id),
+  study        TEXT NOT NULL,
+  metric       TEXT NOT NULL,
+  of_variable  TEXT NOT NULL,
+  per_variable TEXT NOT NULL,
+  ratio        REAL,
+  flag         TEXT NOT NULL,
+  computed     TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  PRIMARY KEY (study_id, metric, of_variable, per_variable)
+) WITHOUT ROWID;
+
+-- Sampled sensitivities of a Latin hypercube, Sobol-sequence or saltelli study.
+CREATE TABLE IF NOT EXISTS sample_sensitivities (
+  study_id INTEGER NOT NULL REFERENCES studies (study_id),
+  study    TEXT NOT NULL,
+  design   TEXT NOT NULL,
+  metric   TEXT NOT NULL,
+  variable TEXT NOT NULL,
+  samples  INTEGER NOT NULL,
+  pearson  REAL,
+  spearman REAL,
+  src      REAL,
+  prcc     REAL,
+  r2       REAL,
+  computed TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  PRIMARY KEY (study_id, metric, variable)
+) WITHOUT ROWID;
+
+-- Sobol indices of a saltelli study, with their bootstrap intervals.
+CREATE TABLE IF NOT EXISTS sobol_indices (
+  study_id         INTEGER NOT NULL REFERENCES studies (study_id),
+  study            TEXT NOT NULL,
+  metric           TEXT NOT NULL,
+  variable         TEXT NOT NULL,
+  groups           INTEGER NOT NULL,
+  first_order      REAL,
+  first_order_low  REAL,
+  first_order_high REAL,
+  total            REAL,
+  total_low        REAL,
+  total_high       REAL,
+  confidence       REAL NOT NULL,
+  bootstrap        INTEGER NOT NULL,
+  bootstrap_seed   INTEGER NOT NULL,
+  computed         TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  PRIMARY KEY (study_id, metric, variable)
 ) WITHOUT ROWID;

@@ -16,7 +16,7 @@
 #include <deque>
 #include <iostream>
 #include <list>
-#include <set>
+#include <optional>
 #include <thread>
 #include <unordered_map>
 #include <vector>
@@ -28,7 +28,11 @@
 #include "sweep/runner/outcome_queue.h"
 #include "sweep/runner/progress_line.h"
 #include "sweep/runner/study_runner.h"
+#include "sweep/store/case_sink.h"
+#include "sweep/store/case_writer.h"
 #include "sweep/store/results_store.h"
+#include "sweep/store/run_lease.h"
+#include "sweep/store/sqlite.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
 
@@ -36,7 +40,9 @@ namespace sssp::sweep {
 namespace {
 
 constexpr int kTagReport = 1;  // worker -> rank 0: a WorkerReport (JSON text)
-constexpr int kTagChunk = 2;   // rank 0 -> worker: case indices to evaluate (empty: no more)
+constexpr int kTagChunk = 2;   // rank 0 -> worker: EncodeChunk's placements (empty: no more)
+// Pending cases rank 0 claims from the store at a time, as the threaded runner's feed does.
+constexpr int kFeedPiece = 4096;
 
 using Clock = std::chrono::steady_clock;
 
@@ -107,12 +113,6 @@ class Outbox {
     MPI_Isend(e.text.data(), static_cast<int>(e.text.size()), MPI_CHAR, destination, tag,
               MPI_COMM_WORLD, &e.request);
   }
-  void SendInts(std::vector<int> values, int destination, int tag) {
-    Entry& e = entries_.emplace_back();
-    e.ints = std::move(values);
-    MPI_Isend(e.ints.data(), static_cast<int>(e.ints.size()), MPI_INT, destination, tag,
-              MPI_COMM_WORLD, &e.request);
-  }
   void Poll() {
     for (auto it = entries_.begin(); it != entries_.end();) {
       int done = 0;
@@ -128,7 +128,6 @@ class Outbox {
  private:
   struct Entry {
     std::string text;
-    std::vector<int> ints;
     MPI_Request request = MPI_REQUEST_NULL;
   };
   std::list<Entry> entries_;  // a list: buffers never move while in flight
@@ -182,40 +181,81 @@ size_t ChunkSize(const MpiStudyOptions& options, int worker_threads) {
   return static_cast<size_t>(std::max(8, 2 * worker_threads));
 }
 
-// Rank 0: registers, hands out chunks, stores results. Returns the outcome.
-MpiStudyOutcome Coordinate(const Study& study, const std::vector<StudyCase>& cases,
-                           const std::string& digest, const MpiStudyOptions& options, int ranks) {
+// The variable values of stored pending cases, read by case_index from the
+// study's table: what a worker is sent of a case. The stored values are the
+// placement's, bit for bit, also for the cases an --extend numbered after the
+// first registration (whose case_index is no longer their placement's).
+class StoredPlacements {
+ public:
+  StoredPlacements(Connection& db, const Study& study) {
+    std::string sql = "SELECT ";
+    for (size_t k = 0; k < study.variables.size(); ++k)
+      sql += (k ? ", " : "") + QuotedIdentifier(study.variables[k].name);
+    if (study.variables.empty()) sql += "NULL";
+    sql +=
+        " FROM " + QuotedIdentifier(ResultsStore::TableName(study.name)) + " WHERE case_index = ?1";
+    select_ = std::make_unique<Statement>(db, sql);
+    variables_ = study.variables.size();
+  }
+
+  CasePlacement Of(const PendingCase& c) {
+    CasePlacement placement;
+    placement.index = c.case_index;
+    placement.role = c.role;
+    placement.role_variable = c.role_variable;
+    select_->Reset();
+    select_->Bind(1, c.case_index);
+    if (!select_->Step())
+      throw StoreError("case " + std::to_string(c.case_index) + " is gone from its study");
+    placement.values.resize(variables_);
+    for (size_t k = 0; k < variables_; ++k) {
+      if (select_->IsNull(static_cast<int>(k)))
+        throw StoreError("case " + std::to_string(c.case_index) +
+                         " has no stored value of variable " + std::to_string(k + 1));
+      placement.values[k] = select_->Double(static_cast<int>(k));
+    }
+    select_->Reset();
+    return placement;
+  }
+
+ private:
+  std::unique_ptr<Statement> select_;
+  size_t variables_ = 0;
+};
+
+// Rank 0: registers, hands out chunks of the pending cases as the store
+// gives them (a piece at a time: rank 0 never holds the study), stores
+// results. Returns the outcome.
+MpiStudyOutcome Coordinate(const Study& study, const Expansion& expansion,
+                           const MpiStudyOptions& options, int ranks) {
   MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
   std::unique_ptr<ResultsStore> store;
-  std::int64_t study_id = 0, finished_before = 0, writer_id = 0;
-  std::vector<int> pending;
-  std::unordered_map<std::string, std::int64_t> stored_index;  // identity -> case_index
-  (void)digest;
+  std::unique_ptr<StoredCaseFeed> feed;
+  std::unique_ptr<StoredPlacements> placements;
+  std::unique_ptr<CaseWriter> writer;  // rank 0 writes through the CaseSink of the database
+  std::int64_t study_id = 0, finished_before = 0, writer_id = 0, total_cases = 0, to_run = 0;
   try {
     store = std::make_unique<ResultsStore>(options.db);
     RegisterOptions registration;
     registration.extend = options.extend;
     registration.rerun = options.rerun;
     registration.engine_version = std::string(GetBuildInfo().version);
-    const RegisterResult registered = store->RegisterStudy(study, Expansion(study), registration);
+    const RegisterResult registered = store->RegisterStudy(study, expansion, registration);
     if (registered.outcome == Registration::kRefused) {
       std::cerr << options.study_file.string() << ": error: " << registered.message << '\n';
       outcome = MpiStudyOutcome::kBadInput;
     } else {
+      // As `sssp study run` says it (a --rerun with nothing to redo).
+      if (!registered.note.empty())
+        std::cerr << options.study_file.string() << ": note: " << registered.note << '\n';
       study_id = registered.study_id;
-      std::unordered_map<std::string, int> index_of;
-      for (size_t i = 0; i < cases.size(); ++i)
-        index_of.emplace(cases[i].identity, static_cast<int>(i));
+      total_cases = registered.total_cases;
       finished_before = Finished(store->Report(study.name));
       writer_id = store->StartRun(study_id, CurrentProvenance(options.threads, ranks));
-      StoredCaseFeed feed(options.db, study_id, writer_id);
-      for (auto piece = feed.Next(4096); !piece.empty(); piece = feed.Next(4096)) {
-        for (const PendingCase& c : piece) {
-          stored_index.emplace(c.identity, c.case_index);
-          const auto it = index_of.find(c.identity);
-          if (it != index_of.end()) pending.push_back(it->second);
-        }
-      }
+      feed = std::make_unique<StoredCaseFeed>(options.db, study_id, writer_id);
+      to_run = feed->Total();
+      placements = std::make_unique<StoredPlacements>(store->connection(), study);
+      writer = std::make_unique<CaseWriter>(store->connection(), study_id, writer_id);
     }
   } catch (const StoreError& e) {
     std::cerr << options.db.string() << ": error: " << e.what() << '\n';
@@ -223,32 +263,47 @@ MpiStudyOutcome Coordinate(const Study& study, const std::vector<StudyCase>& cas
   }
   BroadcastOutcome(&outcome);
   if (outcome != MpiStudyOutcome::kAllConverged) return outcome;
-  std::cout << "study " << study.name << " on " << ranks - 1
-            << " evaluating ranks: " << cases.size() << " cases, " << pending.size() << " to run\n"
+  std::cout << "study " << study.name << " on " << ranks - 1 << " evaluating ranks: " << total_cases
+            << " cases, " << to_run << " to run\n"
             << std::flush;
 
   RunOptions progress_options;
   progress_options.progress = &std::cerr;
   progress_options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
   progress_options.progress_seconds = options.progress_seconds;
-  ProgressLine progress(progress_options, static_cast<std::int64_t>(pending.size()));
+  ProgressLine progress(progress_options, to_run);
   // What coordinating costs rank 0 (it should wait, not spin): reported at the end.
   const Clock::time_point start = Clock::now();
   const double cpu_start = ProcessCpuSeconds();
 
-  // What each worker holds: the cases handed to it and not yet returned.
+  // What each worker holds: the cases handed to it and not yet returned,
+  // case_index -> identity (what the store checks a result against).
   struct Worker {
-    std::set<std::string> outstanding;
+    std::unordered_map<std::int64_t, std::string> outstanding;
     int threads = 1;
   };
   std::vector<Worker> workers(static_cast<size_t>(ranks));
-  size_t next = 0;
+  std::deque<PendingCase> claimed;  // from the feed, not yet handed out
+  bool feed_exhausted = false;
   int working = ranks - 1;
   bool stopping = false, marked_interrupted = false, store_failed = false;
   std::int64_t received = 0, received_failed = 0, unexpected = 0;
   Outbox outbox;
   Backoff backoff;
   std::string text;
+  CaseSink& sink = *writer;
+  // The lease lives by its heartbeat: renewed at every commit and, while no
+  // result arrives (long cases, a stalled worker), at least every
+  // kHeartbeatSeconds (a Commit with nothing written only beats), as the
+  // threaded runner renews it.
+  const std::chrono::duration<double> heartbeat_every(kHeartbeatSeconds);
+  Clock::time_point last_heartbeat = Clock::now();
+  auto fail_store = [&](const StoreError& e) {
+    sink.Rollback();
+    std::cerr << options.db.string() << ": error: " << e.what() << '\n';
+    store_failed = true;
+    stopping = true;
+  };
   while (working > 0) {
     outbox.Poll();
     if (!stopping && StopRequested(options)) stopping = true;
@@ -259,8 +314,15 @@ MpiStudyOutcome Coordinate(const Study& study, const std::vector<StudyCase>& cas
       try {
         store->FinishRun(study_id, writer_id, false);
       } catch (const StoreError& e) {
-        std::cerr << options.db.string() << ": error: " << e.what() << '\n';
-        store_failed = true;
+        fail_store(e);
+      }
+    }
+    if (!marked_interrupted && !store_failed && Clock::now() - last_heartbeat > heartbeat_every) {
+      try {
+        sink.Commit();
+        last_heartbeat = Clock::now();
+      } catch (const StoreError& e) {
+        fail_store(e);
       }
     }
     int from = 0;
@@ -283,35 +345,44 @@ MpiStudyOutcome Coordinate(const Study& study, const std::vector<StudyCase>& cas
     if (report.stopping) stopping = true;
     if (!report.outcomes.empty() && !store_failed) {
       try {
-        store->Begin();
-        for (const CaseOutcome& o : report.outcomes) {
+        for (CaseOutcome& o : report.outcomes) {
           // Only a case this rank was handed is stored.
-          if (worker.outstanding.erase(o.identity) == 0) {
+          const auto handed = worker.outstanding.find(o.case_index);
+          if (handed == worker.outstanding.end()) {
             ++unexpected;
             continue;
           }
-          CaseOutcome stored = o;
-          stored.case_index = stored_index.at(o.identity);
-          store->Write(study_id, stored);
+          o.identity = std::move(handed->second);
+          worker.outstanding.erase(handed);
+          sink.Write(o);
           ++received;
           if (!o.result.succeeded()) ++received_failed;
         }
-        store->Commit(writer_id);
+        sink.Commit();
+        last_heartbeat = Clock::now();
       } catch (const StoreError& e) {
-        std::cerr << options.db.string() << ": error: " << e.what() << '\n';
-        store_failed = true;
-        stopping = true;
+        fail_store(e);
       }
     }
     if (report.wants_chunk) {
-      std::vector<int> chunk;
+      std::vector<CasePlacement> chunk;
       const size_t size = ChunkSize(options, worker.threads);
-      while (!stopping && next < pending.size() && chunk.size() < size) {
-        chunk.push_back(pending[next]);
-        worker.outstanding.insert(cases[static_cast<size_t>(pending[next])].identity);
-        ++next;
+      try {
+        while (!stopping && chunk.size() < size) {
+          if (claimed.empty() && !feed_exhausted) {
+            for (PendingCase& c : feed->Next(kFeedPiece)) claimed.push_back(std::move(c));
+            feed_exhausted = claimed.empty();
+          }
+          if (claimed.empty()) break;
+          chunk.push_back(placements->Of(claimed.front()));
+          worker.outstanding.emplace(claimed.front().case_index,
+                                     std::move(claimed.front().identity));
+          claimed.pop_front();
+        }
+      } catch (const StoreError& e) {
+        fail_store(e);
       }
-      outbox.SendInts(std::move(chunk), from, kTagChunk);
+      outbox.SendText(EncodeChunk(chunk), from, kTagChunk);
     }
     if (report.done) --working;
   }
@@ -329,8 +400,9 @@ MpiStudyOutcome Coordinate(const Study& study, const std::vector<StudyCase>& cas
     const bool interrupted = report && report->pending > 0 && stopping;
     store->FinishRun(study_id, writer_id, !interrupted);
     char usage[128];
-    std::snprintf(usage, sizeof usage, "rank 0 used %.2f s of CPU in the %.1f s it coordinated (%.1f %%)", cpu_s,
-                  wall_s, wall_s > 0 ? 100.0 * cpu_s / wall_s : 0.0);
+    std::snprintf(usage, sizeof usage,
+                  "rank 0 used %.2f s of CPU in the %.1f s it coordinated (%.1f %%)", cpu_s, wall_s,
+                  wall_s > 0 ? 100.0 * cpu_s / wall_s : 0.0);
     // What the database took, not what arrived: a case stored meanwhile by
     // another writer is not counted twice.
     std::cout << "stored " << Finished(report) - finished_before << " cases ("
@@ -350,10 +422,34 @@ MpiStudyOutcome Coordinate(const Study& study, const std::vector<StudyCase>& cas
   }
 }
 
+// One case resolved from its placement and evaluated, containing anything
+// either throws, as the threaded runner's EvaluateContained does for a stored case.
+CaseOutcome EvaluatePlaced(const Study& study, const CasePlacement& placement,
+                           const RunOptions& run, synthesis::SynthesisWorkspace* workspace) {
+  CaseOutcome out;
+  out.case_index = placement.index;
+  const Clock::time_point start = Clock::now();
+  try {
+    const model::CaseInput input = PlacedInput(study, placement);
+    out.result =
+        synthesis::EvaluateCase(input, run.budget, run.mode, workspace, run.warm_start.get());
+  } catch (const std::exception& e) {
+    out.result = synthesis::CaseResult{};
+    out.result.failure_code = "internal_error";
+    out.result.message = e.what();
+  } catch (...) {
+    out.result = synthesis::CaseResult{};
+    out.result.failure_code = "internal_error";
+    out.result.message = "an exception that is not a std::exception";
+  }
+  out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return out;
+}
+
 // Ranks 1..N-1: evaluate on every core, the next chunk always asked for
-// before the threads run out of cases.
-void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
-              const MpiStudyOptions& options) {
+// before the threads run out of cases. A worker holds the study and the
+// chunks in hand, never the study's cases.
+void Evaluate(const Study& study, const MpiStudyOptions& options) {
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   // The main thread only talks to rank 0 (MPI_THREAD_FUNNELED), so the arena
   // keeps no slot for it, and `threads` workers of the pool evaluate.
@@ -379,7 +475,7 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
   Outbox outbox;
   std::vector<CaseOutcome> finished;
   std::deque<CaseOutcome> batch;
-  std::vector<int> chunk;
+  std::string chunk_bytes;
   size_t unfinished = 0;  // handed to the arena, not yet in `finished`
   size_t chunk_size = ChunkSize(options, threads);
   bool asked = false, no_more = false, stopping = false, told_stopping = false;
@@ -389,20 +485,16 @@ void Evaluate(const Study& study, const std::vector<StudyCase>& cases,
     unfinished -= batch.size();
     for (CaseOutcome& o : batch) finished.push_back(std::move(o));
     outbox.Poll();
-    if (asked && TryReceive(0, kTagChunk, MPI_INT, &chunk, nullptr)) {
+    if (asked && TryReceive(0, kTagChunk, MPI_CHAR, &chunk_bytes, nullptr)) {
       asked = false;
+      std::vector<CasePlacement> chunk = DecodeChunk(chunk_bytes, study.variables.size());
       if (chunk.empty()) no_more = true;
       chunk_size = std::max(chunk_size, chunk.size());
-      for (int index : chunk) {
+      for (CasePlacement& placement : chunk) {
         ++unfinished;
-        arena.enqueue(group.defer(
-            [&queue, &run, &study, &workspaces, &c = cases[static_cast<size_t>(index)]] {
-              PendingCase p;
-              p.case_index = c.index;
-              p.identity = c.identity;
-              const nlohmann::ordered_json delta = InputDelta(c.input, study.base);
-              if (!delta.empty()) p.inputs = delta.dump();
-              queue.Push(EvaluateContained(p, study.base, run, &workspaces.local()));
+        arena.enqueue(
+            group.defer([&queue, &run, &study, &workspaces, placement = std::move(placement)] {
+              queue.Push(EvaluatePlaced(study, placement, run, &workspaces.local()));
             }));
       }
     }
@@ -443,17 +535,19 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
                  "evaluate); on one machine use `sssp study run`\n";
     return MpiStudyOutcome::kBadInput;
   }
-  // Every rank reads and expands the study (deterministic: the same cases in
-  // the same order everywhere). The lowest rank that cannot read it says why.
+  // Every rank reads the study; only rank 0 expands it, lazily, as it
+  // registers it (workers are sent each case's variable values). The lowest
+  // rank that cannot read it says why.
   Study study;
-  std::vector<StudyCase> cases;
-  std::string digest;
+  std::optional<Expansion> expansion;
+  std::string key;
   std::vector<std::string> errors;
   try {
     study = ReadStudyFile(options.study_file);
     if (!options.warm_start.empty()) SetWarmStart(&study, *ParseWarmStartMode(options.warm_start));
-    cases = ExpandStudy(study);
-    digest = StudyDigest(study, Expansion(study));
+    // What places and resolves the cases, without expanding them.
+    key = StudyKey(study);
+    if (rank == 0) expansion.emplace(study);  // checks a saltelli design's rows are distinct
   } catch (const input::InputError& e) {
     for (const input::Diagnostic& d : e.errors()) errors.push_back(d.Format());
     if (errors.empty()) errors.push_back(e.what());
@@ -471,15 +565,16 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
   }
   // Rank 0's study and engine are the study's: a rank that read another file
   // (another version of the study or of its base deck) would evaluate other
-  // cases, and one of another sssp version other numbers.
+  // cases, and one of another sssp version other numbers. Two studies with
+  // the same key expand to the same cases.
   const std::string version(GetBuildInfo().version);
-  const std::string root_digest = BroadcastText(digest);
+  const std::string root_key = BroadcastText(key);
   const std::string root_version = BroadcastText(version);
-  int differs = digest == root_digest && version == root_version ? 0 : 1;
+  int differs = key == root_key && version == root_version ? 0 : 1;
   if (differs) {
     std::cerr << "error: rank " << rank << " on " << HostName() << " read "
-              << options.study_file.string() << " as study digest " << digest << " with sssp "
-              << version << ", rank 0 as " << root_digest << " with sssp " << root_version
+              << options.study_file.string() << " as study key " << key << " with sssp " << version
+              << ", rank 0 as " << root_key << " with sssp " << root_version
               << ": every rank must read the same study and base deck with the same sssp; "
                  "nothing was run\n";
   }
@@ -488,10 +583,10 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
 
   MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
   if (rank == 0) {
-    outcome = Coordinate(study, cases, digest, options, ranks);
+    outcome = Coordinate(study, *expansion, options, ranks);
   } else {
     BroadcastOutcome(&outcome);
-    if (outcome == MpiStudyOutcome::kAllConverged) Evaluate(study, cases, options);
+    if (outcome == MpiStudyOutcome::kAllConverged) Evaluate(study, options);
   }
   BroadcastOutcome(&outcome);
   return outcome;

@@ -1,15 +1,21 @@
 #include "sweep/store/schema_migration.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "engine/input/json_case.h"
-#include "sweep/store/results_store.h"
+#include "sweep/store/results_schema.h"
 #include "sweep/study/expansion.h"
+
+namespace sssp::sweep::embedded {
+std::string_view results();  // schemas/results.sql, embedded at build time
+}  // namespace sssp::sweep::embedded
 
 namespace sssp::sweep {
 namespace {
@@ -49,9 +55,9 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
   for (const json& v : json::parse(variables_text, nullptr, false)) {
     if (v.is_string()) variables.push_back(v.get<std::string>());
   }
-  std::string canonical = ResultsStore::CanonicalName(name);
+  std::string canonical = CanonicalStudyName(name);
   for (int n = 2; canonical_taken.count(canonical); ++n)
-    canonical = ResultsStore::CanonicalName(name) + "_" + std::to_string(n);
+    canonical = CanonicalStudyName(name) + "_" + std::to_string(n);
   canonical_taken.insert(canonical);
   const std::string table = "study_" + canonical;
   const std::string where = db.path().string() + ": schema-1 study '" + name + "'";
@@ -148,6 +154,17 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
 }
 
 }  // namespace
+
+std::string_view ResultsSchemaSql() { return embedded::results(); }
+
+std::string CanonicalStudyName(const std::string& study_name) {
+  std::string out;
+  for (char c : study_name) {
+    const auto u = static_cast<unsigned char>(c);
+    out += std::isalnum(u) ? static_cast<char>(std::tolower(u)) : '_';
+  }
+  return out;
+}
 
 const std::vector<std::string>& StudyTableFixedColumns() {
   static const std::vector<std::string> columns = {
@@ -349,13 +366,10 @@ bool HasColumn(Connection& db, const std::string& table, const std::string& colu
   return s.Step();
 }
 
-void AddLaterSchema2Columns(Connection& db) {
-  if (!HasColumn(db, "studies", "warm_start")) {
-    db.Exec("ALTER TABLE studies ADD COLUMN warm_start TEXT");
-  }
-  if (!HasColumn(db, "writers", "pid_start")) {
-    db.Exec("ALTER TABLE writers ADD COLUMN pid_start INTEGER");
-  }
+bool ReadableAsIs(int stored_version) {
+  // Schema 2 has schema 3's columns, or lacks only nullable ones its readers
+  // read as NULL (HasColumn); the analysis tables are read where they exist.
+  return stored_version == 0 || stored_version == 2 || stored_version == kResultsSchemaVersion;
 }
 
 void ConvertSchema1(Connection& db) {
@@ -402,6 +416,118 @@ void ConvertSchema1(Connection& db) {
   db.SetForeignKeys(true);
   std::cerr << "note: " << path << ": converted from results schema 1 to "
             << kResultsSchemaVersion << "; the original is kept as " << backup << '\n';
+}
+
+namespace {
+
+// The tables of schemas/results.sql as this sssp creates them: each name and
+// its CREATE statement as SQLite stores it (sqlite_master.sql), read from
+// the schema applied to a scratch in-memory database attached as `fresh`.
+std::vector<std::pair<std::string, std::string>> FreshTables(Connection& db) {
+  db.Exec("ATTACH DATABASE ':memory:' AS fresh");
+  std::vector<std::pair<std::string, std::string>> tables;
+  try {
+    // Every statement of the schema is "CREATE TABLE IF NOT EXISTS name": made in `fresh`.
+    std::string sql(ResultsSchemaSql());
+    const std::string create = "CREATE TABLE IF NOT EXISTS ";
+    for (size_t at = sql.find(create); at != std::string::npos;
+         at = sql.find(create, at + create.size())) {
+      sql.insert(at + create.size(), "fresh.");
+    }
+    db.Exec(sql);
+    Statement select(db,
+                     "SELECT name, sql FROM fresh.sqlite_master WHERE type = 'table'"
+                     " ORDER BY rowid");
+    while (select.Step()) tables.emplace_back(select.Text(0), select.Text(1));
+  } catch (...) {
+    db.Exec("DETACH DATABASE fresh");
+    throw;
+  }
+  db.Exec("DETACH DATABASE fresh");
+  return tables;
+}
+
+std::vector<std::string> ColumnNames(Connection& db, const std::string& table) {
+  Statement select(db, "SELECT name FROM pragma_table_info(?1) ORDER BY cid");
+  select.Bind(1, table);
+  std::vector<std::string> names;
+  while (select.Step()) names.push_back(select.Text(0));
+  return names;
+}
+
+// Rebuilds `table` as schema 3 creates it (`fresh_sql`), keeping every row
+// of the columns both have: a column schema 2 gained after its release sits
+// where schema 3 has it, not last, and the stored CREATE statement is
+// schema 3's own. Inside the caller's transaction, with foreign keys off and
+// legacy_alter_table on (so that the rename leaves the other tables'
+// REFERENCES studies (...) as they are).
+void RebuildTable(Connection& db, const std::string& table, const std::string& fresh_sql) {
+  const std::string old_table = table + "_schema2";
+  const std::vector<std::string> old_columns = ColumnNames(db, table);
+  db.Exec("ALTER TABLE " + QuotedIdentifier(table) + " RENAME TO " + QuotedIdentifier(old_table));
+  db.Exec(fresh_sql);
+  std::string common;
+  for (const std::string& column : ColumnNames(db, table)) {
+    if (std::find(old_columns.begin(), old_columns.end(), column) == old_columns.end()) continue;
+    common += (common.empty() ? "" : ", ") + QuotedIdentifier(column);
+  }
+  if (!common.empty()) {
+    db.Exec("INSERT INTO " + QuotedIdentifier(table) + " (" + common + ") SELECT " + common +
+            " FROM " + QuotedIdentifier(old_table));
+  }
+  db.Exec("DROP TABLE " + QuotedIdentifier(old_table));
+}
+
+// Schema 2 -> 3: every table of schemas/results.sql whose stored CREATE
+// statement is not schema 3's (columns added after sssp 0.2.0's release, the
+// analysis tables as the analyses created them, an older comment) is
+// rebuilt as schema 3 creates it; the missing ones are created. The study
+// tables (study_<name>) are the same in both and are not touched. One
+// transaction: a failure leaves the database as it was.
+void MigrateSchema2(Connection& db) {
+  const std::vector<std::pair<std::string, std::string>> fresh = FreshTables(db);
+  // Outside the transaction: SQLite ignores both pragmas inside one.
+  db.SetForeignKeys(false);
+  db.Exec("PRAGMA legacy_alter_table = ON");
+  try {
+    Transaction transaction(db);
+    for (const auto& [table, fresh_sql] : fresh) {
+      std::optional<std::string> stored_sql;
+      {
+        // Finished before a rebuild: SQLite drops no table a statement still reads.
+        Statement stored(db, "SELECT sql FROM sqlite_master WHERE type = 'table' AND name = ?1");
+        stored.Bind(1, table);
+        if (stored.Step()) stored_sql = stored.Text(0);
+      }
+      // A missing table is created by the schema below.
+      if (stored_sql && *stored_sql != fresh_sql) RebuildTable(db, table, fresh_sql);
+    }
+    db.Exec(std::string(ResultsSchemaSql()));
+    db.Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
+    Statement violations(db, "PRAGMA foreign_key_check");
+    if (violations.Step()) {
+      throw StoreError(db.path().string() + ": migrating from results schema 2 left a row of " +
+                       violations.Text(0) + " without its study; the database is unchanged");
+    }
+    transaction.Commit();
+  } catch (...) {
+    db.Exec("PRAGMA legacy_alter_table = OFF");
+    db.SetForeignKeys(true);
+    throw;
+  }
+  db.Exec("PRAGMA legacy_alter_table = OFF");
+  db.SetForeignKeys(true);
+}
+
+}  // namespace
+
+void MigrateSchema(Connection& db, int stored_version) {
+  if (stored_version == 1) ConvertSchema1(db);  // writes schema 3's tables itself
+  if (stored_version == 2) MigrateSchema2(db);
+  db.Exec(std::string(ResultsSchemaSql()));
+  if (stored_version != kResultsSchemaVersion) {
+    db.Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
+  }
 }
 
 }  // namespace sssp::sweep

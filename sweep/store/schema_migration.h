@@ -1,6 +1,9 @@
-// The results schema's versions and the conversion of a schema-1 database
-// (sssp 0.1.0: a `cases` table holding every case's whole input and a long
-// `metrics` table) into schema 2, in place, after a backup copy beside it.
+// The results schema's versions (results_schema.h) and the migrations of
+// older databases to this one: a schema-1 database (sssp 0.1.0: a `cases`
+// table holding every case's whole input and a long `metrics` table) is
+// converted in place after a backup copy beside it; a schema-2 one (sssp
+// 0.2.0, and the columns it gained after its release) is migrated to schema 3
+// in one transaction.
 #pragma once
 
 #include <filesystem>
@@ -61,11 +64,21 @@ std::string MetricColumnName(const std::string& metric, const std::set<std::stri
 void ResetForRerun(Connection& db, std::int64_t study_id, const std::string& table,
                    const std::string& engine_version);
 
-/// Adds the columns that schema 2 gained after sssp 0.2.0 wrote it
-/// (studies.warm_start, NULL = cold; writers.pid_start, NULL = unknown), so
-/// that an older schema-2 database reads as it did: nullable columns, nothing
-/// else changes.
-void AddLaterSchema2Columns(Connection& db);
+/// Brings a database of ours, written with results schema `stored_version`
+/// (StoredSchemaVersion; 0 for a new one), to kResultsSchemaVersion, on a
+/// connection open for writing outside any transaction: schema 1 is converted
+/// (ConvertSchema1), schema 2 migrated in one transaction (every table of
+/// schemas/results.sql whose CREATE statement is not schema 3's is rebuilt as
+/// schema 3 creates it, its rows kept; the study tables are the same in
+/// both), and the schema is applied.
+void MigrateSchema(Connection& db, int stored_version);
+/// Whether a database of `stored_version` is read, without migrating it, by
+/// a read-only command: a new one, schema 2 and this schema.
+bool ReadableAsIs(int stored_version);
+/// The canonical form of a study name, which names its table: lower case,
+/// every character outside [a-z0-9] as '_'. Two names with one canonical form
+/// cannot share a database.
+std::string CanonicalStudyName(const std::string& study_name);
 /// Whether `table` has `column` (a read-only database of sssp 0.2.0 may lack one).
 bool HasColumn(Connection& db, const std::string& table, const std::string& column);
 

@@ -2,15 +2,18 @@
 // numbers, bit for bit, as `sssp study run` on one thread, and resumes; ranks
 // that read different studies are refused; a worker killed mid-way loses
 // nothing a rerun does not finish; SIGTERM to the ranks and SIGINT to mpirun
-// commit what finished and leave the study "interrupted".
+// commit what finished and leave the study "interrupted"; rank 0 keeps its
+// lease while no result arrives; no rank expands the study.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "tests/support/child_process.h"
 #include "tests/support/test_paths.h"
@@ -44,8 +47,9 @@ std::string AllMetrics(const std::filesystem::path& db) {
     std::string table = Lines(handle, "SELECT table_name FROM studies");
     if (!table.empty()) table.pop_back();
     std::string row = "identity";
-    for (std::string columns = Lines(handle, "SELECT column_name FROM metric_columns ORDER BY"
-                                             " position");
+    for (std::string columns = Lines(handle,
+                                     "SELECT column_name FROM metric_columns ORDER BY"
+                                     " position");
          !columns.empty();) {
       const size_t end = columns.find('\n');
       row += " || ' ' || printf('%.17g', \"" + columns.substr(0, end) + "\")";
@@ -61,8 +65,8 @@ std::string AllMetrics(const std::filesystem::path& db) {
 constexpr const char* kAsRoot = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
 
 std::string MpiRun(int ranks, const std::string& args) {
-  return std::string(kAsRoot) + SSSP_MPIRUN + " --oversubscribe -n " + std::to_string(ranks) +
-         " " + SSSP_MPI_CLI + " " + args + " 2>&1";
+  return std::string(kAsRoot) + SSSP_MPIRUN + " --oversubscribe -n " + std::to_string(ranks) + " " +
+         SSSP_MPI_CLI + " " + args + " 2>&1";
 }
 
 // The table of the database's one study.
@@ -76,8 +80,8 @@ std::string Count(const std::filesystem::path& db, const std::string& where) {
 
 // Stored cases without their first metric (every converged case has it).
 std::string StoredWithoutMetrics(const std::filesystem::path& db) {
-  const std::string column = testing::QueryValue(
-      db, "SELECT column_name FROM metric_columns ORDER BY position LIMIT 1");
+  const std::string column =
+      testing::QueryValue(db, "SELECT column_name FROM metric_columns ORDER BY position LIMIT 1");
   return Count(db, "status = 'converged' AND \"" + column + "\" IS NULL");
 }
 
@@ -91,10 +95,10 @@ pid_t SpawnMpi(int ranks, const std::filesystem::path& study, const std::filesys
                const std::filesystem::path& log) {
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  return testing::Spawn({SSSP_MPIRUN, "--oversubscribe", "-n", std::to_string(ranks), SSSP_MPI_CLI,
-                         study.string(), "--db", db.string(), "--threads", "1", "--chunk", "2",
-                         "--progress-seconds", "0"},
-                        log);
+  return testing::Spawn(
+      {SSSP_MPIRUN, "--oversubscribe", "-n", std::to_string(ranks), SSSP_MPI_CLI, study.string(),
+       "--db", db.string(), "--threads", "1", "--chunk", "2", "--progress-seconds", "0"},
+      log);
 }
 
 // The process of MPI rank `rank` started by mpirun `mpirun`; -1 when none.
@@ -196,8 +200,8 @@ struct CutRun {
   void Wait() { waitpid(mpirun, &status, 0); }
   std::string Output() const { return Log(log); }
   testing::CommandResult Rerun(int ranks) const {
-    return RunCommand(MpiRun(ranks, study.string() + " --db " + db.string() +
-                                        " --threads 1 --progress-seconds 0"));
+    return RunCommand(MpiRun(
+        ranks, study.string() + " --db " + db.string() + " --threads 1 --progress-seconds 0"));
   }
 };
 
@@ -218,9 +222,8 @@ TEST(MpiStudy, AKilledWorkerLosesNothingAndARerunFinishesEveryCaseOnce) {
   EXPECT_GE(before, 12);
   EXPECT_LT(before, CutRun::kCases);
   const std::string stamp_before = testing::QueryValue(
-      db,
-      "SELECT group_concat(identity || wall_s, ',') FROM (SELECT identity, wall_s FROM " +
-          StudyTable(db) + " WHERE status != 'pending' ORDER BY identity)");
+      db, "SELECT group_concat(identity || wall_s, ',') FROM (SELECT identity, wall_s FROM " +
+              StudyTable(db) + " WHERE status != 'pending' ORDER BY identity)");
 
   const auto rerun = run.Rerun(3);
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
@@ -275,6 +278,68 @@ TEST(MpiStudy, SigintToMpirunLeavesTheStudyInterruptedNotRunning) {
       << run.Output();
   const auto rerun = run.Rerun(2);
   ASSERT_EQ(rerun.exit_code, 0) << rerun.output;
+  EXPECT_EQ(Count(run.db, "status = 'converged'"), std::to_string(CutRun::kCases));
+}
+
+// --rerun with nothing to redo says so, as `sssp study run` does.
+TEST(MpiStudy, ARerunWithNothingToRedoSaysSoAsStudyRunDoes) {
+  const auto dir = testing::ScratchDir();
+  const std::string study = (SourceDir() / "studies" / "gtsm-pitch-sweep.json").string();
+  const auto db = dir / "d.sqlite";
+  const auto first = RunCommand(MpiRun(2, study + " --db " + db.string() + " --threads 1"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const auto again = RunCommand(MpiRun(2, study + " --db " + db.string() + " --threads 1 --rerun"));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find(study + ": note: --rerun: every stored case of study "
+                                      "'gtsm_pitch_sweep' was evaluated by this engine already"),
+            std::string::npos)
+      << again.output;
+  EXPECT_NE(again.output.find("15 cases, 0 to run"), std::string::npos) << again.output;
+}
+
+// The workers are sent each case's variable values; no rank expands the
+// study. Ten million cases (the most a study may have) expanded on a rank, as
+// sssp-mpi once did before anything else, take tens of GB, and the job under a
+// 4 GiB address space would end in an allocation failure: here the ranks read
+// the study and the job ends at once with the database's own error.
+TEST(MpiStudy, NoRankExpandsTheStudy) {
+  const auto dir = testing::ScratchDir();
+  const auto study = testing::WriteSlowStudy(dir, "huge.json", 10'000'000, "huge");
+  const auto db = dir / "no-such-folder" / "d.sqlite";
+  const auto run = RunCommand(testing::AddressSpaceLimit(4096) +
+                              MpiRun(3, study.string() + " --db " + db.string() + " --threads 1"));
+  EXPECT_EQ(run.exit_code, 5) << run.output;
+  EXPECT_NE(run.output.find(db.string() + ": error: "), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("bad_alloc"), std::string::npos) << run.output;
+}
+
+// Rank 0 renews its lease on a timer, not only when it commits: with every
+// worker stopped (long cases, a stalled node) nothing is committed, yet the
+// heartbeat moves, so no other run takes the cases over after 120 s.
+TEST(MpiStudy, RankZeroKeepsItsLeaseWhileNoResultArrives) {
+  CutRun run;
+  ASSERT_TRUE(run.running) << run.Output();
+  const pid_t workers[] = {RankProcess(run.mpirun, 1), RankProcess(run.mpirun, 2)};
+  for (pid_t worker : workers) ASSERT_GT(worker, 0) << run.Output();
+  for (pid_t worker : workers) kill(worker, SIGSTOP);
+  // What was sent before the stop lands and is committed; then nothing does.
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const std::string stored = Count(run.db, "status != 'pending'");
+  const std::string heartbeat_sql = "SELECT printf('%.6f', heartbeat_s) FROM writers";
+  const double beat_before = std::stod(testing::QueryValue(run.db, heartbeat_sql));
+  // The lease is 120 s and renewed every 10 s: it must move well before 120 s.
+  double beat_now = beat_before;
+  for (int i = 0; i < 200 && beat_now <= beat_before; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    beat_now = std::stod(testing::QueryValue(run.db, heartbeat_sql));
+  }
+  const std::string stored_now = Count(run.db, "status != 'pending'");
+  for (pid_t worker : workers) kill(worker, SIGCONT);
+  run.Wait();
+  EXPECT_GT(beat_now, beat_before) << "no heartbeat while no result arrived";
+  EXPECT_EQ(stored_now, stored) << "a result arrived from a stopped worker";
+  ASSERT_TRUE(WIFEXITED(run.status)) << run.Output();
+  EXPECT_EQ(WEXITSTATUS(run.status), 0) << run.Output();
   EXPECT_EQ(Count(run.db, "status = 'converged'"), std::to_string(CutRun::kCases));
 }
 

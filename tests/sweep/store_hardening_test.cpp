@@ -192,11 +192,12 @@ TEST(StoreHardening, NewDatabasesCarryTheApplicationIdAndOldOnesOpenAndGainIt) {
   const auto old = dir / "v020.sqlite";
   std::filesystem::copy_file(fresh, old);
   Execute(old,
-          "PRAGMA application_id = 0; ALTER TABLE writers DROP COLUMN pid_start;"
+          "PRAGMA application_id = 0; PRAGMA user_version = 2;"
+          " ALTER TABLE writers DROP COLUMN pid_start;"
           " ALTER TABLE studies DROP COLUMN warm_start; DROP TABLE merged_shards");
   const DatabaseIdentity found = ProbeDatabase(old);
   EXPECT_EQ(found.kind, DatabaseIdentity::Kind::kOurs);
-  EXPECT_EQ(found.schema_version, kResultsSchemaVersion);
+  EXPECT_EQ(found.schema_version, 2);
   EXPECT_FALSE(found.has_application_id);
   {
     const std::unique_ptr<ResultsStore> reader = ResultsStore::OpenReadOnly(old);
@@ -238,10 +239,10 @@ TEST(StoreHardening, NewDatabasesCarryTheApplicationIdAndOldOnesOpenAndGainIt) {
   // Ours with a newer schema is still "newer", naming its writer.
   const auto newer = dir / "newer.sqlite";
   std::filesystem::copy_file(fresh, newer);
-  Execute(newer, "PRAGMA user_version = 3");
+  Execute(newer, "PRAGMA user_version = " + std::to_string(kResultsSchemaVersion + 1));
   try {
     ResultsStore store(newer);
-    FAIL() << "a schema-3 database was opened";
+    FAIL() << "a database of a newer schema was opened";
   } catch (const StoreError& e) {
     EXPECT_TRUE(Contains(e.what(), "written by sssp")) << e.what();
     EXPECT_TRUE(Contains(e.what(), "use a newer sssp")) << e.what();
