@@ -119,14 +119,16 @@ std::optional<std::vector<SaltelliGroup>> Groups(const StoredStudy& study, std::
   for (size_t k = 0; k < cases.size();) {
     if (k + d + 2 > cases.size()) return fail(k, "an incomplete group at the end");
     SaltelliGroup g;
-    if (cases[k].role != "sample_a") return fail(k, "expected sample_a, found '" + cases[k].role + "'");
-    if (cases[k + 1].role != "sample_b")
-      return fail(k + 1, "expected sample_b, found '" + cases[k + 1].role + "'");
+    if (cases[k].role != CaseRole::kSampleA)
+      return fail(k, "expected sample_a, found '" + std::string(RoleText(cases[k].role)) + "'");
+    if (cases[k + 1].role != CaseRole::kSampleB)
+      return fail(k + 1,
+                  "expected sample_b, found '" + std::string(RoleText(cases[k + 1].role)) + "'");
     g.a = &cases[k];
     g.b = &cases[k + 1];
     for (size_t i = 0; i < d; ++i) {
       const StoredCase& c = cases[k + 2 + i];
-      if (c.role != "sample_ab" || c.role_variable != study.variables[i])
+      if (c.role != CaseRole::kSampleAB || c.role_variable != study.variables[i])
         return fail(k + 2 + i, "expected sample_ab of " + study.variables[i]);
       g.ab.push_back(&c);
     }
@@ -295,7 +297,7 @@ std::optional<SampledSensitivityTable> ComputeSampledSensitivities(const StoredS
     // or Sobol-sequence study, the A and B rows of a saltelli one.
     std::vector<const StoredCase*> used;
     for (const StoredCase& c : study.cases) {
-      const bool sample = !saltelli || c.role == "sample_a" || c.role == "sample_b";
+      const bool sample = !saltelli || c.role == CaseRole::kSampleA || c.role == CaseRole::kSampleB;
       if (sample && Value(c, metric)) used.push_back(&c);
     }
     Eigen::MatrixXd x(static_cast<Eigen::Index>(used.size()), d);
@@ -351,23 +353,8 @@ std::optional<SampledSensitivityTable> ComputeSampledSensitivities(const StoredS
 }
 
 void StoreSampledSensitivities(ResultsStore& store, const SampledSensitivityTable& table) {
-  static constexpr const char* kSchema =
-      "CREATE TABLE IF NOT EXISTS sample_sensitivities ("
-      " study_id INTEGER NOT NULL REFERENCES studies (study_id),"
-      " study TEXT NOT NULL, design TEXT NOT NULL, metric TEXT NOT NULL, variable TEXT NOT NULL,"
-      " samples INTEGER NOT NULL, pearson REAL, spearman REAL, src REAL, prcc REAL, r2 REAL,"
-      " computed TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),"
-      " PRIMARY KEY (study_id, metric, variable)) WITHOUT ROWID;"
-      "CREATE TABLE IF NOT EXISTS sobol_indices ("
-      " study_id INTEGER NOT NULL REFERENCES studies (study_id),"
-      " study TEXT NOT NULL, metric TEXT NOT NULL, variable TEXT NOT NULL,"
-      " groups INTEGER NOT NULL, first_order REAL, first_order_low REAL, first_order_high REAL,"
-      " total REAL, total_low REAL, total_high REAL, confidence REAL NOT NULL,"
-      " bootstrap INTEGER NOT NULL, bootstrap_seed INTEGER NOT NULL,"
-      " computed TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),"
-      " PRIMARY KEY (study_id, metric, variable)) WITHOUT ROWID;";
+  // The tables are schemas/results.sql's (schema 3), made when the store opened.
   Connection& db = store.connection();
-  db.Exec(kSchema);
   Transaction transaction(db);
   {
     Statement clear_c(db, "DELETE FROM sample_sensitivities WHERE study_id = ?1");

@@ -130,9 +130,9 @@ std::optional<SensitivityTable> ComputeSensitivities(const StoredStudy& study,
   const StoredCase* base = nullptr;
   std::map<std::string, const StoredCase*> minus, plus;
   for (const StoredCase& c : study.cases) {
-    if (c.role == "base" && base == nullptr) base = &c;
-    if (c.role == "minus") minus.emplace(c.role_variable, &c);
-    if (c.role == "plus") plus.emplace(c.role_variable, &c);
+    if (c.role == CaseRole::kBase && base == nullptr) base = &c;
+    if (c.role == CaseRole::kMinus) minus.emplace(c.role_variable, &c);
+    if (c.role == CaseRole::kPlus) plus.emplace(c.role_variable, &c);
   }
   if (base == nullptr) {
     *error =
@@ -145,7 +145,7 @@ std::optional<SensitivityTable> ComputeSensitivities(const StoredStudy& study,
   table.study = study.name;
   table.study_id = study.study_id;
   table.tolerance = options.tolerance;
-  table.base_status = base->status;
+  table.base_status = std::string(StatusText(base->status));
   table.variables = study.variables;
   table.metrics = study.metrics;
   auto find = [](const std::map<std::string, const StoredCase*>& cases, const std::string& v) {
@@ -191,25 +191,8 @@ std::optional<SensitivityTable> ComputeSensitivities(const StoredStudy& study,
 }
 
 void StoreSensitivities(ResultsStore& store, const SensitivityTable& table) {
-  // The analysis tables belong to sweep/analysis; the store's schema
-  // (schemas/results.sql) does not know them.
-  static constexpr const char* kSchema =
-      "CREATE TABLE IF NOT EXISTS sensitivities ("
-      " study_id INTEGER NOT NULL REFERENCES studies (study_id),"
-      " study TEXT NOT NULL, metric TEXT NOT NULL, variable TEXT NOT NULL,"
-      " base_value REAL, step REAL, base_metric REAL, derivative REAL, elasticity REAL,"
-      " forward REAL, backward REAL, second_derivative REAL, flag TEXT NOT NULL, tolerance REAL "
-      "NOT NULL,"
-      " computed TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),"
-      " PRIMARY KEY (study_id, metric, variable)) WITHOUT ROWID;"
-      "CREATE TABLE IF NOT EXISTS exchange_ratios ("
-      " study_id INTEGER NOT NULL REFERENCES studies (study_id),"
-      " study TEXT NOT NULL, metric TEXT NOT NULL, of_variable TEXT NOT NULL,"
-      " per_variable TEXT NOT NULL, ratio REAL, flag TEXT NOT NULL,"
-      " computed TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),"
-      " PRIMARY KEY (study_id, metric, of_variable, per_variable)) WITHOUT ROWID;";
+  // The tables are schemas/results.sql's (schema 3), made when the store opened.
   Connection& db = store.connection();
-  db.Exec(kSchema);
   Transaction transaction(db);
   {
     Statement clear_s(db, "DELETE FROM sensitivities WHERE study_id = ?1");

@@ -154,7 +154,10 @@ AnalysisCommand::AnalysisCommand(CLI::App& app) {
       "sssp sensitivity --db results.sqlite --study baseline_derivatives --format csv",
       {kExitBadInput, kExitDatabase}));
 
-  trade_ = app.add_subcommand("trade", "A metric across a two-variable grid (carpet-plot data)");
+  trade_ = app.add_subcommand(
+      "trade",
+      "A metric across two variables of a grid (carpet-plot data); on a grid of more variables, "
+      "the slice with every other variable at one level");
   trade_->add_option("--db", db_, "SQLite results database")
       ->required()
       ->check(cli::NonEmptyPath());
@@ -162,11 +165,16 @@ AnalysisCommand::AnalysisCommand(CLI::App& app) {
   trade_->add_option("--x", x_, "Variable across the columns")->required();
   trade_->add_option("--y", y_, "Variable down the rows")->required();
   trade_->add_option("--metric", metric_, "The metric in the cells")->required();
+  trade_->add_option(
+      "--at", at_,
+      "VAR=VALUE: hold a variable off the axes at this level (repeatable; a variable "
+      "not given sits at the base case's value if that is a level, else at its "
+      "middle level)");
   trade_->add_option("--format", format_, "table (default), csv or json")
       ->check(CLI::IsMember(formats));
   trade_->footer(cli::HelpFooter(
       "sssp trade --db results.sqlite --study tw_isp_grid --x liftoff_tw --y orbiter_isp_vac_s "
-      "--metric glow_lb",
+      "--metric glow_lb --at payload_lb=40000",
       {kExitBadInput, kExitDatabase}));
 
   check_ = app.add_subcommand(
@@ -206,6 +214,18 @@ int AnalysisCommand::Run() const {
   return kExitUsage;
 }
 
+std::optional<StudyHeader> AnalysisCommand::OpenHeader(ResultsStore& store, int* exit_code) const {
+  std::string error;
+  const std::string name = ResolveStudyName(store, study_, &error);
+  std::optional<StudyHeader> header;
+  if (!name.empty()) header = StudyReader::ReadHeader(store, name, &error);
+  if (!header) {
+    std::cerr << db_ << ": error: " << error << '\n';
+    *exit_code = kExitBadInput;
+  }
+  return header;
+}
+
 std::optional<StoredStudy> AnalysisCommand::OpenStudy(ResultsStore& store,
                                                       const StudySelection& selection,
                                                       int* exit_code) const {
@@ -220,7 +240,6 @@ std::optional<StoredStudy> AnalysisCommand::OpenStudy(ResultsStore& store,
   return study;
 }
 
-// The store of an analysis command: writable when it stores tables back.
 std::unique_ptr<ResultsStore> OpenAnalysisStore(const std::string& db, bool writable) {
   if (!std::filesystem::exists(db)) throw StoreError(db + ": no such database");
   if (writable) return std::make_unique<ResultsStore>(db);
@@ -233,8 +252,14 @@ std::unique_ptr<ResultsStore> OpenAnalysisStore(const std::string& db, bool writ
 int AnalysisCommand::RunSensitivity() const {
   const auto store = OpenAnalysisStore(db_, !no_store_);
   int exit_code = 0;
+  const std::optional<StudyHeader> header = OpenHeader(*store, &exit_code);
+  if (!header) return exit_code;
+  // One-at-a-time derivatives read the base, minus and plus cases alone;
+  // a sampled design's cases carry no role (saltelli's carry theirs), so
+  // its measures read every case.
   StudySelection selection;
-  selection.roles_only = true;
+  if (!IsSampledDesign(header->design_type))
+    selection.roles = {CaseRole::kBase, CaseRole::kMinus, CaseRole::kPlus};
   const std::optional<StoredStudy> study = OpenStudy(*store, selection, &exit_code);
   if (!study) return exit_code;
   for (const std::string& m : metrics_) {
@@ -289,13 +314,25 @@ int AnalysisCommand::RunSampledSensitivity(ResultsStore& store, const StoredStud
 int AnalysisCommand::RunTrade() const {
   const auto store = OpenAnalysisStore(db_, false);
   int exit_code = 0;
+  const std::optional<StudyHeader> header = OpenHeader(*store, &exit_code);
+  if (!header) return exit_code;
+  std::string error;
+  const std::optional<std::vector<SliceLevel>> slice = ResolveSlice(*header, x_, y_, at_, &error);
+  if (!slice) {
+    std::cerr << db_ << ": error: " << error << '\n';
+    return kExitBadInput;
+  }
   StudySelection selection;
   selection.variables = {x_, y_};
+  if (x_ == y_) selection.variables.pop_back();
+  for (const SliceLevel& s : *slice) selection.variables.push_back(s.variable);
   selection.metrics = {metric_};
-  const std::optional<StoredStudy> study = OpenStudy(*store, selection, &exit_code);
-  if (!study) return exit_code;
-  std::string error;
-  const std::optional<TradeTable> table = PivotTrade(*study, x_, y_, metric_, &error);
+  std::optional<StudyReader> reader = StudyReader::Open(*store, header->name, selection, &error);
+  if (!reader) {
+    std::cerr << db_ << ": error: " << error << '\n';
+    return kExitBadInput;
+  }
+  const std::optional<TradeTable> table = PivotTrade(*reader, x_, y_, metric_, *slice, &error);
   if (!table) {
     std::cerr << db_ << ": error: " << error << '\n';
     return kExitBadInput;
@@ -344,7 +381,7 @@ int AnalysisCommand::RunCheck() const {
 
   std::string error;
   StudySelection selection;
-  selection.roles_only = true;
+  selection.roles = {CaseRole::kBase, CaseRole::kMinus, CaseRole::kPlus};
   const std::optional<StoredStudy> stored = LoadStudy(store, study.name, &error, selection);
   if (!stored) {
     std::cerr << db_path.string() << ": error: " << error << '\n';

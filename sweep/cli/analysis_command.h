@@ -2,8 +2,9 @@
 // database (one-at-a-time derivatives; correlations and Sobol indices of
 // sampled designs) and the CI gate on design sensitivities (docs/sensitivity.md).
 // Exit codes (sweep/cli/exit_codes.h) of sensitivity and trade: 0 written; 1 usage; 2 bad input (no
-// such database, study, variable or metric; a design without sensitivities);
-// 5 the database could not be read or written.
+// such database, study, variable or metric; a design without sensitivities;
+// a trade --at value that is no level of the grid); 5 the database could not
+// be read or written.
 // Exit codes of check: 0 every expectation holds; 1 usage; 2 bad input (the
 // study or expectations file, with its JSON path, or a name the study lacks);
 // 4 an expectation does not hold or could not be measured (or the run was
@@ -12,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,8 +21,13 @@
 #include "engine/input/diagnostics.h"
 #include "sweep/analysis/results_reader.h"
 #include "sweep/cli/input_limits.h"
+#include "sweep/store/study_reader.h"
 
 namespace sssp::sweep {
+
+/// The store of an analysis command: writable when it stores tables back.
+/// Throws StoreError when `db` does not exist or cannot be opened.
+std::unique_ptr<ResultsStore> OpenAnalysisStore(const std::string& db, bool writable);
 
 class AnalysisCommand {
  public:
@@ -33,6 +40,7 @@ class AnalysisCommand {
  private:
   /// The study --study names (or the database's only one) from an open
   /// database; nullopt, the reason said and *exit_code set, when there is none.
+  std::optional<StudyHeader> OpenHeader(ResultsStore& store, int* exit_code) const;
   std::optional<sweep::StoredStudy> OpenStudy(sweep::ResultsStore& store,
                                               const sweep::StudySelection& selection,
                                               int* exit_code) const;
@@ -46,7 +54,7 @@ class AnalysisCommand {
   CLI::App* trade_ = nullptr;
   CLI::App* check_ = nullptr;
   std::string db_, study_, format_ = "table", x_, y_, metric_, file_, expect_;
-  std::vector<std::string> metrics_, constrain_;
+  std::vector<std::string> metrics_, constrain_, at_;
   double tolerance_ = 0.05;
   int bootstrap_ = 1000;
   double confidence_ = 0.95;

@@ -14,7 +14,6 @@ namespace sssp::sweep {
 /// A case's state in the study's table: `status` TEXT.
 enum class CaseStatus { kPending, kConverged, kFailed };
 
-
 /// The stored word: "pending", "converged", "failed".
 std::string_view StatusText(CaseStatus status);
 /// The stored word: "" for kNone, else "base", "minus", "plus", "sample_a", "sample_b",
