@@ -47,6 +47,8 @@ find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+# The optimizer's methods (sweep/optimize): Debian's libnlopt-cxx-dev ships NLoptConfig.cmake.
+find_package(NLopt 2.7 REQUIRED CONFIG)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)

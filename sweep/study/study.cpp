@@ -126,6 +126,8 @@ const char* DesignTypeName(DesignType type) {
       return "sobol";
     case DesignType::kSaltelli:
       return "saltelli";
+    case DesignType::kOptimize:
+      return "optimize";
   }
   return "grid";
 }
@@ -150,22 +152,17 @@ const std::vector<Alias>& BuiltInAliases() {
   return kAliases;
 }
 
-std::optional<std::vector<ParameterTarget>> ParseTargets(std::string_view text,
-                                                         std::string* error) {
-  const size_t dot = text.find('.');
-  const auto scope = dot == text.npos ? std::nullopt : ScopeNamed(text.substr(0, dot));
-  if (!scope) {
-    *error = "expected SCOPE.NAME with SCOPE one of orbiter, booster, synthesis, trajectory";
-    return std::nullopt;
-  }
-  const std::string_view rest = text.substr(dot + 1);
-  const size_t paren = rest.find('(');
-  const std::string_view name = rest.substr(0, paren);
-  const model::Block block = model::ScopeBlock(*scope);
+namespace {
+
+// The user parameter NAME of `scope`, or nullptr with *error naming the
+// nearest manual name (or the block NAME belongs to).
+const model::ParameterSpec* FindUserParameter(model::Scope scope, std::string_view name,
+                                              std::string* error) {
+  const model::Block block = model::ScopeBlock(scope);
   const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
   const model::ParameterSpec* spec = name.empty() ? nullptr : registry.Find(block, name);
   if (!spec || model::UpperCase(name) != name) {
-    *error = "unknown " + std::string(model::ScopeName(*scope)) + " parameter '" +
+    *error = "unknown " + std::string(model::ScopeName(scope)) + " parameter '" +
              std::string(name) + "'";
     if (auto other = registry.BlockOf(name);
         other && *other != block && model::UpperCase(name) == name) {
@@ -173,44 +170,52 @@ std::optional<std::vector<ParameterTarget>> ParseTargets(std::string_view text,
     } else {
       *error += " (nearest manual name: " + registry.Nearest(block, name) + ")";
     }
-    return std::nullopt;
+    return nullptr;
   }
   if (spec->use == model::Use::kInternal) {
     *error = std::string(spec->name) + " is not available to the user";
-    return std::nullopt;
+    return nullptr;
   }
-  // Subscripts, one of which may be a range a..b.
-  std::vector<int> low, high;
-  if (paren != rest.npos) {
-    if (rest.back() != ')') {
-      *error = "expected NAME(i,...) with one-based subscripts";
-      return std::nullopt;
+  return spec;
+}
+
+// The subscripts "i,j,..." between NAME's parentheses, one of which may be a
+// range a..b: each one's lowest and highest. False with *error for bad text.
+bool ParseSubscripts(std::string_view inner, std::vector<int>* low, std::vector<int>* high,
+                     std::string* error) {
+  int ranges = 0;
+  while (true) {
+    const size_t comma = inner.find(',');
+    const std::string_view part = inner.substr(0, comma);
+    const size_t dots = part.find("..");
+    int a = 0, b = 0;
+    const bool ok = dots == part.npos
+                        ? ParseInt(part, a) && ParseInt(part, b)
+                        : ParseInt(part.substr(0, dots), a) && ParseInt(part.substr(dots + 2), b);
+    if (!ok || b < a) {
+      *error = "bad subscript '" + std::string(part) + "': expected i or a..b with a <= b";
+      return false;
     }
-    std::string_view inner = rest.substr(paren + 1, rest.size() - paren - 2);
-    int ranges = 0;
-    while (true) {
-      const size_t comma = inner.find(',');
-      const std::string_view part = inner.substr(0, comma);
-      const size_t dots = part.find("..");
-      int a = 0, b = 0;
-      const bool ok = dots == part.npos
-                          ? ParseInt(part, a) && ParseInt(part, b)
-                          : ParseInt(part.substr(0, dots), a) && ParseInt(part.substr(dots + 2), b);
-      if (!ok || b < a) {
-        *error = "bad subscript '" + std::string(part) + "': expected i or a..b with a <= b";
-        return std::nullopt;
-      }
-      ranges += dots != part.npos;
-      low.push_back(a);
-      high.push_back(b);
-      if (comma == inner.npos) break;
-      inner = inner.substr(comma + 1);
-    }
-    if (ranges > 1) {
-      *error = "at most one subscript may be a range";
-      return std::nullopt;
-    }
+    ranges += dots != part.npos;
+    low->push_back(a);
+    high->push_back(b);
+    if (comma == inner.npos) break;
+    inner = inner.substr(comma + 1);
   }
+  if (ranges > 1) {
+    *error = "at most one subscript may be a range";
+    return false;
+  }
+  return true;
+}
+
+// One target per element from subscripts `low` to `high` (which differ in
+// one subscript at most), each a user element inside the dimension.
+std::optional<std::vector<ParameterTarget>> ElementTargets(model::Scope scope,
+                                                           const model::ParameterSpec* spec,
+                                                           const std::vector<int>& low,
+                                                           const std::vector<int>& high,
+                                                           std::string* error) {
   if (static_cast<int>(low.size()) != spec->rank()) {
     *error = spec->is_scalar()
                  ? std::string(spec->name) + " is a scalar: give it without subscripts"
@@ -233,11 +238,37 @@ std::optional<std::vector<ParameterTarget>> ParseTargets(std::string_view text,
       *error = spec->ElementName(*flat) + " is not available to the user";
       return std::nullopt;
     }
-    targets.push_back({*scope, spec, *flat});
+    targets.push_back({scope, spec, *flat});
     if (range_at >= low.size() || subscripts[range_at] >= last) break;
     ++subscripts[range_at];
   }
   return targets;
+}
+
+}  // namespace
+
+std::optional<std::vector<ParameterTarget>> ParseTargets(std::string_view text,
+                                                         std::string* error) {
+  const size_t dot = text.find('.');
+  const auto scope = dot == text.npos ? std::nullopt : ScopeNamed(text.substr(0, dot));
+  if (!scope) {
+    *error = "expected SCOPE.NAME with SCOPE one of orbiter, booster, synthesis, trajectory";
+    return std::nullopt;
+  }
+  const std::string_view rest = text.substr(dot + 1);
+  const size_t paren = rest.find('(');
+  const model::ParameterSpec* spec = FindUserParameter(*scope, rest.substr(0, paren), error);
+  if (!spec) return std::nullopt;
+  std::vector<int> low, high;
+  if (paren != rest.npos) {
+    if (rest.back() != ')') {
+      *error = "expected NAME(i,...) with one-based subscripts";
+      return std::nullopt;
+    }
+    if (!ParseSubscripts(rest.substr(paren + 1, rest.size() - paren - 2), &low, &high, error))
+      return std::nullopt;
+  }
+  return ElementTargets(*scope, spec, low, high, error);
 }
 
 std::vector<double> Variable::Levels() const {
@@ -491,7 +522,7 @@ class StudyReader {
     bool known = false;
     for (DesignType t : {DesignType::kGrid, DesignType::kZip, DesignType::kOneAtATime,
                          DesignType::kLatinHypercube, DesignType::kSobol,
-                         DesignType::kSaltelli}) {
+                         DesignType::kSaltelli, DesignType::kOptimize}) {
       if (*type == DesignTypeName(t)) {
         study_.design.type = t;
         known = true;
@@ -499,8 +530,11 @@ class StudyReader {
     }
     if (!known) {
       r_.Error("/design/type", "",
-               "design type is grid, zip, one_at_a_time, latin_hypercube, sobol or saltelli");
+               "design type is grid, zip, one_at_a_time, latin_hypercube, sobol, saltelli or "
+               "optimize");
     }
+    // The rest of an optimize design is read by sweep/optimize (ReadOptimizeDesign).
+    if (study_.design.type == DesignType::kOptimize) return;
     if (!IsSampling()) {
       r_.CheckKeys(*design, "/design", {"type"});
       return;
@@ -710,14 +744,15 @@ class StudyReader {
       const json* from = range->is_object() ? Member(*range, "from") : nullptr;
       const json* to = range->is_object() ? Member(*range, "to") : nullptr;
       const json* count = range->is_object() ? Member(*range, "count") : nullptr;
-      if (!from || !to || !count) {
+      // An optimizer's bounds are the ends of the range: it takes no count.
+      if (!from || !to || (!count && study_.design.type != DesignType::kOptimize)) {
         r_.Error(r_at, var.name, "a range is {\"from\": a, \"to\": b, \"count\": n}");
         return false;
       }
       r_.CheckKeys(*range, r_at, {"from", "to", "count", "scale"});
       r_.Number(*from, r_at + "/from", var.from);
       r_.Number(*to, r_at + "/to", var.to);
-      r_.Count(*count, r_at + "/count", 1, var.count);
+      if (count) r_.Count(*count, r_at + "/count", 1, var.count);
       var.source = ValueSource::kLinearRange;
       if (const json* scale = Member(*range, "scale")) {
         if (*scale == "log")
@@ -933,6 +968,8 @@ std::uint64_t CaseCount(const Study& study) {
     case DesignType::kSaltelli:
       return static_cast<std::uint64_t>(std::max(study.design.samples, 0)) *
              (study.variables.size() + 2);
+    case DesignType::kOptimize:
+      return 0;  // its cases are stored as the optimizer makes them
   }
   return 0;
 }

@@ -97,6 +97,7 @@ enum class DesignType {
   kLatinHypercube,  ///< `samples` strata per variable, shuffled with `seed`
   kSobol,           ///< the first `samples` points of a Sobol sequence, digitally shifted by `seed`
   kSaltelli,        ///< Saltelli 2010: `samples` rows of A, B and every A_B^i (Sobol indices)
+  kOptimize,  ///< an optimizer places the cases as it goes (sweep/optimize reads the rest of `design`)
 };
 const char* DesignTypeName(DesignType type);
 

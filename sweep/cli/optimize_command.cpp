@@ -1,0 +1,173 @@
+#include "sweep/cli/optimize_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <thread>
+
+#include "engine/input/deck.h"
+#include "engine/model/format.h"
+#include "sweep/cli/exit_codes.h"
+#include "sweep/optimize/optimize_design.h"
+#include "sweep/optimize/optimizer.h"
+#include "sweep/optimize/optimizer_store.h"
+#include "sweep/study/expansion.h"
+
+namespace sssp::sweep {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+std::string Number(double v) { return model::FormatNumber(v); }
+
+// The result as `sssp study run` and `sssp study status` print it.
+void PrintResult(const json& r, const std::string& db, const std::string& study,
+                 std::ostream& out) {
+  const std::string objective = r.value("objective", "");
+  if (!r.value("found", false)) {
+    out << "no feasible point: no start found a converged case that meets every constraint\n";
+  } else {
+    out << "optimum (start " << r["best_start"].get<int>() << ", case "
+        << r["case_index"].get<std::int64_t>() << "): " << r.value("sense", "") << " " << objective
+        << " = " << Number(r["objective_value"].get<double>()) << '\n';
+    for (const auto& [name, value] : r["values"].items())
+      out << "  " << name << " = " << Number(value.get<double>()) << '\n';
+    for (const json& c : r["constraints"]) {
+      out << "  constraint " << c["constraint"].get<std::string>() << ": "
+          << c["metric"].get<std::string>() << " = " << Number(c["value"].get<double>())
+          << ", margin " << Number(c["margin"].get<double>())
+          << (c["active"].get<bool>() ? " (active)" : " (inactive)");
+      if (c.contains("shadow_price") && c["shadow_price"].is_number())
+        out << ", shadow price " << Number(c["shadow_price"].get<double>()) << " " << objective
+            << " per unit of its limit";
+      out << '\n';
+    }
+    if (r.contains("derivatives")) {
+      out << "  at the optimum, d " << objective << " / d";
+      for (const auto& [name, value] : r["derivatives"].items())
+        out << " " << name << " = " << (value.is_number() ? Number(value.get<double>()) : "-");
+      out << '\n';
+    }
+  }
+  out << "evaluations: " << r["calls"].get<std::int64_t>() << " points asked for, "
+      << r["evaluated"].get<std::int64_t>() << " evaluated by this run, "
+      << r["replayed"].get<std::int64_t>() << " from the store; "
+      << r["stored_cases"].get<std::int64_t>() << " cases stored\n";
+  for (const json& s : r["starts"]) {
+    out << "  start " << s["start"].get<int>() << ": " << s["reason"].get<std::string>()
+        << " after " << s["calls"].get<std::int64_t>() << " points";
+    if (s.contains("best_objective"))
+      out << ", best " << objective << " " << Number(s["best_objective"].get<double>()) << " (case "
+          << s["best_case"].get<std::int64_t>() << ")";
+    out << '\n';
+  }
+  if (r.value("found", false)) {
+    out << "the optimum as a JSON case: sssp study case --db " << db << " --study " << study
+        << " --case " << r["case_index"].get<std::int64_t>() << '\n';
+  }
+}
+
+}  // namespace
+
+int RunOptimizeStudy(const Study& study, const std::string& file, const std::string& db,
+                     const RunOptions& options, const RegisterOptions& registration) {
+  const OptimizeDesign design =
+      ReadOptimizeDesign(study, input::ReadTextFile(file, input::kDefaultMaxFileBytes));
+  if (registration.shard.count > 1) {
+    std::cerr << file
+              << ": error: an optimize study is one sequence of evaluations per start "
+                 "and cannot be sharded: run it without --shard\n";
+    return cli::kExitBadInput;
+  }
+  ResultsStore store(db);
+  const Expansion expansion(study);
+  const RegisterResult registered = store.RegisterStudy(study, expansion, registration);
+  if (registered.outcome == Registration::kRefused) {
+    std::cerr << file << ": error: " << registered.message << '\n';
+    return cli::kExitBadInput;
+  }
+  // The digest of a study without placed cases does not see its design:
+  // compare the stored design, as a changed study is refused elsewhere.
+  if (const std::optional<StudyInfo> info = store.Info(study.name)) {
+    const json stored = json::parse(info->definition, nullptr, false);
+    const json& now = study.definition["design"];
+    if (stored.is_object() && stored.contains("design") && stored["design"] != now) {
+      if (!registration.extend) {
+        std::cerr << file << ": error: study '" << study.name
+                  << "' is already stored with another optimize design (stored "
+                  << stored["design"].dump() << ", this one " << now.dump()
+                  << "): run it with --extend to optimize anew over the stored evaluations, "
+                     "or give it another name or database\n";
+        return cli::kExitBadInput;
+      }
+      Statement update(store.connection(),
+                       std::string("UPDATE studies SET definition = ?2, updated = ") + kSqlNow +
+                           " WHERE study_id = ?1");
+      update.Bind(1, registered.study_id).Bind(2, study.definition.dump()).Run();
+    }
+  }
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::int64_t writer_id = store.StartRun(registered.study_id, CurrentProvenance(threads, 1));
+  std::cout << "study " << study.name << " (" << synthesis::EvaluationModeName(study.mode)
+            << ", optimize): " << (design.sense == Sense::kMinimize ? "minimize " : "maximize ")
+            << design.objective << " over " << study.variables.size() << " variable"
+            << (study.variables.size() == 1 ? "" : "s") << ", " << design.constraints.size()
+            << " constraint" << (design.constraints.size() == 1 ? "" : "s") << ", "
+            << OptimizeAlgorithmName(design.algorithm) << ", " << design.starts << " start"
+            << (design.starts == 1 ? "" : "s") << " of at most " << design.max_evaluations
+            << " evaluations; " << registered.total_cases << " evaluations stored\n"
+            << std::flush;
+
+  OptimizeOptions run;
+  run.threads = options.threads;
+  run.budget = options.budget;
+  run.evaluator = options.evaluator;
+  run.stop = options.stop;
+  run.progress = options.progress;
+  run.progress_seconds = options.progress_seconds;
+  OptimizeResult result;
+  try {
+    result = RunOptimization(study, design, store, registered.study_id, writer_id, run);
+  } catch (const StoreError& e) {
+    result.store_error = e.what();
+  }
+  const bool clean = !result.interrupted && result.store_error.empty();
+  try {
+    store.FinishRun(registered.study_id, writer_id, clean && result.input_error.empty());
+  } catch (const StoreError& e) {
+    if (result.store_error.empty()) result.store_error = e.what();
+  }
+  if (!result.store_error.empty()) {
+    std::cerr << db << ": error: " << result.store_error << "; " << result.evaluated
+              << " evaluations of this run are committed\n";
+    return cli::kExitDatabase;
+  }
+  if (!result.input_error.empty()) {
+    std::cerr << file << ": error: " << result.input_error << '\n';
+    return cli::kExitBadInput;
+  }
+  if (result.interrupted) {
+    std::cerr << "interrupted: " << result.evaluated
+              << " evaluations committed; run again to resume from the store\n";
+    return cli::kExitInterrupted;
+  }
+  std::cout << "evaluated " << result.evaluated << " in "
+            << Number(std::round(result.wall_s * 100) / 100)
+            << " s: " << result.evaluated - result.failed << " converged, " << result.failed
+            << " failed (infeasible points)\n";
+  PrintResult(OptimizeResultJson(study, design, result), db, study.name, std::cout);
+  return result.found ? cli::kExitOk : cli::kExitNotConverged;
+}
+
+void PrintOptimizeStatus(ResultsStore& store, const std::string& name, std::ostream& out) {
+  const std::optional<StudyInfo> info = store.Info(name);
+  if (!info) return;
+  const std::optional<json> result = ReadOptimizeResult(store.connection(), info->study_id);
+  if (!result) return;
+  out << "  optimizer result (" << result->value("algorithm", "") << "):\n";
+  PrintResult(*result, store.connection().path().string(), name, out);
+}
+
+}  // namespace sssp::sweep

@@ -1,0 +1,28 @@
+// `sssp study run` and `sssp study status` of an optimize study
+// (docs/optimize.md): the run registers the study, runs or resumes NLopt's
+// starts into the store and prints the optimum, every constraint's value,
+// margin and whether it is active, and the evaluations used; the status
+// prints the stored result. Exit codes as `sssp study run`'s: 0 an optimum
+// was found; 2 bad input (the design, a metric no case reports, a changed
+// design without --extend); 3 no start found a feasible point; 4
+// interrupted (rerun to resume); 5 the database.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "sweep/runner/study_runner.h"
+#include "sweep/store/results_store.h"
+#include "sweep/study/study.h"
+
+namespace sssp::sweep {
+
+/// Runs the optimize study `study` (read from `file`) into `db`. `options`
+/// and `registration` as `sssp study run` builds them for any study.
+int RunOptimizeStudy(const Study& study, const std::string& file, const std::string& db,
+                     const RunOptions& options, const RegisterOptions& registration);
+
+/// Prints the stored optimization result of study `name`, when it has one.
+void PrintOptimizeStatus(ResultsStore& store, const std::string& name, std::ostream& out);
+
+}  // namespace sssp::sweep

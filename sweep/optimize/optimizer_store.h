@@ -1,0 +1,52 @@
+// What an optimize study keeps in the results database beside its cases
+// (schemas/results.sql, docs/optimize.md): each evaluation is a row of the
+// study's table with role `optimizer` and its `optimizer_start` and
+// `optimizer_iteration`; the result (the optimum, each start's end, the
+// constraints at the optimum) is one JSON document in `optimizer_results`.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sweep/store/case_status.h"
+#include "sweep/store/results_store.h"
+#include "sweep/store/sqlite.h"
+
+namespace sssp::sweep {
+
+/// One stored evaluation, with the metrics the optimizer asked for.
+struct StoredEvaluation {
+  std::int64_t case_index = 0;
+  std::string identity;
+  int start = -1, iteration = -1;  ///< -1: not recorded
+  CaseStatus status = CaseStatus::kPending;
+  std::string failure_code;
+  std::vector<double> values;   ///< the study's variables
+  std::vector<double> metrics;  ///< as asked for; NaN where NULL or not stored
+};
+
+/// Gives the study's table the optimizer's columns when it lacks them.
+void EnsureOptimizerColumns(Connection& db, const std::string& table);
+
+/// The study's evaluations (role optimizer), in case_index order, with
+/// `metrics` read from their columns (NaN where a metric has none yet).
+std::vector<StoredEvaluation> ReadOptimizerEvaluations(Connection& db, const StudyInfo& info,
+                                                       const std::vector<std::string>& metrics);
+
+/// Inserts a pending evaluation row (kept as it is when its identity is stored already);
+/// true when a row was added.
+bool InsertOptimizerCase(Connection& db, const std::string& table,
+                         const std::vector<std::string>& variables, std::int64_t case_index,
+                         const std::string& identity, const std::string& inputs,
+                         const std::vector<double>& values, int start, int iteration);
+
+/// Replaces the study's stored result.
+void StoreOptimizeResult(Connection& db, std::int64_t study_id,
+                         const nlohmann::ordered_json& result);
+/// The stored result; nullopt when none is (or the database predates the table).
+std::optional<nlohmann::ordered_json> ReadOptimizeResult(Connection& db, std::int64_t study_id);
+
+}  // namespace sssp::sweep

@@ -1,0 +1,135 @@
+// Failed cases are infeasible points (stored with their code; NLopt sees a
+// penalty, never a NaN), a start with no feasible point says so, and a
+// stopped run resumes from its stored evaluations: checked with an evaluator
+// that stands in for the engine, so each test is quick.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "sweep/store/sqlite.h"
+#include "tests/support/test_paths.h"
+#include "tests/sweep/optimize_test_support.h"
+
+namespace sssp::sweep {
+namespace {
+
+using testing::RunOptimizeFile;
+using testing::ScratchDir;
+using testing::WriteOptimizeStudy;
+
+// GLOW a parabola in T/W about 1.31 with q rising in it; T/W above
+// `fail_above` fails as the engine's subterranean flights do.
+CaseEvaluator Parabola(double fail_above, std::atomic<int>* calls = nullptr) {
+  return
+      [=](const model::CaseInput& input, const synthesis::CaseBudget&, synthesis::EvaluationMode) {
+        if (calls) calls->fetch_add(1);
+        const double tw = input.booster.Get("CTHRST");
+        const double mr = input.booster.Get("MR", {3});
+        synthesis::CaseResult r;
+        if (tw > fail_above) {
+          r.failure_code = "subterranean_flight";
+          r.message = "the stand-in fails here";
+          r.metrics = {{"glow_lb", std::nan("")}};
+          return r;
+        }
+        r.metrics = {
+            {"glow_lb", 2.5e6 + 4e6 * (tw - 1.31) * (tw - 1.31) + 1e5 * (mr - 2.7) * (mr - 2.7)},
+            {"max_q_psf", 600 + 200 * tw}};
+        return r;
+      };
+}
+
+const char* kVariables =
+    R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
+        {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v";
+
+TEST(OptimizeFailures, FailedCasesAreStoredInfeasiblePointsAndTheOptimumAvoidsThem) {
+  const auto dir = ScratchDir();
+  // Half the T/W range fails, the optimum (1.31) near its edge.
+  for (const char* algorithm : {"bobyqa", "sbplx", "cobyla", "direct_l"}) {
+    SCOPED_TRACE(algorithm);
+    const auto file = WriteOptimizeStudy(
+        dir, std::string("fail_") + algorithm, "baseline-25klb.deck", kVariables,
+        std::string(
+            R"({"type": "optimize", "minimize": "glow_lb", "starts": 3, "seed": 2, "algorithm": ")") +
+            algorithm + "\"}");
+    OptimizeOptions options;
+    options.evaluator = Parabola(1.32);
+    const OptimizeResult result =
+        RunOptimizeFile(file, dir / (std::string(algorithm) + ".sqlite"), options);
+    ASSERT_TRUE(result.found);
+    EXPECT_NEAR(result.values[0], 1.31, 0.002);
+    EXPECT_NEAR(result.values[1], 2.7, 0.02);
+    EXPECT_GT(result.failed, 0) << "the test needs failed points";
+    Connection c(dir / (std::string(algorithm) + ".sqlite"), OpenMode::kReadOnly);
+    Statement failed(c, "SELECT COUNT(*) FROM study_fail_" + std::string(algorithm) +
+                            " WHERE status = 'failed' AND failure_code = 'subterranean_flight'"
+                            " AND role = 'optimizer' AND optimizer_start IS NOT NULL");
+    failed.Step();
+    EXPECT_EQ(failed.Int(0), result.failed);
+  }
+}
+
+TEST(OptimizeFailures, AStartThatFindsNoFeasiblePointEndsWithThatReason) {
+  const auto dir = ScratchDir();
+  const auto file = WriteOptimizeStudy(dir, "nothing", "baseline-25klb.deck", kVariables,
+                                       R"({"type": "optimize", "minimize": "glow_lb", "starts": 2,
+                                           "constraints": [{"metric": "max_q_psf", "max": 100}]})");
+  OptimizeOptions options;
+  options.evaluator = Parabola(1.32);
+  const OptimizeResult result = RunOptimizeFile(file, dir / "o.sqlite", options);
+  EXPECT_FALSE(result.found);
+  ASSERT_EQ(result.starts.size(), 2u);
+  for (const OptimizeStart& s : result.starts) {
+    EXPECT_EQ(s.reason, "no_feasible_point");
+    EXPECT_EQ(s.best_case, -1);
+  }
+}
+
+TEST(OptimizeFailures, AStoppedRunResumesFromTheStoreAndReachesTheSameOptimum) {
+  const auto dir = ScratchDir();
+  const auto file =
+      WriteOptimizeStudy(dir, "resume", "baseline-25klb.deck", kVariables,
+                         R"({"type": "optimize", "minimize": "glow_lb", "starts": 3, "seed": 4,
+          "constraints": [{"metric": "max_q_psf", "max": 860}]})");
+  std::atomic<int> whole_calls{0};
+  OptimizeOptions whole;
+  whole.evaluator = Parabola(1.40, &whole_calls);
+  const OptimizeResult reference = RunOptimizeFile(file, dir / "whole.sqlite", whole);
+  ASSERT_TRUE(reference.found);
+  EXPECT_EQ(reference.evaluated, whole_calls.load());
+
+  // Stopped (as SIGINT stops it) after 25 evaluations, then run again.
+  std::atomic<int> calls{0};
+  std::atomic<bool> stop{false};
+  OptimizeOptions first;
+  first.stop = &stop;
+  const CaseEvaluator parabola = Parabola(1.40);
+  first.evaluator = [&](const model::CaseInput& input, const synthesis::CaseBudget& budget,
+                        synthesis::EvaluationMode mode) {
+    if (calls.fetch_add(1) + 1 >= 25) stop = true;
+    return parabola(input, budget, mode);
+  };
+  const OptimizeResult stopped = RunOptimizeFile(file, dir / "resumed.sqlite", first);
+  EXPECT_TRUE(stopped.interrupted);
+  std::atomic<int> more{0};
+  OptimizeOptions second;
+  second.evaluator = Parabola(1.40, &more);
+  const OptimizeResult resumed = RunOptimizeFile(file, dir / "resumed.sqlite", second);
+  ASSERT_TRUE(resumed.found);
+  EXPECT_EQ(resumed.case_index, reference.case_index);
+  std::uint64_t a = 0, b = 0;
+  std::memcpy(&a, &reference.objective, sizeof a);
+  std::memcpy(&b, &resumed.objective, sizeof b);
+  EXPECT_EQ(a, b);
+  EXPECT_GT(resumed.replayed, 0);
+  // No case evaluated twice: the two runs together evaluated what one did.
+  EXPECT_EQ(calls.load() + more.load(), whole_calls.load());
+  EXPECT_EQ(resumed.stored_cases, reference.stored_cases);
+}
+
+}  // namespace
+}  // namespace sssp::sweep
