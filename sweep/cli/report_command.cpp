@@ -14,6 +14,7 @@
 #include <iostream>
 #include <limits>
 
+#include "sweep/analysis/constraint.h"
 #include "sweep/analysis/results_reader.h"
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/number_option.h"
@@ -199,13 +200,25 @@ ReportCommand::ReportCommand(CLI::App& app) {
                    "The case (case_index) whose time histories are re-flown (default: the "
                    "base or the first converged case)")
       ->check(cli::IntegerRange(0, std::numeric_limits<int>::max()));
-  report_->add_option("--max-points", max_points_,
-                      "Most points in a scatter, line or failure plot; larger studies are "
-                      "thinned to every k-th case (default 2000)")
+  report_
+      ->add_option("--max-points", max_points_,
+                   "Most points in a scatter, line or failure plot; larger studies are "
+                   "thinned to every k-th case (default 2000)")
       ->check(CLI::Range(10, 1000000));
+  report_->add_option("--carpet", carpets_,
+                      "A carpet plot of a grid over two variables X,Y, for each --metric "
+                      "(repeatable; default: the first two variables)");
+  report_->add_option("--constraint", constraints_,
+                      "A requirement METRIC<=VALUE or METRIC>=VALUE (repeatable): every figure "
+                      "shades the designs that meet them all, and the page counts them");
+  report_->add_option("--pareto", pareto_,
+                      "The Pareto front of two metrics A,B (each minimized, or A:max) over the "
+                      "feasible designs, the non-dominated ones listed");
   report_->add_option("--title", title_, "Page title (default: the database file name)");
   report_->footer(cli::HelpFooter(
-      "sssp report --db results.sqlite --study tw_isp_grid -o report.html --figures figures",
+      "sssp report --db results.sqlite --study tw_isp_grid -o report.html --figures figures\n"
+      "  sssp report --db r.sqlite -o r.html --carpet payload_lb,liftoff_tw --metric glow_lb "
+      "--constraint 'max_q_psf<=650' --pareto glow_lb,orbiter_landing_lb",
       {kExitBadInput, kExitDatabase}));
 }
 
@@ -215,8 +228,38 @@ int ReportCommand::Run() const {
     std::cerr << db_ << ": error: no such database\n";
     return kExitDatabase;
   }
-  cli::OutputFile out(output_);
   std::string error;
+  ReportOptions options;
+  options.studies = studies_;
+  options.metrics = metrics_;
+  if (case_index_ >= 0) options.case_index = case_index_;
+  options.max_points = max_points_;
+  for (const std::string& text : carpets_) {
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == text.size() ||
+        text.find(',', comma + 1) != std::string::npos) {
+      std::cerr << "error: --carpet takes two variables X,Y (e.g. payload_lb,liftoff_tw), not '"
+                << text << "'\n";
+      return kExitBadInput;
+    }
+    options.carpets.push_back({text.substr(0, comma), text.substr(comma + 1)});
+  }
+  for (const std::string& text : constraints_) {
+    std::optional<MetricConstraint> constraint = ParseConstraint(text, &error);
+    if (!constraint) {
+      std::cerr << "error: --constraint '" << text << "': " << error << '\n';
+      return kExitBadInput;
+    }
+    options.constraints.push_back(std::move(*constraint));
+  }
+  if (!pareto_.empty()) {
+    options.pareto = ParseParetoAxes(pareto_, &error);
+    if (!options.pareto) {
+      std::cerr << "error: " << error << '\n';
+      return kExitBadInput;
+    }
+  }
+  cli::OutputFile out(output_);
   if (!out.Open({db_}, &error)) {
     std::cerr << error << '\n';
     return kExitBadInput;
@@ -224,11 +267,6 @@ int ReportCommand::Run() const {
   const std::unique_ptr<ResultsStore> store = ResultsStore::OpenReadOnly(db_);
   if (!store->connection().read_only_note().empty())
     std::cerr << store->connection().read_only_note() << '\n';
-  ReportOptions options;
-  options.studies = studies_;
-  options.metrics = metrics_;
-  if (case_index_ >= 0) options.case_index = case_index_;
-  options.max_points = max_points_;
   const std::string title =
       title_.empty() ? "SSSP report: " + std::filesystem::path(db_).filename().string() : title_;
   const std::optional<Report> report = BuildReport(*store, title, options, &error);

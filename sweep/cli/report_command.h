@@ -20,7 +20,8 @@ class ReportCommand {
  private:
   CLI::App* report_ = nullptr;
   std::string db_, output_, figures_, title_;
-  std::vector<std::string> studies_, metrics_;
+  std::vector<std::string> studies_, metrics_, carpets_, constraints_;
+  std::string pareto_;
   int case_index_ = -1;
   int max_points_ = 2000;
 };

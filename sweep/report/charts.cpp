@@ -19,12 +19,12 @@ constexpr const char* kConstantB = "#c0392b";  // lines of constant b: dark red
 
 // Name suffix -> unit, longest first where one ends another.
 const std::vector<std::pair<std::string, std::string>> kUnitSuffixes = {
-    {"_lb_s", "lb/s"}, {"_ft3", "ft³"},      {"_ft2", "ft²"}, {"_fps", "ft/s"},
-    {"_psf", "psf"},   {"_psia", "psia"},    {"_nmi", "n.mi."}, {"_deg", "deg"},
-    {"_lb", "lb"},     {"_ft", "ft"},        {"_s", "s"}};
+    {"_lb_s", "lb/s"}, {"_ft3", "ft³"},   {"_ft2", "ft²"},   {"_fps", "ft/s"},
+    {"_psf", "psf"},   {"_psia", "psia"}, {"_nmi", "n.mi."}, {"_deg", "deg"},
+    {"_lb", "lb"},     {"_ft", "ft"},     {"_s", "s"}};
 // Words that read better spelled out or capitalised in a label.
 const std::map<std::string, std::string> kWords = {
-    {"glow", "GLOW"}, {"tw", "T/W"},  {"isp", "Isp"}, {"vac", "vacuum"}, {"q", "q"},
+    {"glow", "GLOW"}, {"tw", "T/W"},     {"isp", "Isp"},    {"vac", "vacuum"}, {"q", "q"},
     {"fpr", "FPR"},   {"gis1", "GIS 1"}, {"gis2", "GIS 2"}, {"rhs", "RHS"}};
 
 std::string Number(double value) {
@@ -50,7 +50,8 @@ std::string CellLabel(double value) {
 // dimensionless "(-)" drops its unit.
 std::string LevelLabel(const std::string& axis_label, double value) {
   const size_t open = axis_label.rfind(" (");
-  if (open == std::string::npos || axis_label.back() != ')') return axis_label + " = " + Number(value);
+  if (open == std::string::npos || axis_label.back() != ')')
+    return axis_label + " = " + Number(value);
   const std::string unit = axis_label.substr(open + 2, axis_label.size() - open - 3);
   return axis_label.substr(0, open) + " = " + Number(value) + (unit == "-" ? "" : " " + unit);
 }
@@ -73,11 +74,117 @@ std::vector<std::string> Outcomes(const std::vector<PlotPoint>& points) {
   return {seen.begin(), seen.end()};
 }
 
+// Designs shaded by the constraints: feasible green, infeasible grey-blue,
+// failed red; "converged" (no constraints given) blue.
+Json FeasibilityColour(const std::string& title = "design") {
+  return {{"field", "group"},
+          {"type", "nominal"},
+          {"title", title},
+          {"scale",
+           {{"domain", Json::array({"feasible", "infeasible", "converged", "failed"})},
+            {"range", Json::array({"#2ca02c", "#9fb3c8", "#1f4e9c", "#d62728"})}}}};
+}
+
 Json Base(const std::string& title) {
   return {{"title", {{"text", title}, {"anchor", "start"}, {"fontSize", 14}}},
-          {"config", {{"axis", {{"labelFontSize", 11}, {"titleFontSize", 12}}},
-                      {"legend", {{"labelFontSize", 11}, {"titleFontSize", 12}}},
-                      {"view", {{"stroke", "#ddd"}}}}}};
+          {"config",
+           {{"axis", {{"labelFontSize", 11}, {"titleFontSize", 12}}},
+            {"legend", {{"labelFontSize", 11}, {"titleFontSize", 12}}},
+            {"view", {{"stroke", "#ddd"}}}}}};
+}
+
+// A corner of a carpet cell: its place on the page and each constraint's margin.
+struct CarpetVertex {
+  double x = 0.0, y = 0.0;
+  std::vector<double> margins;
+};
+
+CarpetVertex Between(const CarpetVertex& p, const CarpetVertex& q, double t) {
+  CarpetVertex r{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), {}};
+  for (size_t c = 0; c < p.margins.size(); ++c)
+    r.margins.push_back(p.margins[c] + t * (q.margins[c] - p.margins[c]));
+  return r;
+}
+
+// Sutherland-Hodgman: the part of a convex polygon where constraint c's
+// margin, linear along each edge, is at least zero.
+std::vector<CarpetVertex> ClipToMet(const std::vector<CarpetVertex>& polygon, size_t c) {
+  std::vector<CarpetVertex> out;
+  for (size_t k = 0; k < polygon.size(); ++k) {
+    const CarpetVertex& p = polygon[k];
+    const CarpetVertex& q = polygon[(k + 1) % polygon.size()];
+    const bool p_in = p.margins[c] >= 0, q_in = q.margins[c] >= 0;
+    if (p_in) out.push_back(p);
+    if (p_in != q_in) out.push_back(Between(p, q, p.margins[c] / (p.margins[c] - q.margins[c])));
+  }
+  return out;
+}
+
+// The shaded feasible part of each carpet cell as area rows (a convex
+// polygon as its lower and upper edges at each vertex's abscissa), and each
+// constraint's contour as segments through the cells.
+template <typename Abscissa>
+std::pair<Json, Json> CarpetFeasibility(const GridData& g, const CarpetConstraints& constraints,
+                                        const Abscissa& abscissa) {
+  Json shade = Json::array(), contours = Json::array();
+  const size_t nc = constraints.texts.size();
+  int cell_id = 0;
+  for (size_t i = 0; i + 1 < g.a.size(); ++i) {
+    for (size_t j = 0; j + 1 < g.b.size(); ++j) {
+      const std::pair<size_t, size_t> corners[4] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+      std::vector<CarpetVertex> polygon;
+      bool whole = true;
+      for (const auto& [ci, cj] : corners) {
+        if (!g.m[ci][cj]) whole = false;
+        CarpetVertex v{abscissa(ci, cj), g.m[ci][cj].value_or(0.0), {}};
+        for (size_t c = 0; c < nc; ++c) {
+          const double margin = constraints.margins[c][ci][cj];
+          if (!std::isfinite(margin)) whole = false;
+          v.margins.push_back(margin);
+        }
+        polygon.push_back(std::move(v));
+      }
+      if (!whole) continue;  // a failed corner: no shading, no contour across it
+      for (size_t c = 0; c < nc; ++c) {
+        std::vector<CarpetVertex> crossings;
+        for (size_t k = 0; k < 4; ++k) {
+          const CarpetVertex& p = polygon[k];
+          const CarpetVertex& q = polygon[(k + 1) % 4];
+          if ((p.margins[c] >= 0) != (q.margins[c] >= 0))
+            crossings.push_back(Between(p, q, p.margins[c] / (p.margins[c] - q.margins[c])));
+        }
+        if (crossings.size() == 2) {
+          contours.push_back({{"x", crossings[0].x},
+                              {"y", crossings[0].y},
+                              {"x2", crossings[1].x},
+                              {"y2", crossings[1].y},
+                              {"constraint", constraints.texts[c]}});
+        }
+      }
+      std::vector<CarpetVertex> met = polygon;
+      for (size_t c = 0; c < nc && met.size() >= 3; ++c) met = ClipToMet(met, c);
+      if (met.size() < 3) continue;
+      std::vector<double> xs;
+      for (const CarpetVertex& v : met) xs.push_back(v.x);
+      std::sort(xs.begin(), xs.end());
+      for (double x : xs) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (size_t k = 0; k < met.size(); ++k) {
+          const CarpetVertex& p = met[k];
+          const CarpetVertex& q = met[(k + 1) % met.size()];
+          const double x0 = std::min(p.x, q.x), x1 = std::max(p.x, q.x);
+          if (x < x0 - 1e-12 || x > x1 + 1e-12) continue;
+          const double y = x1 - x0 < 1e-12 ? p.y : p.y + (q.y - p.y) * (x - p.x) / (q.x - p.x);
+          const double y_other = x1 - x0 < 1e-12 ? q.y : y;
+          lo = std::min({lo, y, y_other});
+          hi = std::max({hi, y, y_other});
+        }
+        if (lo <= hi) shade.push_back({{"cell", cell_id}, {"x", x}, {"lo", lo}, {"hi", hi}});
+      }
+      ++cell_id;
+    }
+  }
+  return {shade, contours};
 }
 
 }  // namespace
@@ -114,11 +221,18 @@ std::vector<Bin> MakeBins(const std::vector<double>& values, int bins) {
   if (values.empty()) return out;
   const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
   const double lo = *lo_it, hi = *hi_it;
-  const bool integers = std::all_of(values.begin(), values.end(),
-                                    [](double v) { return v == std::round(v); });
-  if (integers && hi - lo < bins) {
-    for (double v = lo; v <= hi; v += 1.0) out.push_back({v - 0.5, v + 0.5, 0});
-    for (double v : values) ++out[static_cast<size_t>(v - lo)].count;
+  const bool integers =
+      std::all_of(values.begin(), values.end(), [](double v) { return v == std::round(v); });
+  if (integers) {
+    // Integer quantities (passes, trajectories, RHS evaluations) get bins of
+    // a whole number of integers, each centred on its integers: a bin never
+    // splits an integer, and one value is one bar on its own integer.
+    const double span = hi - lo + 1.0;
+    const double width = std::max(1.0, std::ceil(span / bins));
+    const auto count = static_cast<size_t>(std::ceil(span / width));
+    for (size_t k = 0; k < count; ++k)
+      out.push_back({lo - 0.5 + k * width, lo - 0.5 + (k + 1) * width, 0});
+    for (double v : values) ++out[std::min(count - 1, static_cast<size_t>((v - lo) / width))].count;
     return out;
   }
   const double width = hi > lo ? (hi - lo) / bins : 1.0;
@@ -133,25 +247,38 @@ std::vector<Bin> MakeBins(const std::vector<double>& values, int bins) {
 Json HistogramSpec(const std::string& title, const std::string& x_label,
                    const std::vector<Bin>& bins) {
   Json values = Json::array();
-  for (const Bin& b : bins) values.push_back({{"low", b.low}, {"high", b.high}, {"cases", b.count}});
+  for (const Bin& b : bins)
+    values.push_back({{"low", b.low}, {"high", b.high}, {"cases", b.count}});
   Json spec = Base(title);
   spec["width"] = 260;
   spec["height"] = 160;
   spec["data"] = {{"values", values}};
+  // An empty bin draws nothing (a zero-height bar is no bar); its count
+  // stays in the data for the tooltip of its neighbours' range.
+  spec["transform"] = Json::array({{{"filter", "datum.cases > 0"}}});
   spec["mark"] = {{"type", "bar"}, {"color", "#4c78a8"}, {"binSpacing", 1}};
-  spec["encoding"] = {
-      {"x", {{"field", "low"}, {"type", "quantitative"}, {"title", x_label},
-             {"scale", {{"zero", false}}}}},
-      {"x2", {{"field", "high"}}},
-      {"y", {{"field", "cases"}, {"type", "quantitative"}, {"title", "cases"}}},
-      {"tooltip", Json::array({{{"field", "low"}, {"title", "from"}},
-                               {{"field", "high"}, {"title", "to"}},
-                               {{"field", "cases"}}})}};
+  spec["encoding"] = {{"x",
+                       {{"field", "low"},
+                        {"type", "quantitative"},
+                        {"title", x_label},
+                        {"scale", {{"zero", false}}}}},
+                      {"x2", {{"field", "high"}}},
+                      // y2 at zero: with x and x2 both given, a bar without y2 is a ranged
+                      // bar along x, drawn as a thin dash at the height of its count.
+                      {"y",
+                       {{"field", "cases"},
+                        {"type", "quantitative"},
+                        {"title", "cases"},
+                        {"scale", {{"zero", true}}}}},
+                      {"y2", {{"datum", 0}}},
+                      {"tooltip", Json::array({{{"field", "low"}, {"title", "from"}},
+                                               {{"field", "high"}, {"title", "to"}},
+                                               {{"field", "cases"}}})}};
   return spec;
 }
 
-Json LinePlotSpec(const std::string& title, const std::string& x_label,
-                  const std::string& y_label, const std::vector<PlotPoint>& points) {
+Json LinePlotSpec(const std::string& title, const std::string& x_label, const std::string& y_label,
+                  const std::vector<PlotPoint>& points) {
   Json ok = Json::array(), failed = Json::array();
   double y_min = 0.0;
   bool any = false;
@@ -165,41 +292,48 @@ Json LinePlotSpec(const std::string& title, const std::string& x_label,
     if (p.y && p.outcome == kConverged) {
       ok.push_back({{"x", p.x[0]}, {"y", *p.y}, {"case", p.case_index}});
     } else {
-      failed.push_back({{"x", p.x[0]}, {"y", y_min}, {"outcome", p.outcome},
-                        {"case", p.case_index}});
+      failed.push_back(
+          {{"x", p.x[0]}, {"y", y_min}, {"outcome", p.outcome}, {"case", p.case_index}});
     }
   }
   Json spec = Base(title);
   spec["width"] = 420;
   spec["height"] = 260;
-  const Json x = {{"field", "x"}, {"type", "quantitative"}, {"title", x_label},
-                  {"scale", {{"zero", false}}}};
-  const Json y = {{"field", "y"}, {"type", "quantitative"}, {"title", y_label},
-                  {"scale", {{"zero", false}}}};
+  const Json x = {
+      {"field", "x"}, {"type", "quantitative"}, {"title", x_label}, {"scale", {{"zero", false}}}};
+  const Json y = {
+      {"field", "y"}, {"type", "quantitative"}, {"title", y_label}, {"scale", {{"zero", false}}}};
   Json layers = Json::array();
   layers.push_back({{"data", {{"values", ok}}},
                     {"mark", {{"type", "line"}, {"point", true}, {"color", kConstantA}}},
-                    {"encoding", {{"x", x}, {"y", y},
-                                  {"tooltip", Json::array({{{"field", "case"}},
-                                                           {{"field", "x"}, {"title", x_label}},
-                                                           {{"field", "y"}, {"title", y_label}}})}}}});
+                    {"encoding",
+                     {{"x", x},
+                      {"y", y},
+                      {"tooltip", Json::array({{{"field", "case"}},
+                                               {{"field", "x"}, {"title", x_label}},
+                                               {{"field", "y"}, {"title", y_label}}})}}}});
   if (!failed.empty()) {
     std::vector<std::string> outcomes = Outcomes(points);
     layers.push_back(
         {{"data", {{"values", failed}}},
          {"mark", {{"type", "point"}, {"shape", "cross"}, {"size", 120}, {"filled", true}}},
-         {"encoding", {{"x", x}, {"y", y},
-                       {"color", {{"field", "outcome"}, {"type", "nominal"},
-                                  {"title", "failed (on the lower edge)"},
-                                  {"scale", OutcomeScale(outcomes)}}},
-                       {"tooltip", Json::array({{{"field", "case"}}, {{"field", "outcome"}},
-                                                {{"field", "x"}, {"title", x_label}}})}}}});
+         {"encoding",
+          {{"x", x},
+           {"y", y},
+           {"color",
+            {{"field", "outcome"},
+             {"type", "nominal"},
+             {"title", "failed (on the lower edge)"},
+             {"scale", OutcomeScale(outcomes)}}},
+           {"tooltip", Json::array({{{"field", "case"}},
+                                    {{"field", "outcome"}},
+                                    {{"field", "x"}, {"title", x_label}}})}}}});
   }
   spec["layer"] = layers;
   return spec;
 }
 
-Json CarpetSpec(const std::string& title, const GridData& g) {
+Json CarpetSpec(const std::string& title, const GridData& g, const CarpetConstraints& constraints) {
   const size_t na = g.a.size(), nb = g.b.size();
   // The cheater abscissa: a moves a node right by up to 1, b by up to K; K
   // below 1 keeps the two families at distinct slants.
@@ -233,11 +367,15 @@ Json CarpetSpec(const std::string& title, const GridData& g) {
       if (!first) first = p;
       last = p;
     }
+    // Lines of constant a are labelled right of their last node; lines of
+    // constant b below their first, the first of them with its variable's
+    // name and the others with their value alone (they sit close together).
     const std::optional<Json>& at = along_b ? last : first;
     if (at) {
       Json label = *at;
-      label["text"] = LevelLabel(along_b ? g.a_label : g.b_label,
-                                 along_b ? g.a[fixed] : g.b[fixed]);
+      label["text"] = along_b || fixed == 0 ? LevelLabel(along_b ? g.a_label : g.b_label,
+                                                         along_b ? g.a[fixed] : g.b[fixed])
+                                            : Number(g.b[fixed]);
       (along_b ? end_labels : start_labels).push_back(label);
     }
   };
@@ -246,45 +384,115 @@ Json CarpetSpec(const std::string& title, const GridData& g) {
   for (size_t i = 0; i < na; ++i) {
     for (size_t j = 0; j < nb; ++j) {
       if (!g.m[i][j]) continue;
-      nodes.push_back({{"x", abscissa(i, j)}, {"y", *g.m[i][j]}, {"a", g.a[i]}, {"b", g.b[j]},
+      nodes.push_back({{"x", abscissa(i, j)},
+                       {"y", *g.m[i][j]},
+                       {"a", g.a[i]},
+                       {"b", g.b[j]},
                        {"value", CellLabel(*g.m[i][j])}});
     }
   }
   Json spec = Base(title);
   spec["width"] = 640;
   spec["height"] = 380;
-  const Json x = {{"field", "x"}, {"type", "quantitative"},
-                  {"title", "carpet abscissa, no scale: read values along the labelled lines"},
-                  {"axis", {{"labels", false}, {"ticks", false}, {"grid", false},
-                            {"domain", true}}},
-                  // Room for the labels: about 185 px left of the carpet, 115 px right.
-                  {"scale", {{"domain", Json::array({-0.9, 1.0 + kShear + 0.55})}}}};
-  const Json y = {{"field", "y"}, {"type", "quantitative"}, {"title", g.metric_label},
+  const Json x = {
+      {"field", "x"},
+      {"type", "quantitative"},
+      {"title", "carpet abscissa, no scale: read values along the labelled lines"},
+      {"axis", {{"labels", false}, {"ticks", false}, {"grid", false}, {"domain", true}}},
+      // Room for the labels: the constant-b ones above-left of their top
+      // node, the constant-a ones right of their last.
+      {"scale", {{"domain", Json::array({-0.3, 1.0 + kShear + 0.55})}}}};
+  const Json y = {{"field", "y"},
+                  {"type", "quantitative"},
+                  {"title", g.metric_label},
                   {"scale", {{"zero", false}, {"nice", true}}}};
   const Json family_colour = {
-      {"field", "family"}, {"type", "nominal"}, {"legend", nullptr},
-      {"scale", {{"domain", Json::array({"a", "b"})},
-                 {"range", Json::array({kConstantA, kConstantB})}}}};
+      {"field", "family"},
+      {"type", "nominal"},
+      {"legend", nullptr},
+      {"scale",
+       {{"domain", Json::array({"a", "b"})}, {"range", Json::array({kConstantA, kConstantB})}}}};
   Json layers = Json::array();
-  layers.push_back({{"data", {{"values", lines}}},
-                    {"mark", {{"type", "line"}, {"strokeWidth", 2}}},
-                    {"encoding", {{"x", x}, {"y", y}, {"detail", {{"field", "line"}}},
-                                  {"color", family_colour}}}});
+  layers.push_back(
+      {{"data", {{"values", lines}}},
+       {"mark", {{"type", "line"}, {"strokeWidth", 2}}},
+       {"encoding",
+        {{"x", x}, {"y", y}, {"detail", {{"field", "line"}}}, {"color", family_colour}}}});
   layers.push_back(
       {{"data", {{"values", nodes}}},
        {"mark", {{"type", "point"}, {"filled", true}, {"size", 30}, {"color", "#222"}}},
-       {"encoding", {{"x", x}, {"y", y},
-                     {"tooltip", Json::array({{{"field", "a"}, {"title", g.a_label}},
-                                              {{"field", "b"}, {"title", g.b_label}},
-                                              {{"field", "value"}, {"title", g.metric_label}}})}}}});
-  for (const auto& [labels, align, dx] :
-       {std::tuple<const Json&, const char*, int>{end_labels, "left", 7},
-        std::tuple<const Json&, const char*, int>{start_labels, "right", -7}}) {
-    layers.push_back({{"data", {{"values", labels}}},
-                      {"mark", {{"type", "text"}, {"align", align}, {"dx", dx}, {"fontSize", 11},
-                                {"fontWeight", "bold"}}},
-                      {"encoding", {{"x", x}, {"y", y}, {"text", {{"field", "text"}}},
-                                    {"color", family_colour}}}});
+       {"encoding",
+        {{"x", x},
+         {"y", y},
+         {"tooltip", Json::array({{{"field", "a"}, {"title", g.a_label}},
+                                  {{"field", "b"}, {"title", g.b_label}},
+                                  {{"field", "value"}, {"title", g.metric_label}}})}}}});
+  for (const auto& [labels, align, dx, dy] :
+       {std::tuple<const Json&, const char*, int, int>{end_labels, "left", 7, 0},
+        std::tuple<const Json&, const char*, int, int>{start_labels, "center", 0, 16}}) {
+    layers.push_back(
+        {{"data", {{"values", labels}}},
+         {"mark",
+          {{"type", "text"},
+           {"align", align},
+           {"dx", dx},
+           {"dy", dy},
+           {"fontSize", 11},
+           {"fontWeight", "bold"}}},
+         {"encoding",
+          {{"x", x}, {"y", y}, {"text", {{"field", "text"}}}, {"color", family_colour}}}});
+  }
+  if (!constraints.texts.empty()) {
+    const auto [shade, contours] = CarpetFeasibility(g, constraints, abscissa);
+    // The shading goes under the lines, the contours over them.
+    Json shading = {{"data", {{"values", shade}}},
+                    {"mark", {{"type", "area"}, {"color", "#2ca02c"}, {"opacity", 0.22}}},
+                    {"encoding",
+                     {{"x", x},
+                      {"y", {{"field", "lo"}, {"type", "quantitative"}, {"title", g.metric_label}}},
+                      {"y2", {{"field", "hi"}}},
+                      {"detail", {{"field", "cell"}}}}}};
+    if (!shade.empty()) layers.insert(layers.begin(), shading);
+    if (!contours.empty()) {
+      layers.push_back(
+          {{"data", {{"values", contours}}},
+           {"mark",
+            {{"type", "rule"},
+             {"strokeDash", Json::array({6, 3})},
+             {"strokeWidth", 2.5},
+             {"color", "#111"}}},
+           {"encoding",
+            {{"x", x},
+             {"y", {{"field", "y"}, {"type", "quantitative"}, {"title", g.metric_label}}},
+             {"x2", {{"field", "x2"}}},
+             {"y2", {{"field", "y2"}}},
+             {"tooltip", {{"field", "constraint"}}}}}});
+      // Each contour named at its highest point.
+      std::map<std::string, Json> tops;
+      for (const Json& c : contours) {
+        const std::string name = c["constraint"].get<std::string>();
+        const bool second = c["y2"].get<double>() > c["y"].get<double>();
+        Json top = {{"x", second ? c["x2"] : c["x"]},
+                    {"y", second ? c["y2"] : c["y"]},
+                    {"text", name + " (met where shaded)"}};
+        if (!tops.count(name) || top["y"].get<double>() > tops[name]["y"].get<double>())
+          tops[name] = top;
+      }
+      Json names = Json::array();
+      for (auto& [name, top] : tops) names.push_back(top);
+      layers.push_back({{"data", {{"values", names}}},
+                        {"mark",
+                         {{"type", "text"},
+                          {"align", "left"},
+                          {"dx", 6},
+                          {"dy", -4},
+                          {"fontSize", 11},
+                          {"color", "#111"}}},
+                        {"encoding",
+                         {{"x", x},
+                          {"y", {{"field", "y"}, {"type", "quantitative"}}},
+                          {"text", {{"field", "text"}}}}}});
+    }
   }
   spec["layer"] = layers;
   return spec;
@@ -321,25 +529,38 @@ Json HeatMapSpec(const std::string& title, const GridData& g) {
   spec["width"] = std::min<int>(560, 70 * static_cast<int>(g.a.size()) + 40);
   spec["height"] = std::min<int>(400, 34 * static_cast<int>(g.b.size()) + 20);
   spec["data"] = {{"values", values}};
-  const Json x = {{"field", "a"}, {"type", "ordinal"}, {"title", g.a_label},
-                  {"sort", {{"field", "ai"}}}, {"axis", {{"labelAngle", 0}}}};
-  const Json y = {{"field", "b"}, {"type", "ordinal"}, {"title", g.b_label},
+  const Json x = {{"field", "a"},
+                  {"type", "ordinal"},
+                  {"title", g.a_label},
+                  {"sort", {{"field", "ai"}}},
+                  {"axis", {{"labelAngle", 0}}}};
+  const Json y = {{"field", "b"},
+                  {"type", "ordinal"},
+                  {"title", g.b_label},
                   {"sort", {{"field", "bj"}, {"order", "descending"}}}};
   Json layers = Json::array();
   layers.push_back(
       {{"mark", {{"type", "rect"}}},
-       {"encoding", {{"x", x}, {"y", y},
-                     {"color", {{"field", "m"}, {"type", "quantitative"}, {"title", g.metric_label},
-                                {"scale", {{"scheme", "viridis"}}}}},
-                     {"tooltip", Json::array({{{"field", "a"}, {"title", g.a_label}},
-                                              {{"field", "b"}, {"title", g.b_label}},
-                                              {{"field", "label"}, {"title", g.metric_label}}})}}}});
+       {"encoding",
+        {{"x", x},
+         {"y", y},
+         {"color",
+          {{"field", "m"},
+           {"type", "quantitative"},
+           {"title", g.metric_label},
+           {"scale", {{"scheme", "viridis"}}}}},
+         {"tooltip", Json::array({{{"field", "a"}, {"title", g.a_label}},
+                                  {{"field", "b"}, {"title", g.b_label}},
+                                  {{"field", "label"}, {"title", g.metric_label}}})}}}});
   if (small) {
     layers.push_back(
         {{"mark", {{"type", "text"}, {"fontSize", 10}}},
-         {"encoding", {{"x", x}, {"y", y}, {"text", {{"field", "label"}}},
-                       {"color", {{"condition", {{"test", "datum.dark"}, {"value", "white"}}},
-                                  {"value", "black"}}}}}});
+         {"encoding",
+          {{"x", x},
+           {"y", y},
+           {"text", {{"field", "label"}}},
+           {"color",
+            {{"condition", {{"test", "datum.dark"}, {"value", "white"}}}, {"value", "black"}}}}}});
   }
   spec["layer"] = layers;
   return spec;
@@ -351,7 +572,10 @@ Json GridFailureMapSpec(const std::string& title, const GridData& g) {
   for (size_t i = 0; i < g.a.size(); ++i) {
     for (size_t j = 0; j < g.b.size(); ++j) {
       outcomes.insert(g.outcome[i][j]);
-      values.push_back({{"a", Number(g.a[i])}, {"b", Number(g.b[j])}, {"ai", i}, {"bj", j},
+      values.push_back({{"a", Number(g.a[i])},
+                        {"b", Number(g.b[j])},
+                        {"ai", i},
+                        {"bj", j},
                         {"outcome", g.outcome[i][j]}});
     }
   }
@@ -360,16 +584,25 @@ Json GridFailureMapSpec(const std::string& title, const GridData& g) {
   spec["height"] = std::min<int>(400, 26 * static_cast<int>(g.b.size()) + 20);
   spec["data"] = {{"values", values}};
   spec["mark"] = {{"type", "rect"}, {"stroke", "white"}, {"strokeWidth", 1}};
-  spec["encoding"] = {
-      {"x", {{"field", "a"}, {"type", "ordinal"}, {"title", g.a_label},
-             {"sort", {{"field", "ai"}}}, {"axis", {{"labelAngle", 0}}}}},
-      {"y", {{"field", "b"}, {"type", "ordinal"}, {"title", g.b_label},
-             {"sort", {{"field", "bj"}, {"order", "descending"}}}}},
-      {"color", {{"field", "outcome"}, {"type", "nominal"}, {"title", "outcome"},
-                 {"scale", OutcomeScale({outcomes.begin(), outcomes.end()})}}},
-      {"tooltip", Json::array({{{"field", "a"}, {"title", g.a_label}},
-                               {{"field", "b"}, {"title", g.b_label}},
-                               {{"field", "outcome"}}})}};
+  spec["encoding"] = {{"x",
+                       {{"field", "a"},
+                        {"type", "ordinal"},
+                        {"title", g.a_label},
+                        {"sort", {{"field", "ai"}}},
+                        {"axis", {{"labelAngle", 0}}}}},
+                      {"y",
+                       {{"field", "b"},
+                        {"type", "ordinal"},
+                        {"title", g.b_label},
+                        {"sort", {{"field", "bj"}, {"order", "descending"}}}}},
+                      {"color",
+                       {{"field", "outcome"},
+                        {"type", "nominal"},
+                        {"title", "outcome"},
+                        {"scale", OutcomeScale({outcomes.begin(), outcomes.end()})}}},
+                      {"tooltip", Json::array({{{"field", "a"}, {"title", g.a_label}},
+                                               {{"field", "b"}, {"title", g.b_label}},
+                                               {{"field", "outcome"}}})}};
   return spec;
 }
 
@@ -392,13 +625,426 @@ Json PointFailureMapSpec(const std::string& title, const std::vector<std::string
   } else {
     y["axis"] = nullptr;
   }
-  spec["encoding"] = {
-      {"x", {{"field", "x"}, {"type", "quantitative"}, {"title", labels[0]},
+  spec["encoding"] = {{"x",
+                       {{"field", "x"},
+                        {"type", "quantitative"},
+                        {"title", labels[0]},
+                        {"scale", {{"zero", false}}}}},
+                      {"y", y},
+                      {"color",
+                       {{"field", "outcome"},
+                        {"type", "nominal"},
+                        {"title", "outcome"},
+                        {"scale", OutcomeScale(Outcomes(points))}}},
+                      {"tooltip", Json::array({{{"field", "case"}}, {{"field", "outcome"}}})}};
+  return spec;
+}
+
+Json MainEffectsSpec(const std::string& title, const std::string& metric_label,
+                     const std::vector<EffectPoint>& effects) {
+  Json values = Json::array();
+  std::vector<std::string> order;
+  for (const EffectPoint& e : effects) {
+    if (std::find(order.begin(), order.end(), e.variable) == order.end())
+      order.push_back(e.variable);
+    Json row = {{"variable", e.variable},
+                {"level", e.level},
+                {"n", e.converged},
+                {"cases", e.cases},
+                {"count", std::to_string(e.converged) +
+                              (e.converged == e.cases ? "" : "/" + std::to_string(e.cases))}};
+    if (e.converged > 0) {
+      row["mean"] = e.mean;
+      row["min"] = e.min;
+      row["max"] = e.max;
+    }
+    values.push_back(row);
+  }
+  const Json x = {{"field", "level"},
+                  {"type", "quantitative"},
+                  {"title", nullptr},
+                  {"scale", {{"zero", false}, {"padding", 12}}},
+                  {"axis", {{"tickCount", 5}}}};
+  const Json y = {{"field", "mean"},
+                  {"type", "quantitative"},
+                  {"title", metric_label},
+                  {"scale", {{"zero", false}}},
+                  {"axis", {{"format", "~s"}}}};
+  Json spec = Base(title);
+  spec["data"] = {{"values", values}};
+  spec["facet"] = {{"column",
+                    {{"field", "variable"},
+                     {"type", "nominal"},
+                     {"title", nullptr},
+                     {"sort", order},
+                     {"header", {{"labelFontSize", 11}}}}}};
+  spec["resolve"] = {{"scale", {{"x", "independent"}}}};
+  spec["spec"] = {
+      {"width", 170},
+      {"height", 170},
+      {"layer",
+       Json::array({{{"mark", {{"type", "rule"}, {"color", "#9fb3c8"}, {"strokeWidth", 2}}},
+                     {"encoding",
+                      {{"x", x},
+                       {"y", {{"field", "min"}, {"type", "quantitative"}, {"title", metric_label}}},
+                       {"y2", {{"field", "max"}}}}}},
+                    {{"mark", {{"type", "line"}, {"color", kConstantA}, {"point", true}}},
+                     {"encoding",
+                      {{"x", x},
+                       {"y", y},
+                       {"tooltip", Json::array({{{"field", "level"}},
+                                                {{"field", "mean"}, {"format", ",.6~g"}},
+                                                {{"field", "min"}, {"format", ",.6~g"}},
+                                                {{"field", "max"}, {"format", ",.6~g"}},
+                                                {{"field", "n"}, {"title", "converged"}},
+                                                {{"field", "cases"}}})}}}},
+                    {{"mark", {{"type", "text"}, {"dy", -8}, {"fontSize", 9}, {"color", "#555"}}},
+                     {"encoding",
+                      {{"x", x},
+                       {"y", {{"field", "max"}, {"type", "quantitative"}}},
+                       {"text", {{"field", "count"}}}}}}})}};
+  return spec;
+}
+
+Json InteractionMatrixSpec(const std::string& title, const std::string& metric_label,
+                           const std::vector<InteractionPanel>& panels) {
+  std::map<size_t, Json> rows;
+  for (const InteractionPanel& p : panels) {
+    Json values = Json::array();
+    for (size_t i = 0; i < p.a.size(); ++i) {
+      for (size_t j = 0; j < p.b.size(); ++j) {
+        if (!p.mean[i][j]) continue;
+        values.push_back({{"a", p.a[i]}, {"b", Number(p.b[j])}, {"bj", j}, {"m", *p.mean[i][j]}});
+      }
+    }
+    std::string heading = p.a_label + " x " + p.b_label;
+    std::string share =
+        "interaction share " + (p.share ? Number(100.0 * *p.share) + " %" : std::string("n/a"));
+    rows[p.row].push_back(
+        {{"title", {{"text", heading}, {"subtitle", share}, {"fontSize", 11}, {"anchor", "start"}}},
+         {"width", 170},
+         {"height", 130},
+         {"data", {{"values", values}}},
+         {"mark", {{"type", "line"}, {"point", true}}},
+         {"encoding",
+          {{"x",
+            {{"field", "a"},
+             {"type", "quantitative"},
+             {"title", p.a_label},
              {"scale", {{"zero", false}}}}},
+           {"y",
+            {{"field", "m"},
+             {"type", "quantitative"},
+             {"title", metric_label},
+             {"scale", {{"zero", false}}},
+             {"axis", {{"format", "~s"}}}}},
+           {"color",
+            {{"field", "b"},
+             {"type", "ordinal"},
+             {"title", p.b_label},
+             {"sort", {{"field", "bj"}}},
+             {"scale", {{"scheme", "viridis"}}}}},
+           {"tooltip",
+            Json::array({{{"field", "a"}, {"title", p.a_label}},
+                         {{"field", "b"}, {"title", p.b_label}},
+                         {{"field", "m"}, {"title", metric_label}, {"format", ",.6~g"}}})}}}});
+  }
+  Json vconcat = Json::array();
+  for (auto& [row, panels_of_row] : rows)
+    vconcat.push_back(
+        {{"hconcat", panels_of_row}, {"resolve", {{"scale", {{"color", "independent"}}}}}});
+  Json spec = Base(title);
+  spec["vconcat"] = vconcat;
+  spec["resolve"] = {{"scale", {{"color", "independent"}}}, {"legend", {{"color", "independent"}}}};
+  return spec;
+}
+
+namespace {
+
+// The facet rows and columns of a slice over c and d (none where the label is empty).
+Json Facets(const FacetLabels& l) {
+  Json facet = Json::object();
+  const Json header = {{"labelFontSize", 10}, {"titleFontSize", 11}, {"format", ".4~g"}};
+  if (!l.c.empty())
+    facet["row"] = {{"field", "c"}, {"type", "ordinal"}, {"title", l.c}, {"header", header}};
+  if (!l.d.empty())
+    facet["column"] = {{"field", "d"}, {"type", "ordinal"}, {"title", l.d}, {"header", header}};
+  return facet;
+}
+
+Json FacetRow(const FacetPoint& p) {
+  Json row = {{"a", p.a}, {"b", p.b}, {"outcome", p.outcome}};
+  if (std::isfinite(p.c)) row["c"] = p.c;
+  if (std::isfinite(p.d)) row["d"] = p.d;
+  if (p.m) row["m"] = *p.m;
+  if (!p.feasibility.empty()) row["group"] = p.feasibility;
+  return row;
+}
+
+}  // namespace
+
+Json FamilyOfCurvesSpec(const std::string& title, const FacetLabels& labels,
+                        const std::vector<FacetPoint>& points) {
+  Json values = Json::array();
+  bool groups = false;
+  for (const FacetPoint& p : points) {
+    if (!p.m) continue;
+    values.push_back(FacetRow(p));
+    groups = groups || !p.feasibility.empty();
+  }
+  const Json x = {{"field", "a"},
+                  {"type", "quantitative"},
+                  {"title", labels.a},
+                  {"scale", {{"zero", false}}},
+                  {"axis", {{"tickCount", 4}}}};
+  const Json y = {{"field", "m"},
+                  {"type", "quantitative"},
+                  {"title", labels.metric},
+                  {"scale", {{"zero", false}}},
+                  {"axis", {{"format", "~s"}}}};
+  const Json colour = {
+      {"field", "b"}, {"type", "ordinal"}, {"title", labels.b}, {"scale", {{"scheme", "viridis"}}}};
+  Json layers = Json::array();
+  layers.push_back({{"mark", {{"type", "line"}, {"strokeWidth", 1.5}}},
+                    {"encoding", {{"x", x}, {"y", y}, {"color", colour}}}});
+  Json point_encoding = {
+      {"x", x},
       {"y", y},
-      {"color", {{"field", "outcome"}, {"type", "nominal"}, {"title", "outcome"},
-                 {"scale", OutcomeScale(Outcomes(points))}}},
-      {"tooltip", Json::array({{{"field", "case"}}, {{"field", "outcome"}}})}};
+      {"color", colour},
+      {"tooltip", Json::array({{{"field", "a"}, {"title", labels.a}},
+                               {{"field", "b"}, {"title", labels.b}},
+                               {{"field", "m"}, {"title", labels.metric}, {"format", ",.6~g"}}})}};
+  if (groups) {
+    // Feasible designs filled, infeasible ones hollow.
+    point_encoding["fillOpacity"] = {
+        {"field", "group"},
+        {"type", "nominal"},
+        {"title", "constraints"},
+        {"scale",
+         {{"domain", Json::array({"feasible", "infeasible"})}, {"range", Json::array({1, 0})}}}};
+  }
+  layers.push_back(
+      {{"mark", {{"type", "point"}, {"filled", false}, {"size", 28}, {"fill", "#2ca02c"}}},
+       {"encoding", point_encoding}});
+  Json spec = Base(title);
+  spec["data"] = {{"values", values}};
+  spec["facet"] = Facets(labels);
+  spec["spec"] = {{"width", 140}, {"height", 105}, {"layer", layers}};
+  return spec;
+}
+
+Json FacetFailureMapSpec(const std::string& title, const FacetLabels& labels,
+                         const std::vector<FacetPoint>& points) {
+  Json values = Json::array();
+  std::set<std::string> outcomes;
+  for (const FacetPoint& p : points) {
+    values.push_back(FacetRow(p));
+    outcomes.insert(p.outcome);
+  }
+  Json spec = Base(title);
+  spec["data"] = {{"values", values}};
+  spec["facet"] = Facets(labels);
+  spec["spec"] = {{"width", {{"step", 14}}},
+                  {"height", {{"step", 14}}},
+                  {"mark", {{"type", "rect"}, {"stroke", "white"}, {"strokeWidth", 1}}},
+                  {"encoding",
+                   {{"x",
+                     {{"field", "a"},
+                      {"type", "ordinal"},
+                      {"title", labels.a},
+                      {"axis", {{"labelAngle", -45}, {"format", "~g"}}}}},
+                    // The panel's own y title would sit on the facet row's header: the
+                    // figure's title names b.
+                    {"y",
+                     {{"field", "b"},
+                      {"type", "ordinal"},
+                      {"title", nullptr},
+                      {"sort", "descending"},
+                      {"axis", {{"format", "~g"}}}}},
+                    {"color",
+                     {{"field", "outcome"},
+                      {"type", "nominal"},
+                      {"title", "outcome"},
+                      {"scale", OutcomeScale({outcomes.begin(), outcomes.end()})}}},
+                    {"tooltip", Json::array({{{"field", "a"}, {"title", labels.a}},
+                                             {{"field", "b"}, {"title", labels.b}},
+                                             {{"field", "outcome"}}})}}}};
+  return spec;
+}
+
+Json ParallelCoordinatesSpec(const std::string& title, const std::vector<ParallelAxis>& axes,
+                             const std::vector<ParallelLine>& lines) {
+  // Folded here: one row per (design, axis), y in [0, 1] on the axis, a
+  // failed value on the band at -0.1.
+  constexpr double kFailedBand = -0.1;
+  Json values = Json::array();
+  std::set<std::string> groups;
+  for (const ParallelLine& line : lines) {
+    groups.insert(line.group);
+    for (size_t k = 0; k < axes.size() && k < line.values.size(); ++k) {
+      const double v = line.values[k];
+      const double span = axes[k].max - axes[k].min;
+      const double y = !std::isfinite(v) ? kFailedBand : span > 0 ? (v - axes[k].min) / span : 0.5;
+      Json row = {{"c", line.case_index}, {"k", k}, {"y", y}, {"s", line.group}};
+      if (std::isfinite(v)) row["v"] = v;
+      values.push_back(row);
+    }
+  }
+  Json labels = Json::array(), ends = Json::array(), ticks = Json::array();
+  for (size_t k = 0; k < axes.size(); ++k) {
+    labels.push_back(axes[k].label);
+    ticks.push_back(k);
+    ends.push_back({{"k", k}, {"y", 1.0}, {"t", CellLabel(axes[k].max)}, {"dy", -7}});
+    ends.push_back({{"k", k}, {"y", 0.0}, {"t", CellLabel(axes[k].min)}, {"dy", 9}});
+  }
+  Json domain = Json::array(), range = Json::array();
+  const std::map<std::string, std::string> known = {
+      {"feasible", "#2ca02c"}, {"infeasible", "#6b8fb5"}, {"converged", "#1f4e9c"}};
+  size_t failure_colour = 0;
+  for (const std::string& g : groups) {
+    domain.push_back(g);
+    auto it = known.find(g);
+    range.push_back(it != known.end() ? it->second
+                                      : kFailureColours[failure_colour++ % kFailureColours.size()]);
+  }
+  domain.push_back("not selected");
+  range.push_back("#e3e3e3");
+  // The brush's extent on the axis index (k) and the height (y); a row is
+  // covered when its axis lies inside the extent, and a design is selected
+  // when every covered row of it lies inside the brush.
+  const std::string brushed = "isValid(brush) && isValid(brush.k) && isValid(brush.y)";
+  const std::string covered =
+      brushed +
+      " && datum.k >= min(brush.k[0], brush.k[1]) && datum.k <= max(brush.k[0], brush.k[1])";
+  const std::string inside =
+      "datum.y >= min(brush.y[0], brush.y[1]) && datum.y <= max(brush.y[0], brush.y[1])";
+  const Json x = {{"field", "k"},
+                  {"type", "quantitative"},
+                  {"title", nullptr},
+                  {"scale",
+                   {{"domain", Json::array({-0.15, static_cast<double>(axes.size()) - 0.85})},
+                    {"nice", false},
+                    {"zero", false}}},
+                  {"axis",
+                   {{"values", ticks},
+                    {"labelExpr", "(" + labels.dump() + ")[datum.value]"},
+                    {"labelAngle", 0},
+                    {"labelLimit", 120},
+                    {"grid", true},
+                    {"gridColor", "#555"},
+                    {"orient", "top"},
+                    {"domain", false},
+                    {"labelFontSize", 10},
+                    {"labelBaseline", "bottom"}}}};
+  const Json y = {{"field", "y"},
+                  {"type", "quantitative"},
+                  {"axis", nullptr},
+                  {"scale", {{"domain", Json::array({-0.16, 1.05})}, {"nice", false}}}};
+  Json layers = Json::array();
+  layers.push_back(
+      {{"transform",
+        Json::array(
+            {{{"calculate", "(" + covered + ") ? 1 : 0"}, {"as", "covered"}},
+             {{"calculate", "datum.covered && !(" + inside + ") ? 1 : 0"}, {"as", "outside"}},
+             {{"joinaggregate",
+               Json::array({{{"op", "sum"}, {"field", "covered"}, {"as", "n_covered"}},
+                            {{"op", "sum"}, {"field", "outside"}, {"as", "n_outside"}}})},
+              {"groupby", Json::array({"c"})}},
+             {{"calculate", "!(" + brushed +
+                                ") || (datum.n_covered > 0 && datum.n_outside == 0)"
+                                " ? datum.s : 'not selected'"},
+              {"as", "shown"}},
+             {{"calculate", "datum.shown == 'not selected' ? 0 : 1"}, {"as", "front"}}})},
+       {"mark", {{"type", "line"}, {"strokeWidth", 1}, {"opacity", 0.55}}},
+       {"encoding",
+        {{"x", x},
+         {"y", y},
+         {"detail", {{"field", "c"}}},
+         {"order", {{"field", "k"}}},
+         {"color",
+          {{"field", "shown"},
+           {"type", "nominal"},
+           {"title", "design"},
+           {"scale", {{"domain", domain}, {"range", range}}}}},
+         {"tooltip", Json::array({{{"field", "c"}, {"title", "case"}},
+                                  {{"field", "s"}, {"title", "design"}}})}}}});
+  layers.push_back(
+      {{"params", Json::array({{{"name", "brush"},
+                                {"select",
+                                 {{"type", "interval"},
+                                  {"encodings", Json::array({"x", "y"})},
+                                  {"clear", "dblclick"}}}}})},
+       {"mark", {{"type", "tick"}, {"orient", "horizontal"}, {"size", 8}, {"opacity", 0.0}}},
+       {"encoding", {{"x", x}, {"y", y}}}});
+  layers.push_back(
+      {{"data", {{"values", ends}}},
+       {"mark", {{"type", "text"}, {"fontSize", 9}, {"color", "#333"}}},
+       {"encoding",
+        {{"x", x},
+         {"y", y},
+         {"text", {{"field", "t"}}},
+         {"yOffset", {{"field", "dy"}, {"type", "quantitative"}, {"scale", nullptr}}}}}});
+  layers.push_back({{"data", {{"values", Json::array({{{"k", 0}, {"y", kFailedBand}}})}}},
+                    {"mark",
+                     {{"type", "text"},
+                      {"align", "right"},
+                      {"dx", -10},
+                      {"fontSize", 9},
+                      {"color", "#d62728"},
+                      {"text", "failed"}}},
+                    {"encoding", {{"x", x}, {"y", y}}}});
+  Json spec = Base(title);
+  spec["width"] = std::max<int>(520, 110 * static_cast<int>(axes.size()));
+  spec["height"] = 300;
+  spec["data"] = {{"values", values}};
+  spec["layer"] = layers;
+  return spec;
+}
+
+Json ParetoSpec(const std::string& title, const std::string& x_label, const std::string& y_label,
+                const std::vector<ParetoPoint>& points, const std::vector<ParetoPoint>& front) {
+  Json all = Json::array(), best = Json::array();
+  for (const ParetoPoint& p : points)
+    all.push_back({{"x", p.x}, {"y", p.y}, {"case", p.case_index}, {"group", p.group}});
+  for (size_t k = 0; k < front.size(); ++k)
+    best.push_back(
+        {{"x", front[k].x}, {"y", front[k].y}, {"case", front[k].case_index}, {"rank", k}});
+  const Json x = {{"field", "x"},
+                  {"type", "quantitative"},
+                  {"title", x_label},
+                  {"scale", {{"zero", false}}},
+                  {"axis", {{"format", "~s"}}}};
+  const Json y = {{"field", "y"},
+                  {"type", "quantitative"},
+                  {"title", y_label},
+                  {"scale", {{"zero", false}}},
+                  {"axis", {{"format", "~s"}}}};
+  Json spec = Base(title);
+  spec["width"] = 460;
+  spec["height"] = 320;
+  spec["layer"] = Json::array(
+      {{{"data", {{"values", all}}},
+        {"mark", {{"type", "point"}, {"filled", true}, {"size", 14}, {"opacity", 0.55}}},
+        {"encoding",
+         {{"x", x},
+          {"y", y},
+          {"color", FeasibilityColour()},
+          {"tooltip", Json::array({{{"field", "case"}},
+                                   {{"field", "x"}, {"title", x_label}},
+                                   {{"field", "y"}, {"title", y_label}}})}}}},
+       {{"data", {{"values", best}}},
+        {"mark",
+         {{"type", "line"},
+          {"color", "#d62728"},
+          {"strokeWidth", 2},
+          {"point", {{"color", "#d62728"}, {"size", 40}}}}},
+        {"encoding",
+         {{"x", x},
+          {"y", y},
+          {"order", {{"field", "rank"}}},
+          {"tooltip", Json::array({{{"field", "case"}},
+                                   {{"field", "x"}, {"title", x_label}},
+                                   {{"field", "y"}, {"title", y_label}}})}}}}});
   return spec;
 }
 
@@ -408,7 +1054,9 @@ Json TornadoSpec(const std::string& title, const std::string& x_label, std::vect
   });
   Json values = Json::array();
   for (size_t k = 0; k < bars.size(); ++k) {
-    values.push_back({{"variable", bars[k].label}, {"value", bars[k].value}, {"rank", k},
+    values.push_back({{"variable", bars[k].label},
+                      {"value", bars[k].value},
+                      {"rank", k},
                       {"sign", bars[k].value >= 0 ? "increases" : "decreases"},
                       {"text", Number(bars[k].value)}});
   }
@@ -416,7 +1064,9 @@ Json TornadoSpec(const std::string& title, const std::string& x_label, std::vect
   spec["width"] = 420;
   spec["height"] = {{"step", 30}};
   spec["data"] = {{"values", values}};
-  const Json y = {{"field", "variable"}, {"type", "nominal"}, {"title", nullptr},
+  const Json y = {{"field", "variable"},
+                  {"type", "nominal"},
+                  {"title", nullptr},
                   {"sort", {{"field", "rank"}}}};
   // Room beyond the longest bars for their values.
   double lo = 0.0, hi = 0.0;
@@ -425,17 +1075,25 @@ Json TornadoSpec(const std::string& title, const std::string& x_label, std::vect
     hi = std::max(hi, b.value);
   }
   const double pad = 0.25 * std::max(hi - lo, 1e-12);
-  const Json x = {{"field", "value"}, {"type", "quantitative"}, {"title", x_label},
-                  {"scale", {{"domain", Json::array({lo < 0 ? lo - pad : 0.0,
-                                                      hi > 0 ? hi + pad : 0.0})}}}};
+  const Json x = {
+      {"field", "value"},
+      {"type", "quantitative"},
+      {"title", x_label},
+      {"scale", {{"domain", Json::array({lo < 0 ? lo - pad : 0.0, hi > 0 ? hi + pad : 0.0})}}}};
   spec["layer"] = Json::array(
       {{{"mark", {{"type", "bar"}}},
         {"encoding",
-         {{"y", y}, {"x", x},
-          {"color", {{"field", "sign"}, {"type", "nominal"}, {"title", "the metric"},
-                     {"scale", {{"domain", Json::array({"increases", "decreases"})},
-                                {"range", Json::array({kConstantB, kConstantA})}}}}},
-          {"tooltip", Json::array({{{"field", "variable"}}, {{"field", "text"}, {"title", x_label}}})}}}},
+         {{"y", y},
+          {"x", x},
+          {"color",
+           {{"field", "sign"},
+            {"type", "nominal"},
+            {"title", "the metric"},
+            {"scale",
+             {{"domain", Json::array({"increases", "decreases"})},
+              {"range", Json::array({kConstantB, kConstantA})}}}}},
+          {"tooltip",
+           Json::array({{{"field", "variable"}}, {{"field", "text"}, {"title", x_label}}})}}}},
        {{"mark", {{"type", "rule"}, {"color", "#333"}}},
         {"data", {{"values", Json::array({{{"zero", 0}}})}}},
         {"encoding", {{"x", {{"field", "zero"}, {"type", "quantitative"}}}}}},
@@ -452,7 +1110,8 @@ Json TornadoSpec(const std::string& title, const std::string& x_label, std::vect
 Json ScatterMatrixSpec(const std::vector<std::string>& variables,
                        const std::vector<std::string>& metrics,
                        const std::vector<std::string>& labels,
-                       const std::vector<std::vector<double>>& rows) {
+                       const std::vector<std::vector<double>>& rows,
+                       const std::vector<std::string>& groups) {
   // Field names are positional (v0.., m0..): study names may hold dots and
   // brackets, which Vega-Lite reads as paths.
   Json values = Json::array();
@@ -463,23 +1122,34 @@ Json ScatterMatrixSpec(const std::vector<std::string>& variables,
       const std::string field = k < nv ? "v" + std::to_string(k) : "m" + std::to_string(k - nv);
       if (std::isfinite(r[k])) row[field] = r[k];
     }
+    if (!groups.empty()) row["group"] = groups[values.size()];
     values.push_back(row);
   }
   Json row_panels = Json::array();
   for (size_t i = 0; i < metrics.size(); ++i) {
     Json panels = Json::array();
     for (size_t k = 0; k < nv; ++k) {
-      panels.push_back(
-          {{"width", 150},
-           {"height", 120},
-           {"mark", {{"type", "point"}, {"size", 10}, {"filled", true}, {"opacity", 0.6},
-                     {"color", kConstantA}}},
-           {"encoding",
-            {{"x", {{"field", "v" + std::to_string(k)}, {"type", "quantitative"},
-                    {"title", labels[k]}, {"scale", {{"zero", false}}}}},
-             {"y", {{"field", "m" + std::to_string(i)}, {"type", "quantitative"},
-                    {"title", k == 0 ? labels[nv + i] : ""}, {"scale", {{"zero", false}}},
-                    {"axis", {{"format", "~s"}}}}}}}});
+      Json encoding = {{"x",
+                        {{"field", "v" + std::to_string(k)},
+                         {"type", "quantitative"},
+                         {"title", labels[k]},
+                         {"scale", {{"zero", false}}}}},
+                       {"y",
+                        {{"field", "m" + std::to_string(i)},
+                         {"type", "quantitative"},
+                         {"title", k == 0 ? labels[nv + i] : ""},
+                         {"scale", {{"zero", false}}},
+                         {"axis", {{"format", "~s"}}}}}};
+      if (!groups.empty()) encoding["color"] = FeasibilityColour();
+      panels.push_back({{"width", 150},
+                        {"height", 120},
+                        {"mark",
+                         {{"type", "point"},
+                          {"size", 10},
+                          {"filled", true},
+                          {"opacity", 0.6},
+                          {"color", kConstantA}}},
+                        {"encoding", encoding}});
     }
     row_panels.push_back({{"hconcat", panels}});
   }
@@ -494,8 +1164,8 @@ Json MeasuresSpec(const std::string& title, const std::string& x_label,
   Json data = Json::array();
   bool intervals = false;
   for (const MeasureValue& v : values) {
-    Json d = {{"metric", v.metric}, {"variable", v.variable}, {"measure", v.measure},
-              {"value", v.value}};
+    Json d = {
+        {"metric", v.metric}, {"variable", v.variable}, {"measure", v.measure}, {"value", v.value}};
     if (v.low && v.high) {
       d["low"] = *v.low;
       d["high"] = *v.high;
@@ -505,25 +1175,32 @@ Json MeasuresSpec(const std::string& title, const std::string& x_label,
   }
   const Json y = {{"field", "variable"}, {"type", "nominal"}, {"title", nullptr}};
   Json layer = Json::array();
-  layer.push_back(
-      {{"mark", {{"type", "bar"}}},
-       {"encoding", {{"y", y}, {"yOffset", {{"field", "measure"}}},
+  layer.push_back({{"mark", {{"type", "bar"}}},
+                   {"encoding",
+                    {{"y", y},
+                     {"yOffset", {{"field", "measure"}}},
                      {"x", {{"field", "value"}, {"type", "quantitative"}, {"title", x_label}}},
                      {"color", {{"field", "measure"}, {"type", "nominal"}, {"title", "measure"}}},
-                     {"tooltip", Json::array({{{"field", "metric"}}, {{"field", "variable"}},
+                     {"tooltip", Json::array({{{"field", "metric"}},
+                                              {{"field", "variable"}},
                                               {{"field", "measure"}},
                                               {{"field", "value"}, {"format", ".3f"}}})}}}});
   if (intervals) {
     layer.push_back({{"mark", {{"type", "rule"}, {"color", "#000"}}},
-                     {"encoding", {{"y", y}, {"yOffset", {{"field", "measure"}}},
-                                   {"x", {{"field", "low"}, {"type", "quantitative"}}},
-                                   {"x2", {{"field", "high"}}}}}});
+                     {"encoding",
+                      {{"y", y},
+                       {"yOffset", {{"field", "measure"}}},
+                       {"x", {{"field", "low"}, {"type", "quantitative"}}},
+                       {"x2", {{"field", "high"}}}}}});
   }
   Json spec = Base(title);
   spec["data"] = {{"values", data}};
-  spec["facet"] = {{"row", {{"field", "metric"}, {"type", "nominal"}, {"title", nullptr},
-                            {"header", {{"labelAngle", 0}, {"labelAlign", "left"},
-                                        {"labelFontWeight", "bold"}}}}}};
+  spec["facet"] = {
+      {"row",
+       {{"field", "metric"},
+        {"type", "nominal"},
+        {"title", nullptr},
+        {"header", {{"labelAngle", 0}, {"labelAlign", "left"}, {"labelFontWeight", "bold"}}}}}};
   spec["spec"] = {{"width", 360}, {"height", {{"step", 12}}}, {"layer", layer}};
   spec["resolve"] = {{"scale", {{"y", "independent"}}}};
   return spec;
@@ -545,8 +1222,11 @@ Json TimeHistorySpec(const std::string& title, const std::vector<std::string>& l
          {"mark", {{"type", "line"}, {"strokeWidth", 1.5}}},
          {"encoding",
           {{"x", {{"field", "t"}, {"type", "quantitative"}, {"title", "time (s)"}}},
-           {"y", {{"field", "q" + std::to_string(k)}, {"type", "quantitative"},
-                  {"title", labels[k]}, {"axis", {{"format", "~s"}}}}},
+           {"y",
+            {{"field", "q" + std::to_string(k)},
+             {"type", "quantitative"},
+             {"title", labels[k]},
+             {"axis", {{"format", "~s"}}}}},
            {"color", {{"field", "phase"}, {"type", "nominal"}, {"title", "phase"}}}}}});
   }
   Json spec = Base(title);
@@ -559,21 +1239,26 @@ Json TimeHistorySpec(const std::string& title, const std::vector<std::string>& l
 Json GroundTrackSpec(const std::string& title, const std::vector<SeriesPoint>& points) {
   Json data = Json::array();
   for (const SeriesPoint& p : points) {
-    data.push_back({{"phase", p.phase}, {"t", p.t_s}, {"lat", p.values.at(0)},
-                    {"lon", p.values.at(1)}});
+    data.push_back(
+        {{"phase", p.phase}, {"t", p.t_s}, {"lat", p.values.at(0)}, {"lon", p.values.at(1)}});
   }
   Json spec = Base(title);
   spec["width"] = 420;
   spec["height"] = 260;
   spec["data"] = {{"values", data}};
   spec["mark"] = {{"type", "line"}, {"strokeWidth", 2}};
-  spec["encoding"] = {
-      {"x", {{"field", "lon"}, {"type", "quantitative"}, {"title", "longitude (deg)"},
-             {"scale", {{"zero", false}}}}},
-      {"y", {{"field", "lat"}, {"type", "quantitative"}, {"title", "geocentric latitude (deg)"},
-             {"scale", {{"zero", false}}}}},
-      {"order", {{"field", "t"}}},
-      {"color", {{"field", "phase"}, {"type", "nominal"}, {"title", "phase"}}}};
+  spec["encoding"] = {{"x",
+                       {{"field", "lon"},
+                        {"type", "quantitative"},
+                        {"title", "longitude (deg)"},
+                        {"scale", {{"zero", false}}}}},
+                      {"y",
+                       {{"field", "lat"},
+                        {"type", "quantitative"},
+                        {"title", "geocentric latitude (deg)"},
+                        {"scale", {{"zero", false}}}}},
+                      {"order", {{"field", "t"}}},
+                      {"color", {{"field", "phase"}, {"type", "nominal"}, {"title", "phase"}}}};
   return spec;
 }
 

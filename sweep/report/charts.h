@@ -4,8 +4,8 @@
 // studies before it calls them.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,8 +47,8 @@ struct PlotPoint {
 
 /// Metric against one variable: the converged points joined, failed points
 /// marked on the lower edge of the plot and coloured by failure code.
-Json LinePlotSpec(const std::string& title, const std::string& x_label,
-                  const std::string& y_label, const std::vector<PlotPoint>& points);
+Json LinePlotSpec(const std::string& title, const std::string& x_label, const std::string& y_label,
+                  const std::vector<PlotPoint>& points);
 
 /// A two-variable grid: levels a_i, b_j and m_ij (nullopt where the case
 /// failed or is missing).
@@ -60,10 +60,21 @@ struct GridData {
   std::vector<std::vector<std::string>> outcome;      ///< [i][j]
 };
 
+/// Constraints drawn on a carpet: per constraint its text and its margin
+/// (ConstraintMargin, >= 0 met) at each node [c][i][j], NaN where the case failed.
+struct CarpetConstraints {
+  std::vector<std::string> texts;
+  std::vector<std::vector<std::vector<double>>> margins;
+};
+
 /// The carpet plot: each node (i, j) at abscissa i/(na-1) + K j/(nb-1) (a
 /// "cheater" axis with no scale) and ordinate m_ij; lines of constant a and
 /// of constant b, each labelled with its value at its end.
-Json CarpetSpec(const std::string& title, const GridData& grid);
+/// With constraints, each constraint's contour (margin 0, interpolated along
+/// the carpet's lines) is drawn dashed and the part of each carpet cell that
+/// meets every constraint is shaded.
+Json CarpetSpec(const std::string& title, const GridData& grid,
+                const CarpetConstraints& constraints = {});
 /// A heat map of m over the grid, each cell labelled with its value.
 Json HeatMapSpec(const std::string& title, const GridData& grid);
 /// Cells coloured by outcome (converged, or the failure code).
@@ -71,6 +82,75 @@ Json GridFailureMapSpec(const std::string& title, const GridData& grid);
 /// Points in two variables (or one) coloured by outcome.
 Json PointFailureMapSpec(const std::string& title, const std::vector<std::string>& labels,
                          const std::vector<PlotPoint>& points);
+
+/// The mean, min and max of a metric over the other variables at each level
+/// of each variable (a main-effects plot), one panel per variable.
+struct EffectPoint {
+  std::string variable;  ///< its axis label
+  double level = 0.0;
+  double mean = 0.0, min = 0.0, max = 0.0;
+  long long converged = 0, cases = 0;  ///< the cases behind the point, and all at the level
+};
+Json MainEffectsSpec(const std::string& title, const std::string& metric_label,
+                     const std::vector<EffectPoint>& effects);
+
+/// One panel of the two-factor interaction matrix: the cell means of a
+/// metric over (a_i, b_j), averaged over the other variables, and the share
+/// of the cell means' variance that is interaction (0: parallel lines).
+struct InteractionPanel {
+  std::string a_label, b_label;
+  std::vector<double> a, b;
+  std::vector<std::vector<std::optional<double>>> mean;  ///< [i][j]
+  std::optional<double> share;
+  size_t row = 0, column = 0;  ///< place in the matrix (variable indices)
+};
+Json InteractionMatrixSpec(const std::string& title, const std::string& metric_label,
+                           const std::vector<InteractionPanel>& panels);
+
+/// A case of a slice faceted over a third and fourth variable: a, b on the
+/// axes of each panel, c the facet row, d the facet column (NaN: none).
+struct FacetPoint {
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+  std::optional<double> m;
+  std::string outcome;      ///< "converged" or the failure code
+  std::string feasibility;  ///< "" without constraints, else "feasible"/"infeasible"/"failed"
+};
+struct FacetLabels {
+  std::string a, b, c, d, metric;  ///< c, d empty when there is no such facet
+};
+/// Family of curves: the metric against a, one line per level of b, in
+/// small multiples over c (rows) and d (columns).
+Json FamilyOfCurvesSpec(const std::string& title, const FacetLabels& labels,
+                        const std::vector<FacetPoint>& points);
+/// The failure map of (a, b) in small multiples over c and d.
+Json FacetFailureMapSpec(const std::string& title, const FacetLabels& labels,
+                         const std::vector<FacetPoint>& points);
+
+/// Parallel coordinates: one line per design through every axis, axes scaled
+/// to [0, 1] each between its printed min and max; a failed case's metrics
+/// sit on a "failed" band below the axes. An interval brush (drag a
+/// rectangle over one axis or several) selects the designs whose values lie
+/// inside it on every axis it covers; the others turn grey.
+struct ParallelAxis {
+  std::string label;
+  double min = 0.0, max = 0.0;
+};
+struct ParallelLine {
+  std::int64_t case_index = 0;
+  std::vector<double> values;  ///< one per axis, NaN where there is none
+  std::string group;           ///< colour group: "converged", "feasible", "infeasible", a code
+};
+Json ParallelCoordinatesSpec(const std::string& title, const std::vector<ParallelAxis>& axes,
+                             const std::vector<ParallelLine>& lines);
+
+/// Two metrics of every design, the non-dominated ones joined as the front.
+struct ParetoPoint {
+  double x = 0.0, y = 0.0;
+  std::int64_t case_index = 0;
+  std::string group;  ///< "feasible", "infeasible", "converged"
+};
+Json ParetoSpec(const std::string& title, const std::string& x_label, const std::string& y_label,
+                const std::vector<ParetoPoint>& points, const std::vector<ParetoPoint>& front);
 
 /// A tornado chart: one bar per variable from 0 to its elasticity, longest on top.
 struct Bar {
@@ -80,10 +160,12 @@ struct Bar {
 Json TornadoSpec(const std::string& title, const std::string& x_label, std::vector<Bar> bars);
 
 /// Every variable (columns) against every metric (rows), one point per case.
+/// `groups` (one per row, optional) colours the points: "feasible", "infeasible".
 Json ScatterMatrixSpec(const std::vector<std::string>& variables,
                        const std::vector<std::string>& metrics,
                        const std::vector<std::string>& labels,  ///< variables then metrics
-                       const std::vector<std::vector<double>>& rows);
+                       const std::vector<std::vector<double>>& rows,
+                       const std::vector<std::string>& groups = {});
 
 /// Grouped bars of measures per variable, faceted by metric; `low`/`high`
 /// (optional) draw interval bars.

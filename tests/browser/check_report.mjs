@@ -2,7 +2,11 @@
 // puppeteer-core, which downloads no browser) and checks it the way a reader
 // would see it: no console error, no page error, no request leaving the file
 // (the page must open offline), and every expected figure rendered as an SVG
-// holding marks. Writes a screenshot of every figure into SHOTS_DIR.
+// holding marks. In every histogram (an id with "-hist-") each bar must stand
+// on the x axis with a positive height; in every parallel-coordinates figure
+// (an id ending "-parallel") dragging a brush over the first axis must turn
+// some designs, not all, to "not selected". Writes a screenshot of every
+// figure into SHOTS_DIR (the parallel coordinates also brushed).
 //
 //   node check_report.mjs REPORT.html SHOTS_DIR FIGURE_ID...
 //
@@ -11,6 +15,79 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import puppeteer from 'puppeteer-core';
+
+// The bars of a histogram against its x axis, in page pixels: each bar's
+// bottom edge on the axis line (within a pixel), each bar's height positive.
+async function histogramFailures(page, id) {
+  return page.evaluate((figure) => {
+    const svg = document.getElementById(figure).querySelector('svg');
+    const out = [];
+    const bars = Array.from(svg.querySelectorAll('g.mark-rect.role-mark path'));
+    if (bars.length === 0) return ['no bars'];
+    // The x axis's domain line is the horizontal one (zero height).
+    const lines = Array.from(svg.querySelectorAll('g.role-axis-domain line'))
+        .map((l) => l.getBoundingClientRect()).filter((r) => r.height < 0.5 && r.width > 1);
+    if (lines.length === 0) return ['no horizontal axis line'];
+    const axisY = lines[0].top;
+    bars.forEach((bar, k) => {
+      const r = bar.getBoundingClientRect();
+      if (!(r.height > 0)) out.push(`bar ${k} has height ${r.height.toFixed(2)} px`);
+      if (Math.abs(r.bottom - axisY) > 1.0)
+        out.push(`bar ${k} ends at y=${r.bottom.toFixed(1)}, the axis is at y=${axisY.toFixed(1)}`);
+    });
+    return out;
+  }, id);
+}
+
+// Counts the design lines drawn in the "not selected" grey (#e3e3e3).
+async function greyLines(page, id) {
+  return page.evaluate((figure) => {
+    const paths = Array.from(document.getElementById(figure)
+        .querySelectorAll('g.mark-line.role-mark path'));
+    const grey = paths.filter((p) => (p.getAttribute('stroke') || '').toLowerCase() === '#e3e3e3');
+    return {total: paths.length, grey: grey.length};
+  }, id);
+}
+
+// Drags a brush over the middle of the first axis and checks that it
+// changes the selection: before it no line is grey, after it some are and
+// some are not.
+async function brushFailures(page, handle, id, shots) {
+  const out = [];
+  const before = await greyLines(page, id);
+  if (before.total === 0) return ['no design lines'];
+  if (before.grey !== 0) out.push(`${before.grey} lines grey before any brush`);
+  const frame = await page.evaluate((figure) => {
+    const bg = document.getElementById(figure).querySelector('svg g.mark-group.role-frame path');
+    const r = bg.getBoundingClientRect();
+    return {left: r.left + window.scrollX, top: r.top + window.scrollY, width: r.width,
+            height: r.height};
+  }, id);
+  const axes = await page.evaluate((figure) =>
+    document.getElementById(figure).querySelectorAll('g.role-axis-label text').length, id);
+  // The first axis sits at 0.15 of a step from the left edge (the x domain
+  // is [-0.15, n - 0.85]).
+  const n = Math.max(2, axes);
+  const x0 = frame.left + frame.width * 0.15 / (n - 0.7);
+  await handle.scrollIntoView();
+  const box = await page.evaluate((figure) => {
+    const bg = document.getElementById(figure).querySelector('svg g.mark-group.role-frame path');
+    const r = bg.getBoundingClientRect();
+    return {left: r.left, top: r.top, width: r.width, height: r.height};
+  }, id);
+  const x = box.left + (x0 - frame.left);
+  await page.mouse.move(x - 12, box.top + box.height * 0.35);
+  await page.mouse.down();
+  await page.mouse.move(x + 12, box.top + box.height * 0.7, {steps: 8});
+  await page.mouse.up();
+  await new Promise((resolve) => setTimeout(resolve, 300));
+  const after = await greyLines(page, id);
+  if (after.grey === 0) out.push('brushing the first axis left every line selected');
+  if (after.grey >= after.total) out.push('brushing the first axis left no line selected');
+  console.log(`figure ${id}: brushing turned ${after.grey} of ${after.total} lines grey`);
+  await handle.screenshot({path: path.join(shots, id + '-brushed.png')});
+  return out;
+}
 
 const [report, shots, ...expected] = process.argv.slice(2);
 if (!report || !shots || expected.length === 0) {
@@ -71,7 +148,13 @@ try {
     else if (marks === 0) failures.push(`figure ${id}: an SVG without marks`);
     else console.log(`figure ${id}: ${marks} marks`);
     const handle = await page.$('#' + id);
-    if (handle) await handle.screenshot({path: path.join(shots, id + '.png')});
+    if (handle && marks > 0) await handle.screenshot({path: path.join(shots, id + '.png')});
+    if (id.includes('-hist-')) {
+      for (const f of await histogramFailures(page, id)) failures.push(`figure ${id}: ${f}`);
+    }
+    if (id.endsWith('-parallel') && handle && marks > 0) {
+      for (const f of await brushFailures(page, handle, id, shots)) failures.push(`figure ${id}: ${f}`);
+    }
   }
   const unrendered = await page.evaluate(() => Array.from(document.querySelectorAll('.chart'))
       .filter((c) => c.getAttribute('data-rendered') !== 'yes').map((c) => c.id));
