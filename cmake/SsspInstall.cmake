@@ -60,13 +60,21 @@ set(SSSP_PUBLIC_HEADERS
   # sssp::sweep: studies, the store, the runner and the results reader.
   sweep/identity/case_identity.h
   sweep/study/study.h
+  sweep/study/case_role.h
   sweep/study/expansion.h
+  sweep/study/case_rows.h
   sweep/study/sampling.h
   sweep/study/shard.h
   sweep/store/sqlite.h
   sweep/store/run_lease.h
+  sweep/store/results_schema.h
   sweep/store/results_store.h
   sweep/store/case_status.h
+  sweep/store/case_sink.h
+  sweep/store/case_writer.h
+  sweep/store/study_registry.h
+  sweep/store/study_registration.h
+  sweep/store/study_reader.h
   sweep/runner/study_runner.h
   sweep/analysis/results_reader.h
   sweep/analysis/constraint.h
@@ -133,6 +141,16 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME sssp)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME libsssp-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "libeigen3-dev, libtbb-dev, libsqlite3-dev, nlohmann-json3-dev")
+    "libeigen3-dev, libtbb-dev, libsqlite3-dev, nlohmann-json3-dev, libnlopt-cxx-dev")
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
+# python3-sssp: the Python module (sweep/python), built for one Python 3 minor version.
+if(SSSP_BUILD_PYTHON)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-sssp)
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+  math(EXPR sssp_python_next_minor "${SSSP_PYTHON_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+      "python3 (>= 3.${SSSP_PYTHON_VERSION_MINOR}), python3 (<< 3.${sssp_python_next_minor}), python3-numpy")
+  set(CPACK_DEBIAN_PYTHON_PACKAGE_RECOMMENDS python3-pandas)
+endif()
 include(CPack)

@@ -29,8 +29,10 @@ sssp_test(sweep_test
   SOURCES sweep/case_identity_test.cpp sweep/study_test.cpp sweep/store_test.cpp
           sweep/outcome_wire_test.cpp
           sweep/store_schema_test.cpp sweep/thread_sanitizer_scope.cpp
+          sweep/store_migration_test.cpp
           sweep/study_limits_test.cpp
           sweep/store_sqlite_test.cpp
+          sweep/store_parts_test.cpp
   LIBS sssp_sweep LABELS unit)
 sssp_test(sweep_cli_test
   SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp sweep/shard_test.cpp
@@ -49,9 +51,25 @@ sssp_test(analysis_test
 sssp_test(decision_primitives_test
   SOURCES sweep/decision_primitives_test.cpp
   LIBS sssp_sweep LABELS unit)
+# Optimize studies (issue 29, docs/optimize.md): the design, the verification
+# problems on the exact synthesis, the CLI, a kill -9 and resume.
+sssp_test(optimize_test
+  SOURCES sweep/optimize_design_test.cpp sweep/optimize_engine_test.cpp
+          sweep/optimize_failures_test.cpp sweep/optimize_cli_test.cpp
+  LIBS sssp_sweep TBB::tbb LABELS cli)
 sssp_test(analysis_cli_test
   SOURCES sweep/analysis_check_test.cpp sweep/analysis_schema_test.cpp
   LIBS sssp_sweep LABELS cli)
+# The study reader and the decision commands (sensitivity of a sampled study,
+# trade --at, best, pareto, grid effects) end to end on real studies, against
+# SQL on their databases (issue 28).
+sssp_test(analysis_decision_test
+  SOURCES sweep/analysis_decision_test.cpp
+  LIBS sssp_sweep LABELS cli)
+# Main effects and interaction shares of a grid against their formulas.
+sssp_test(grid_effects_test
+  SOURCES sweep/analysis_grid_effects_test.cpp
+  LIBS sssp_sweep LABELS unit)
 # A real 2,000-case synthesis study killed with SIGKILL and resumed; its export
 # against sqlite3 (scripts/bench runs the same on 100,000 cases).
 add_test(NAME StoreSoak.TwoThousandCasesKilledResumedAndExported
@@ -100,6 +118,11 @@ endif()
 # The installed tree, the exported package and the .deb.
 add_subdirectory(package)
 
+# The report's histograms and whole-grid figures, its constraint count and
+# Pareto front against SQL over a real grid (issue 28).
+sssp_test(html_report_test
+  SOURCES sweep/html_report_test.cpp
+  LIBS sssp_sweep LABELS cli)
 # `sssp report` rendered in headless Chromium (tests/browser; scripts/setup
 # installs chromium and puppeteer-core). Screenshots of every figure land in
 # build/report-screenshots for a developer to look at.
@@ -107,3 +130,34 @@ add_test(NAME report_browser_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh
           $<TARGET_FILE:sssp> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/report-screenshots)
 set_tests_properties(report_browser_test PROPERTIES LABELS "cli;browser" TIMEOUT 300)
+
+# `import sssp` (sweep/python, docs/python.md): the pytest suite, the examples,
+# each writing a figure that must exist, and the module installed and imported.
+if(SSSP_BUILD_PYTHON)
+  set(sssp_python_env "PYTHONPATH=${SSSP_PYTHON_BUILD_PATH}" "SSSP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      "SSSP_CLI=$<TARGET_FILE:sssp>" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
+  foreach(suite engine errors study)
+    add_test(NAME python.${suite}
+      COMMAND ${SSSP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --strict-markers
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python.${suite} PROPERTIES LABELS "python;unit" TIMEOUT 600
+                         ENVIRONMENT "${sssp_python_env}")
+  endforeach()
+  foreach(example payload_sweep glow_vs_thrust study_response_surface)
+    add_test(NAME python.example.${example}
+      COMMAND ${SSSP_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_example.py
+              ${PROJECT_SOURCE_DIR}/sweep/python/examples/${example}.py
+              ${CMAKE_CURRENT_BINARY_DIR}/python-examples/python-${example}.png
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python.example.${example} PROPERTIES LABELS "python" TIMEOUT 600
+                         ENVIRONMENT "${sssp_python_env}")
+  endforeach()
+  add_test(NAME python.install
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/python-install-test
+            -DPYTHON=${SSSP_PYTHON_EXECUTABLE} -DSITE_DIR=${SSSP_PYTHON_INSTALL_DIR}
+            -DDEB_SITE_DIR=${SSSP_PYTHON_DEB_INSTALL_DIR} -DCPACK=${CMAKE_CPACK_COMMAND}
+            -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.cmake)
+  set_tests_properties(python.install PROPERTIES LABELS "python;package" TIMEOUT 600)
+endif()

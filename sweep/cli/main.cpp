@@ -16,6 +16,7 @@
 #include "engine/trajectory/gis_flight.h"
 #include "engine/version/build_info.h"
 #include "sweep/cli/analysis_command.h"
+#include "sweep/cli/best_command.h"
 #include "sweep/cli/csv_recorder.h"
 #include "sweep/cli/db_command.h"
 #include "sweep/cli/exit_codes.h"
@@ -329,6 +330,7 @@ int Main(int argc, char** argv) {
   sssp::sweep::StudyCommand study_command(app);
   sssp::cli::RunCommand run_command(app);
   sssp::sweep::AnalysisCommand analysis_command(app);
+  sssp::sweep::BestCommand best_command(app);
   sssp::sweep::ReportCommand report_command(app);
   sssp::sweep::ExportCommand export_command(app);
   sssp::sweep::DbCommand db_command(app);
@@ -349,6 +351,7 @@ int Main(int argc, char** argv) {
     if (study_command.parsed()) return study_command.Run();
     if (run_command.parsed()) return run_command.Run();
     if (analysis_command.parsed()) return analysis_command.Run();
+    if (best_command.parsed()) return best_command.Run();
     if (report_command.parsed()) return report_command.Run();
     if (export_command.parsed()) return export_command.Run();
     if (db_command.parsed()) return db_command.Run();

@@ -12,9 +12,11 @@
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/input_limits.h"
 #include "sweep/cli/number_option.h"
+#include "sweep/cli/optimize_command.h"
 #include "sweep/cli/path_option.h"
 #include "sweep/cli/stop_signals.h"
 #include "sweep/runner/study_runner.h"
+#include "sweep/store/case_status.h"
 #include "sweep/store/results_store.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
@@ -161,7 +163,7 @@ int StudyCommand::Expand() const {
   std::cout << '\n';
   for (std::int64_t i = 0; i < expansion.size(); ++i) {
     const StudyCase c = expansion.At(i);
-    std::cout << c.index << '\t' << c.identity << '\t' << CaseRoleName(c.role);
+    std::cout << c.index << '\t' << c.identity << '\t' << RoleText(c.role);
     if (c.role_variable >= 0) std::cout << ':' << study.variables[c.role_variable].name;
     for (double v : c.values) {
       char text[32];
@@ -187,6 +189,7 @@ int StudyCommand::ShowStatus() const {
       return kExitBadInput;
     }
     PrintReport(*report, true);
+    PrintOptimizeStatus(*store, name, std::cout);
   }
   return 0;
 }
@@ -238,6 +241,8 @@ int StudyCommand::RunStudy() const {
     registration.shard = *ParseShard(shard_, &error);  // checked by the option
   }
 
+  if (study.design.type == DesignType::kOptimize)
+    return RunOptimizeStudy(study, file_, db_, options, registration);
   ResultsStore store(db_);
   StudyRunOutcome run;
   {

@@ -37,6 +37,8 @@ const char* CaseRoleName(CaseRole role) {
       return "sample_b";
     case CaseRole::kSampleAB:
       return "sample_ab";
+    case CaseRole::kOptimizer:
+      return "optimizer";
     case CaseRole::kNone:
       break;
   }
@@ -45,7 +47,7 @@ const char* CaseRoleName(CaseRole role) {
 
 CaseRole CaseRoleFromName(std::string_view name) {
   for (CaseRole role : {CaseRole::kBase, CaseRole::kMinus, CaseRole::kPlus, CaseRole::kSampleA,
-                        CaseRole::kSampleB, CaseRole::kSampleAB}) {
+                        CaseRole::kSampleB, CaseRole::kSampleAB, CaseRole::kOptimizer}) {
     if (name == CaseRoleName(role)) return role;
   }
   return CaseRole::kNone;
@@ -78,6 +80,9 @@ Expansion::Expansion(const Study& study) : study_(study), identify_(study.base) 
       saltelli_.emplace(study.design.samples, static_cast<int>(vars.size()), study.design.seed);
       size_ = saltelli_->size();
       CheckSaltelliRowsDistinct();
+      break;
+    case DesignType::kOptimize:
+      size_ = 0;  // the optimizer stores its cases as it makes them (sweep/optimize)
       break;
   }
 }
@@ -141,10 +146,10 @@ void Expansion::CheckSaltelliRowsDistinct() const {
   }
 }
 
-StudyCase Expansion::At(std::int64_t index) const {
+CasePlacement Expansion::Place(std::int64_t index) const {
   const auto& vars = study_.variables;
   const size_t nv = vars.size();
-  StudyCase c;
+  CasePlacement c;
   c.index = index;
   c.values.assign(nv, 0.0);
   switch (study_.design.type) {
@@ -193,17 +198,36 @@ StudyCase Expansion::At(std::int64_t index) const {
       c.role_variable = row.variable;
       break;
     }
+    case DesignType::kOptimize:
+      break;  // no placements (size() is 0)
   }
-  c.input = study_.base;
-  const std::vector<bool> moved = MovedFlags(nv, c.role, c.role_variable);
-  for (size_t k = 0; k < nv; ++k) {
+  return c;
+}
+
+model::CaseInput PlacedInput(const Study& study, const CasePlacement& placement) {
+  const auto& vars = study.variables;
+  const size_t nv = vars.size();
+  model::CaseInput input = study.base;
+  const std::vector<bool> moved = MovedFlags(nv, placement.role, placement.role_variable);
+  for (size_t k = 0; k < nv && k < placement.values.size(); ++k) {
     if (!moved[k]) continue;
     const Variable& v = vars[k];
-    const double parameter = v.ParameterValue(c.values[k]);
+    const double parameter = v.ParameterValue(placement.values[k]);
     for (const ParameterTarget& t : v.targets) {
-      model::ScopeSet(c.input, t.scope).Set(*t.spec, t.flat_index, parameter);
+      model::ScopeSet(input, t.scope).Set(*t.spec, t.flat_index, parameter);
     }
   }
+  return input;
+}
+
+StudyCase Expansion::At(std::int64_t index) const {
+  CasePlacement placement = Place(index);
+  StudyCase c;
+  c.index = index;
+  c.input = PlacedInput(study_, placement);
+  c.values = std::move(placement.values);
+  c.role = placement.role;
+  c.role_variable = placement.role_variable;
   c.identity = identify_(c.input);
   return c;
 }

@@ -16,14 +16,12 @@
 
 #include "engine/model/case_input.h"
 #include "sweep/identity/case_identity.h"
+#include "sweep/study/case_role.h"
 #include "sweep/study/sampling.h"
 #include "sweep/study/study.h"
 
 namespace sssp::sweep {
 
-/// What a case is in a one-at-a-time design (for central differences) or a
-/// saltelli design (its row of A, B or A_B^i, for Sobol indices).
-enum class CaseRole { kNone, kBase, kMinus, kPlus, kSampleA, kSampleB, kSampleAB };
 /// "", "base", "minus", "plus", "sample_a", "sample_b", "sample_ab".
 const char* CaseRoleName(CaseRole role);
 CaseRole CaseRoleFromName(std::string_view name);  ///< kNone for anything else
@@ -37,6 +35,20 @@ struct StudyCase {
   int role_variable = -1;  ///< the variable a minus/plus case moves; i of a sample_ab case
 };
 
+/// Where a placement puts the study's variables, before its input is
+/// resolved: a few numbers, which is what an MPI rank is sent of a case.
+struct CasePlacement {
+  std::int64_t index = 0;      ///< position in the expansion
+  std::vector<double> values;  ///< one per study variable, in the variable's unit
+  CaseRole role = CaseRole::kNone;
+  int role_variable = -1;  ///< as StudyCase::role_variable
+};
+
+/// The input of a placed case: the study's base with the parameters of every
+/// variable the placement moves (all of them, except in a one-at-a-time
+/// design) written over, bit for bit the input Expansion::At resolves.
+model::CaseInput PlacedInput(const Study& study, const CasePlacement& placement);
+
 /// The cases of a study, one at a time. Placement `index` in [0, size())
 /// is the design's index-th point; two placements may resolve to the same
 /// identity (a repeated level), and the store keeps the first.
@@ -46,6 +58,9 @@ class Expansion {
   std::int64_t size() const { return size_; }
   /// The case at placement `index`, resolved and with its identity.
   StudyCase At(std::int64_t index) const;
+  /// Placement `index` alone: its values and role, without resolving its
+  /// input or identity (At is Place, PlacedInput and the identity).
+  CasePlacement Place(std::int64_t index) const;
 
  private:
   const Study& study_;

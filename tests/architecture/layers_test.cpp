@@ -21,12 +21,18 @@ namespace {
 // this sssp) sits above the input layers, which are a library of their own
 // (sssp_engine_input) without it. The sweep's layers follow the flow of a
 // study: identity, definition, store, runner, the MPI runner, then what reads
-// a finished study; the CLI is on top of everything.
-constexpr std::array<std::string_view, 18> kLayers = {
+// a finished study (the optimizer, which runs and reads a study, between the
+// analysis it uses and the report that shows it); the applications are on top
+// of everything: the CLI and, beside it, the Python module, neither of which
+// may include the other.
+constexpr std::array<std::string_view, 20> kLayers = {
     "engine/math",    "engine/model",      "engine/input",     "engine/earth",  "engine/atmosphere",
     "engine/weights", "engine/trajectory", "engine/synthesis", "engine/report", "engine/version",
     "sweep/identity", "sweep/study",       "sweep/store",      "sweep/runner",  "sweep/distributed",
-    "sweep/analysis", "sweep/report",      "sweep/cli"};
+    "sweep/analysis", "sweep/optimize",    "sweep/report",     "sweep/cli",     "sweep/python"};
+// The first of the applications: the layers from here up stand side by side.
+constexpr size_t kFirstApplication = kLayers.size() - 2;
+static_assert(kLayers[kFirstApplication] == "sweep/cli");
 
 // The index in kLayers of the layer that holds `path` (a file relative to the
 // source tree); none for a path in no layer.
@@ -54,6 +60,10 @@ std::vector<std::string> LayerViolations(const std::vector<SourceInclude>& inclu
       violations.push_back(where +
                            "which is in no layer of the table (name it from the "
                            "source tree, e.g. \"engine/model/case_input.h\")");
+    } else if (*from >= kFirstApplication && *to >= kFirstApplication && *to != *from) {
+      violations.push_back(where + "layer " + std::string(kLayers[*from]) +
+                           " may not include layer " + std::string(kLayers[*to]) +
+                           ", which is beside it");
     } else if (*to > *from) {
       violations.push_back(where + "layer " + std::string(kLayers[*from]) +
                            " may not include layer " + std::string(kLayers[*to]) +
@@ -114,6 +124,20 @@ TEST(Layers, AnUpwardIncludeIsReportedWithItsFileLineAndLayers) {
   EXPECT_EQ(Lines(LayerViolations(includes)),
             "sweep/distributed/mpi_study.cpp:4: includes \"sweep/cli/exit_codes.h\": layer "
             "sweep/distributed may not include layer sweep/cli, which is above it\n");
+}
+
+TEST(Layers, TheTwoApplicationsMayNotIncludeEachOther) {
+  const std::vector<SourceInclude> includes = QuotedIncludes(
+      "sweep/python/module.cpp",
+      "#include \"sweep/cli/exit_codes.h\"\n#include \"sweep/runner/study_runner.h\"\n");
+  const std::vector<SourceInclude> back =
+      QuotedIncludes("sweep/cli/main.cpp", "#include \"sweep/python/bindings.h\"\n");
+  EXPECT_EQ(Lines(LayerViolations(includes)),
+            "sweep/python/module.cpp:1: includes \"sweep/cli/exit_codes.h\": layer sweep/python "
+            "may not include layer sweep/cli, which is beside it\n");
+  EXPECT_EQ(Lines(LayerViolations(back)),
+            "sweep/cli/main.cpp:1: includes \"sweep/python/bindings.h\": layer sweep/cli may not "
+            "include layer sweep/python, which is beside it\n");
 }
 
 TEST(Layers, TheEngineMayNotIncludeTheSweep) {
