@@ -506,9 +506,8 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
   }
   GtsmModel model = plan.start ? GtsmModel(inputs, plan.start->model) : GtsmModel(inputs);
   model.set_lcs_blocks(plan.lcs_blocks);
-  TrajectoryIntegrator integrator(
-      [&model](double t, const State& y, State* dydt) { return model.Derivative(t, y, dydt); },
-      inputs.sections[static_cast<size_t>(first - 1)].control);
+  GtsmIntegrator integrator(ModelDerivative<GtsmModel>{&model},
+                            inputs.sections[static_cast<size_t>(first - 1)].control);
   double t = plan.start ? plan.start->t_s : inputs.initial.t0_s;
   State y = plan.start ? plan.start->y : inputs.initial.state;
   if (plan.start) integrator.set_below_minimum_events(plan.start->below_minimum_events);

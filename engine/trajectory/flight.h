@@ -185,6 +185,15 @@ class GtsmModel final : public FlightModel {
   } now_;
 };
 
+/// The integrator of the vehicle model's flight: every stage calls
+/// GtsmModel::Derivative directly.
+using GtsmIntegrator = ModelIntegrator<GtsmModel>;
+
+/// FlySection (sections.h) for the vehicle model.
+SectionResult FlySection(const SectionSettings& settings, GtsmModel& model,
+                         GtsmIntegrator& integrator, const FlightBudget& budget, double* t_s,
+                         State* y, FlightRecorder* recorder);
+
 /// A flight stopped at the start of section `next_section`: what a GIS block
 /// restarts from, and the booster return's start (GTSM, TRAJB's ST/ZS save).
 struct FlightCheckpoint {

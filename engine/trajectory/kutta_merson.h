@@ -13,6 +13,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace sssp::trajectory {
@@ -316,26 +317,42 @@ struct IntegratorStatistics {
   std::int64_t below_minimum_events = 0;    ///< kBelowMinimumContinued + kBelowMinimumAbort
 };
 
+/// The general derivative type: dy/dt at (t_s, y) into *dydt; false where undefined.
+template <int N>
+using DerivativeFunction = std::function<bool(double t_s, const Eigen::Matrix<double, N, 1>& y,
+                                              Eigen::Matrix<double, N, 1>* dydt)>;
+
 /// Adaptive Kutta–Merson integrator with the original's step control (see
-/// StepControl for the exact rules). Every Step() call terminates: each retry
-/// reduces h, at most max_halvings times and never below min_step_s; a failed
-/// or non-finite derivative, state, step or error ends the call at once
-/// (no retry). Stepping does not allocate.
+/// StepControl for the exact rules). `DerivativeT` is what the stages call:
+/// any callable with DerivativeFunction's signature, held by value. The
+/// default, std::function, suits tests and one-off systems; a flight names
+/// its model's own type (trajectory::ModelDerivative), so that every stage
+/// calls the model directly, with no indirect call through a std::function.
+/// Every Step() call terminates: each retry reduces h, at most max_halvings
+/// times and never below min_step_s; a failed or non-finite derivative,
+/// state, step or error ends the call at once (no retry). Stepping does not
+/// allocate.
 ///
 /// The derivative's first stage is evaluated at the start of every call, so
 /// an accepted step costs 5 evaluations and each retry 4 more, as in the
 /// original (which evaluated it at the end of the previous step instead).
-template <int N>
+template <int N, typename DerivativeT = DerivativeFunction<N>>
 class KuttaMersonIntegrator final {
  public:
   using State = Eigen::Matrix<double, N, 1>;
   /// dy/dt at (t_s, y) into *dydt; false where undefined.
-  using Derivative = std::function<bool(double t_s, const State& y, State* dydt)>;
+  using Derivative = DerivativeT;
 
-  /// Throws std::invalid_argument when derivative is empty or control is invalid.
+  /// Throws std::invalid_argument when derivative is empty (a derivative that
+  /// tests as a bool: std::function, a function pointer, ModelDerivative) or
+  /// control is invalid.
   KuttaMersonIntegrator(Derivative derivative, const StepControl<N>& control)
       : derivative_(std::move(derivative)) {
-    if (!derivative_) throw std::invalid_argument("KuttaMersonIntegrator: empty derivative");
+    if constexpr (std::is_constructible_v<bool, const Derivative&>) {
+      if (!static_cast<bool>(derivative_)) {
+        throw std::invalid_argument("KuttaMersonIntegrator: empty derivative");
+      }
+    }
     set_control(control);
   }
 
@@ -448,8 +465,8 @@ bool StepControl<N>::IsValid(std::string* error) const {
   return true;
 }
 
-template <int N>
-StepResult<N> KuttaMersonIntegrator<N>::Step(double t_s, State* y, double h_s) {
+template <int N, typename DerivativeT>
+StepResult<N> KuttaMersonIntegrator<N, DerivativeT>::Step(double t_s, State* y, double h_s) {
   StepResult<N> result;
   result.next_step_s = h_s;
   if (!std::isfinite(t_s) || !std::isfinite(h_s) || !AllFinite(*y) || !std::isfinite(t_s + h_s)) {
@@ -532,20 +549,21 @@ StepResult<N> KuttaMersonIntegrator<N>::Step(double t_s, State* y, double h_s) {
   return result;
 }
 
-template <int N>
-StepResult<N> KuttaMersonIntegrator<N>::StepOfSize(double t_s, State* y, double h_s) {
+template <int N, typename DerivativeT>
+StepResult<N> KuttaMersonIntegrator<N, DerivativeT>::StepOfSize(double t_s, State* y, double h_s) {
   return FromSize(t_s, y, h_s, /*have_k0=*/false);
 }
 
-template <int N>
-StepResult<N> KuttaMersonIntegrator<N>::StepOfSize(double t_s, State* y, double h_s,
-                                                   const State& dydt_at_start) {
+template <int N, typename DerivativeT>
+StepResult<N> KuttaMersonIntegrator<N, DerivativeT>::StepOfSize(double t_s, State* y, double h_s,
+                                                                const State& dydt_at_start) {
   scratch_.k0 = dydt_at_start;
   return FromSize(t_s, y, h_s, /*have_k0=*/true);
 }
 
-template <int N>
-StepResult<N> KuttaMersonIntegrator<N>::FromSize(double t_s, State* y, double h_s, bool have_k0) {
+template <int N, typename DerivativeT>
+StepResult<N> KuttaMersonIntegrator<N, DerivativeT>::FromSize(double t_s, State* y, double h_s,
+                                                              bool have_k0) {
   StepResult<N> result;
   result.next_step_s = h_s;
   if (!std::isfinite(t_s) || !std::isfinite(h_s) || !AllFinite(*y) || !std::isfinite(t_s + h_s) ||

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/math/flags.h"
+#include "engine/trajectory/flight.h"
 #include "engine/trajectory/initial_conditions.h"
 
 namespace sssp::trajectory {
@@ -118,9 +119,12 @@ void ApplySectionEnd(const SectionSettings& settings, State* y) {
 
 namespace {
 
-SectionResult FlySectionSteps(const SectionSettings& settings, FlightModel& model,
-                              TrajectoryIntegrator& integrator, const FlightBudget& budget,
-                              double* t_s, State* y, FlightRecorder* recorder) {
+// One body for every model and integrator type: the vehicle model's flight
+// instantiates it with its own types, so that its derivative is called directly.
+template <typename Model, typename Integrator>
+SectionResult FlySectionSteps(const SectionSettings& settings, Model& model, Integrator& integrator,
+                              const FlightBudget& budget, double* t_s, State* y,
+                              FlightRecorder* recorder) {
   SectionResult result;
   integrator.set_control(settings.control);
   const double t_start = *t_s;
@@ -301,16 +305,29 @@ SectionResult FlySectionSteps(const SectionSettings& settings, FlightModel& mode
   }
 }
 
-}  // namespace
-
-SectionResult FlySection(const SectionSettings& settings, FlightModel& model,
-                         TrajectoryIntegrator& integrator, const FlightBudget& budget, double* t_s,
-                         State* y, FlightRecorder* recorder) {
+template <typename Model, typename Integrator>
+SectionResult FlySectionOf(const SectionSettings& settings, Model& model, Integrator& integrator,
+                           const FlightBudget& budget, double* t_s, State* y,
+                           FlightRecorder* recorder) {
   SectionResult result = FlySectionSteps(settings, model, integrator, budget, t_s, y, recorder);
   result.number = settings.number;
   result.t_end_s = *t_s;
   result.y_end = *y;
   return result;
+}
+
+}  // namespace
+
+SectionResult FlySection(const SectionSettings& settings, FlightModel& model,
+                         TrajectoryIntegrator& integrator, const FlightBudget& budget, double* t_s,
+                         State* y, FlightRecorder* recorder) {
+  return FlySectionOf(settings, model, integrator, budget, t_s, y, recorder);
+}
+
+SectionResult FlySection(const SectionSettings& settings, GtsmModel& model,
+                         GtsmIntegrator& integrator, const FlightBudget& budget, double* t_s,
+                         State* y, FlightRecorder* recorder) {
+  return FlySectionOf(settings, model, integrator, budget, t_s, y, recorder);
 }
 
 }  // namespace sssp::trajectory

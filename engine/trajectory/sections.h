@@ -120,8 +120,26 @@ struct SectionResult {
   State y_end = State::Zero();
 };
 
+/// What a flight's integrator calls at every stage: `Model`'s Derivative,
+/// named by its type. For a final model (GtsmModel) the call is direct and
+/// may be inlined into the stage; no std::function stands between them.
+template <typename Model>
+struct ModelDerivative {
+  Model* model = nullptr;
+  bool operator()(double t_s, const State& y, State* dydt) const {
+    return model->Derivative(t_s, y, dydt);
+  }
+  explicit operator bool() const { return model != nullptr; }
+};
+
+/// The integrator of a flight of `Model`.
+template <typename Model>
+using ModelIntegrator = KuttaMersonIntegrator<kStateCount, ModelDerivative<Model>>;
+
 /// Flies one section from (*t_s, *y), leaving the end point there. The
-/// integrator's derivative must be `model`'s. Does not allocate.
+/// integrator's derivative must be `model`'s. Does not allocate. (The
+/// flight of the vehicle model has its own overload, flight.h, whose
+/// integrator calls the model directly; this one serves any FlightModel.)
 SectionResult FlySection(const SectionSettings& settings, FlightModel& model,
                          TrajectoryIntegrator& integrator, const FlightBudget& budget, double* t_s,
                          State* y, FlightRecorder* recorder);

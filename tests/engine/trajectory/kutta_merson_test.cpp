@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <new>
@@ -675,6 +677,30 @@ TEST(KuttaMersonIntegrator, CountsEveryDerivativeEvaluation) {
   EXPECT_EQ(orbit.statistics().derivative_evaluations, kepler_calls);
   EXPECT_EQ(summed, kepler_calls);
   EXPECT_EQ(kepler_calls, 5 * 500 + 4 * orbit.statistics().reductions);
+}
+
+// The derivative's type is the integrator's template parameter: the same
+// system through a std::function and through its own type steps the same
+// states, bit for bit.
+TEST(KuttaMersonIntegrator, ADerivativeOfItsOwnTypeStepsAsAStdFunction) {
+  const Kepler kepler;
+  KuttaMersonIntegrator<4> through_function(kepler, Control<4>(1e-8, 1e-10));
+  KuttaMersonIntegrator<4, Kepler> direct(kepler, Control<4>(1e-8, 1e-10));
+  Vec<4> a(1.0, 0.0, 0.0, 1.2), b = a;
+  double t = 0.0, h = 0.1;
+  for (int i = 0; i < 300; ++i) {
+    const StepResult<4> ra = through_function.Step(t, &a, h);
+    const StepResult<4> rb = direct.Step(t, &b, h);
+    ASSERT_TRUE(ra.succeeded());
+    ASSERT_EQ(ra.step_taken_s, rb.step_taken_s);
+    ASSERT_EQ(ra.next_step_s, rb.next_step_s);
+    for (int j = 0; j < 4; ++j)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(a[j]), std::bit_cast<std::uint64_t>(b[j]));
+    t += ra.step_taken_s;
+    h = ra.next_step_s;
+  }
+  EXPECT_EQ(through_function.statistics().derivative_evaluations,
+            direct.statistics().derivative_evaluations);
 }
 
 TEST(KuttaMersonIntegrator, SteppingDoesNotAllocate) {
