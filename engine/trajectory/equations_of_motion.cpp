@@ -16,12 +16,9 @@ namespace {
 // (the original's TEST3, EQTNL line 2285).
 constexpr double kSingularity_deg = 5e-5;
 
-}  // namespace
-
-ResolvedForces Resolve(const AppliedForces& f) {
-  const double ss = std::sin(f.roll_deg * kRadPerDeg), cs = std::cos(f.roll_deg * kRadPerDeg);
-  const double sa = std::sin(f.alpha_deg * kRadPerDeg), ca = std::cos(f.alpha_deg * kRadPerDeg);
-  const double sl = std::sin(f.yaw_deg * kRadPerDeg), cl = std::cos(f.yaw_deg * kRadPerDeg);
+// The resolution of Resolve from the body angles' sines and cosines.
+ResolvedForces ResolveWith(const AppliedForces& f, double ss, double cs, double sa, double ca,
+                           double sl, double cl) {
   const double f_eta = f.yaw_aero_lb;
   const double f_x = f.thrust_lb + f.axial_aero_lb;  // output 28: thrust + axial aero force
   const double f_zeta = f.normal_aero_lb;
@@ -35,6 +32,23 @@ ResolvedForces Resolve(const AppliedForces& f) {
   r.drag_lb = f_eta * sl * ca - f.axial_aero_lb * cl * ca - f_zeta * sa;
   r.cos_yaw_cos_alpha = cl * ca;
   return r;
+}
+
+}  // namespace
+
+ResolvedForces Resolve(const AppliedForces& f) {
+  const double ss = std::sin(f.roll_deg * kRadPerDeg), cs = std::cos(f.roll_deg * kRadPerDeg);
+  const double sa = std::sin(f.alpha_deg * kRadPerDeg), ca = std::cos(f.alpha_deg * kRadPerDeg);
+  const double sl = std::sin(f.yaw_deg * kRadPerDeg), cl = std::cos(f.yaw_deg * kRadPerDeg);
+  return ResolveWith(f, ss, cs, sa, ca, sl, cl);
+}
+
+ResolvedForces Resolve(const AppliedForces& f, TrigMemo* memo) {
+  double ss, cs, sa, ca, sl, cl;
+  memo->roll.Of(f.roll_deg, &ss, &cs);
+  memo->alpha.Of(f.alpha_deg, &sa, &ca);
+  memo->yaw.Of(f.yaw_deg, &sl, &cl);
+  return ResolveWith(f, ss, cs, sa, ca, sl, cl);
 }
 
 void ResolveForces(const AppliedForces& f, double* f_beta_lb, double* f_velocity_lb,
@@ -57,6 +71,21 @@ StateTrig TrigOf(const State& y) {
   t.cos_beta = std::cos(beta);
   t.sin_phi = std::sin(phi);
   t.cos_phi = std::cos(phi);
+  return t;
+}
+
+void SinCosMemo::Compute(double angle_deg, std::uint64_t bits) {
+  const double angle_rad = angle_deg * kRadPerDeg;
+  sin_ = std::sin(angle_rad);
+  cos_ = std::cos(angle_rad);
+  bits_ = bits;
+}
+
+StateTrig TrigOf(const State& y, TrigMemo* memo) {
+  StateTrig t;
+  memo->gamma.Of(y[state::kFlightPathAngle], &t.sin_gamma, &t.cos_gamma);
+  memo->beta.Of(y[state::kAzimuth], &t.sin_beta, &t.cos_beta);
+  memo->phi.Of(y[state::kLatitude], &t.sin_phi, &t.cos_phi);
   return t;
 }
 
@@ -93,6 +122,12 @@ void StateDerivative(const MotionConstants& c, double t_s, const State& y,
 
 void StateDerivative(const MotionConstants& c, double t_s, const State& y, const StateTrig& trig,
                      const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values) {
+  StateDerivative(c, t_s, y, trig, forces, q_psf, dydt, values, nullptr);
+}
+
+void StateDerivative(const MotionConstants& c, double t_s, const State& y, const StateTrig& trig,
+                     const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values,
+                     TrigMemo* memo) {
   const double r = y[state::kRadius];
   const double v = y[state::kVelocity];
   const double gamma_deg = y[state::kFlightPathAngle];
@@ -109,7 +144,7 @@ void StateDerivative(const MotionConstants& c, double t_s, const State& y, const
   const earth::Gravity g = earth::ZonalGravity(c.earth, r, phi, sp, cp);
   const double gr = g.radial_ft_per_s2, gphi = g.meridional_ft_per_s2;
 
-  const ResolvedForces resolved = Resolve(forces);
+  const ResolvedForces resolved = memo != nullptr ? Resolve(forces, memo) : Resolve(forces);
   const double f_beta = resolved.f_beta_lb, f_v = resolved.f_velocity_lb;
   const double f_gamma = resolved.f_gamma_lb, drag = resolved.drag_lb;
   // V* replaces V in the divisions while |V| < VELQ (EQTNL 2552-2555).

@@ -19,6 +19,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <bit>
+#include <cstdint>
 
 #include "engine/earth/earth_model.h"
 
@@ -117,6 +119,41 @@ struct StateTrig {
 };
 StateTrig TrigOf(const State& y);
 
+/// The sine and cosine of one angle, given in degrees, remembered with the
+/// angle: std::sin and std::cos of angle_deg * pi/180 are computed only when
+/// the angle differs, bit for bit, from the last one. The same argument gives
+/// the same values, so a remembered pair is exactly the pair computed afresh
+/// (every printed digit stays). A flight's angles repeat often: the roll and
+/// the yaw angle of attack are constant through most sections, and a step's
+/// end point is evaluated for the output parameters and again as the next
+/// step's first stage. Starts at 0 deg (sin 0 = 0 and cos 0 = 1 exactly).
+class SinCosMemo {
+ public:
+  void Of(double angle_deg, double* sin_value, double* cos_value) {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(angle_deg);
+    if (bits != bits_) Compute(angle_deg, bits);
+    *sin_value = sin_;
+    *cos_value = cos_;
+  }
+
+ private:
+  void Compute(double angle_deg, std::uint64_t bits);
+
+  std::uint64_t bits_ = 0;  // the bits of +0.0
+  double sin_ = 0.0, cos_ = 1.0;
+};
+
+/// One flight's remembered sines and cosines: the state's angles (TrigOf) and
+/// the body angles the forces are resolved with (Resolve).
+struct TrigMemo {
+  SinCosMemo gamma, beta, phi;  ///< the state's flight-path angle, azimuth, latitude
+  SinCosMemo roll, alpha, yaw;  ///< sigma, alpha, lambda of the applied forces
+};
+
+/// TrigOf(y), bit for bit, computing only the sines and cosines whose angle
+/// changed since the memo's last use.
+StateTrig TrigOf(const State& y, TrigMemo* memo);
+
 /// As StateDerivative above, with the state's sines and cosines given
 /// (`trig` must be TrigOf(y)): the same derivative, bit for bit. `values`
 /// may be null, and should be where they are not needed: they cost the
@@ -124,6 +161,12 @@ StateTrig TrigOf(const State& y);
 void StateDerivative(const MotionConstants& constants, double t_s, const State& y,
                      const StateTrig& trig, const AppliedForces& forces, double q_psf, State* dydt,
                      MotionValues* values);
+
+/// As above, resolving the forces with `memo`'s body angles (Resolve(forces,
+/// memo)): the same derivative, bit for bit.
+void StateDerivative(const MotionConstants& constants, double t_s, const State& y,
+                     const StateTrig& trig, const AppliedForces& forces, double q_psf, State* dydt,
+                     MotionValues* values, TrigMemo* memo);
 
 /// The applied force resolved into the velocity frame (EQTNL lines 2525-2535):
 /// F_beta, F_V, F_gamma from T + F_xi, F_eta, F_zeta and the angles sigma, alpha, lambda.
@@ -137,6 +180,9 @@ struct ResolvedForces {
   double cos_yaw_cos_alpha = 1.0;
 };
 ResolvedForces Resolve(const AppliedForces& forces);
+/// Resolve(forces), bit for bit, with the body angles' sines and cosines
+/// computed only where an angle changed since the memo's last use.
+ResolvedForces Resolve(const AppliedForces& forces, TrigMemo* memo);
 
 /// Velocity relative to inertial space from the relative state (EQTNL 2615-2620):
 /// east = V cos(gamma) sin(beta) + w r cos(phi), north = V cos(gamma) cos(beta),

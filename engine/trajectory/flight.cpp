@@ -326,7 +326,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   AttitudeAngles angles = now_.attitude.angles;
 
   // Geometry and atmosphere. The state's sines and cosines serve every use below.
-  const StateTrig trig = TrigOf(y);
+  const StateTrig trig = TrigOf(y, &trig_memo_);
   const double latitude_rad = y[state::kLatitude] * kRadPerDeg;
   const double surface =
       earth::SurfaceRadius_ft(in_.motion.earth, latitude_rad, trig.sin_phi, trig.cos_phi);
@@ -357,7 +357,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
     trial_angles.roll_deg = sigma_deg;
     trial_angles.alpha_deg = alpha_deg;
     const AppliedForces f = ForcesAt(t_s, y, trial_angles);
-    StateDerivative(in_.motion, t_s, y, trig, f, now_.q_psf, &trial, nullptr);
+    StateDerivative(in_.motion, t_s, y, trig, f, now_.q_psf, &trial, nullptr, &trig_memo_);
     return trial[state::kFlightPathAngle];
   };
   if (UsesAlphaForGammaDot(a)) {
@@ -380,7 +380,8 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   const AppliedForces forces = ForcesAt(t_s, y, angles);
   // The output values only where the output parameters are computed: the end of a step.
   MotionValues mv;
-  StateDerivative(in_.motion, t_s, y, trig, forces, now_.q_psf, dydt, end_of_step ? &mv : nullptr);
+  StateDerivative(in_.motion, t_s, y, trig, forces, now_.q_psf, dydt, end_of_step ? &mv : nullptr,
+                  &trig_memo_);
   m_.previous_thrust_lb = forces.thrust_lb;
   m_.latest = angles;
   m_.last_mach = now_.mach;
@@ -464,6 +465,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   ComputeOrbitOutputs(in_.motion, in_.section_orbit[i], t_s, y, &z);
   GeometryInputs geometry_inputs;
   geometry_inputs.azimuth_rate_deg_per_s = (*dydt)[state::kAzimuth];
+  geometry_inputs.state_trig = &trig;
   ComputeGeometryOutputs(*in_.geometry, in_.section_geometry[i], t_s, y, geometry_inputs, &z);
   return ok;
 }

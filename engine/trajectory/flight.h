@@ -175,6 +175,9 @@ class GtsmModel final : public FlightModel {
 
   // Scratch of the current evaluation.
   std::string problem_;
+  // The sines and cosines of the last evaluation's angles (results do not
+  // depend on it: a remembered value is the value computed afresh).
+  TrigMemo trig_memo_;
   struct Evaluation {
     atmosphere::AtmosphereSample air;
     double mach = 0.0, q_psf = 0.0;

@@ -348,13 +348,11 @@ void ComputeGeometryOutputs(const GeometrySetUp& setup, const GeometrySectionSet
   OutputVector& out = *z;
   const GeometryDefinition& def = setup.definition;
   const double r = y[state::kRadius], v = y[state::kVelocity];
-  const double gamma = y[state::kFlightPathAngle] * kRadPerDeg;
-  const double beta = y[state::kAzimuth] * kRadPerDeg;
-  const double phi = y[state::kLatitude] * kRadPerDeg;
   const double lam = y[state::kLongitude] * kRadPerDeg;
-  const double sg = std::sin(gamma), cg = std::cos(gamma);
-  const double sb = std::sin(beta), cb = std::cos(beta);
-  const double sp = std::sin(phi), cp = std::cos(phi);
+  const StateTrig trig = extra.state_trig != nullptr ? *extra.state_trig : TrigOf(y);
+  const double sg = trig.sin_gamma, cg = trig.cos_gamma;
+  const double sb = trig.sin_beta, cb = trig.cos_beta;
+  const double sp = trig.sin_phi, cp = trig.cos_phi;
   const double sl = std::sin(lam), cl = std::cos(lam);
   const Eigen::Vector3d p(cp * cl, cp * sl, sp);  // the vehicle's unit radius vector
   const Eigen::Vector3d& l = setup.launch_unit;

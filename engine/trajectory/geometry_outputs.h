@@ -197,6 +197,9 @@ struct GeometryInputs {
   /// d(beta)/dt at this point, deg/s (the original's F(4)): its sign picks the
   /// 360-degree shift of output 94.
   double azimuth_rate_deg_per_s = 0.0;
+  /// TrigOf(y), when the caller has it (null: computed here); the same
+  /// values either way, bit for bit.
+  const StateTrig* state_trig = nullptr;
 };
 
 /// Unit radius vector of (geocentric latitude, longitude) in Earth-fixed axes:

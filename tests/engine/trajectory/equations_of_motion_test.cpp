@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <numbers>
 #include <random>
@@ -298,6 +300,52 @@ TEST(EquationsOfMotion, NanStateGivesNanDerivativeForTheIntegratorToCatch) {
   State f;
   StateDerivative(c, 0.0, y, {}, 0.0, &f, nullptr);
   EXPECT_FALSE(f.allFinite());
+}
+
+// The remembered sines and cosines are the ones computed afresh, bit for bit:
+// angles that repeat, that change by one unit in the last place, +0 and -0,
+// and NaN.
+TEST(TrigMemo, GivesTheSinesAndCosinesComputedAfresh) {
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  const double angles[] = {
+      0.0,   0.0,     -0.0,   -0.0,         30.0, 30.0, std::nextafter(30.0, 31.0), 30.0, 90.0,
+      -90.0, 179.999, 1e-300, std::nan(""), 0.0,  12.5};
+  TrigMemo memo;
+  const MotionConstants c;
+  for (double gamma : angles) {
+    for (double alpha : {0.0, -0.0, 2.5, 2.5, gamma}) {
+      State y = Orbit(c.earth.A_ft + 1e5, 3000.0, 45.0, 30.0);
+      y[state::kFlightPathAngle] = gamma;
+      y[state::kLatitude] = alpha;  // the latitude takes the other sequence
+      const StateTrig fresh = TrigOf(y), remembered = TrigOf(y, &memo);
+      EXPECT_EQ(bits(remembered.sin_gamma), bits(fresh.sin_gamma)) << gamma;
+      EXPECT_EQ(bits(remembered.cos_gamma), bits(fresh.cos_gamma)) << gamma;
+      EXPECT_EQ(bits(remembered.sin_beta), bits(fresh.sin_beta));
+      EXPECT_EQ(bits(remembered.cos_beta), bits(fresh.cos_beta));
+      EXPECT_EQ(bits(remembered.sin_phi), bits(fresh.sin_phi)) << alpha;
+      EXPECT_EQ(bits(remembered.cos_phi), bits(fresh.cos_phi)) << alpha;
+      AppliedForces f;
+      f.thrust_lb = 1e6;
+      f.axial_aero_lb = -2e4;
+      f.normal_aero_lb = 3e3;
+      f.yaw_aero_lb = 10.0;
+      f.roll_deg = gamma;
+      f.alpha_deg = alpha;
+      f.yaw_deg = -alpha;
+      const ResolvedForces a = Resolve(f), b = Resolve(f, &memo);
+      EXPECT_EQ(bits(b.f_beta_lb), bits(a.f_beta_lb));
+      EXPECT_EQ(bits(b.f_velocity_lb), bits(a.f_velocity_lb));
+      EXPECT_EQ(bits(b.f_gamma_lb), bits(a.f_gamma_lb));
+      EXPECT_EQ(bits(b.drag_lb), bits(a.drag_lb));
+      EXPECT_EQ(bits(b.cos_yaw_cos_alpha), bits(a.cos_yaw_cos_alpha));
+      State fresh_dydt, memo_dydt;
+      StateDerivative(c, 10.0, y, fresh, f, 300.0, &fresh_dydt, nullptr);
+      StateDerivative(c, 10.0, y, remembered, f, 300.0, &memo_dydt, nullptr, &memo);
+      for (int i = 0; i < kStateCount; ++i) {
+        EXPECT_EQ(bits(memo_dydt[i]), bits(fresh_dydt[i])) << "state " << i;
+      }
+    }
+  }
 }
 
 }  // namespace
