@@ -154,14 +154,14 @@ CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
   synthesis_budget.max_integration_steps = budget.max_integration_steps;
   synthesis_budget.max_rhs_evaluations = budget.max_rhs_evaluations;
   synthesis_budget.deadline = Deadline(budget);
-  const SynthesisResult r =
+  SynthesisResult r =
       Synthesize(input, synthesis_budget, nullptr, workspace, warm_start, converged_state);
   CaseResult out;
   if (!r.succeeded()) {
     out.failure_code = SynthesisFailureName(r.failure);
     out.message = r.message;
   }
-  out.notes = r.notes;
+  out.notes = std::move(r.notes);  // nothing below reads them
   out.iterations = static_cast<int>(r.passes.size());
   out.rhs_evaluations = r.rhs_evaluations;
   out.integration_steps = r.integration_steps;

@@ -1,6 +1,8 @@
 #include "engine/synthesis/summary_metrics.h"
 
 #include <cmath>
+#include <iterator>
+#include <utility>
 
 namespace sssp::synthesis {
 
@@ -69,7 +71,8 @@ SummaryQuantities DeriveSummary(const SynthesisResult& r) {
 
 std::vector<Metric> SummaryMetrics(const SynthesisResult& r) {
   const SummaryQuantities s = DeriveSummary(r);
-  return {
+  // Names as literals, made into strings once, in a vector of the right size.
+  const std::pair<const char*, double> values[] = {
       {"glow_lb", r.glow_lb},
       {"vehicle_gross_lb", s.vehicle_gross},
       {"booster_gross_lb", s.booster_gross},
@@ -125,6 +128,10 @@ std::vector<Metric> SummaryMetrics(const SynthesisResult& r) {
       {"stage_sizings", static_cast<double>(r.sizings)},
       {"trajectories_flown", static_cast<double>(r.trajectories)},
   };
+  std::vector<Metric> metrics;
+  metrics.reserve(std::size(values));
+  for (const auto& [name, value] : values) metrics.push_back(Metric{name, value});
+  return metrics;
 }
 
 }  // namespace sssp::synthesis

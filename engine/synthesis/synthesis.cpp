@@ -591,7 +591,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   // XNEW1 keeps its last slope for the next 1x1 iteration (SV(24)).
   run.predictor.slope = flight.xnew1_slope;
   run.staging_start = tr::StagingStateOf(flight.flight, run.booster_sizing.entry_weight_lb);
-  run.result.ascent_blocks = flight.blocks;
+  run.result.ascent_blocks = std::move(flight.blocks);  // the last read of them
   run.result.max_q_psf = flight.flight.max_q_psf;
   run.design_q_psf = flight.flight.max_q_psf;
   if (!ends->at(kAscentSections).reached || !ends->at(kStagingSection).reached) {
@@ -658,7 +658,7 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   // ascent's block 1 start from it, as they start from SV(24).
   run.data1 = std::move(flight.data1);  // nothing below reads flight.data1
   run.predictor.slope = flight.xnew1_slope;
-  run.result.return_blocks = flight.blocks;
+  run.result.return_blocks = std::move(flight.blocks);  // the last read of them
   run.range_nmi = flight.flight.end_outputs[95] + run.opt.range.DRNG_nmi;
   SynthesisResult::ReturnEnd& end = run.result.return_end;
   end.surface_range_nmi = flight.flight.end_outputs[95];
@@ -734,8 +734,9 @@ void NoteOverriddenInputs(const model::ParameterSet& given, const model::Paramet
   auto handed = [&](std::string_view name, std::initializer_list<int> subscripts) {
     const model::ParameterSpec* spec =
         model::ParameterRegistry::Get().Find(model::Block::kData1, name);
-    const std::vector<int> subs(subscripts);
-    const auto flat = spec ? spec->FlatIndex(subs) : std::nullopt;
+    const auto flat =
+        spec ? spec->FlatIndex(std::span<const int>(subscripts.begin(), subscripts.size()))
+             : std::nullopt;
     if (flat && !given.IsDefault(*spec, *flat)) names.push_back(spec->ElementName(*flat));
   };
   handed("WGH", {});

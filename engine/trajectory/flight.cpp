@@ -498,13 +498,38 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
                              const FlightBudget& budget, FlightRecorder* recorder,
                              FlightCheckpoint* end_state) {
   TrajectoryResult result;
+  FlySections(inputs, plan, budget, recorder, end_state, &result);
+  return result;
+}
+
+void FlySections(const TrajectoryInputs& inputs, const FlightPlan& plan, const FlightBudget& budget,
+                 FlightRecorder* recorder, FlightCheckpoint* end_state,
+                 TrajectoryResult* result_out) {
+  TrajectoryResult& result = *result_out;
+  {
+    // Everything afresh but the storage of the vectors and strings.
+    std::vector<SectionResult> sections = std::move(result.sections);
+    std::vector<AttitudeAngles> attitudes = std::move(result.section_end_attitudes);
+    std::string input_error = std::move(result.input_error), message = std::move(result.message);
+    sections.clear();
+    attitudes.clear();
+    input_error.clear();
+    message.clear();
+    result = TrajectoryResult{};
+    result.sections = std::move(sections);
+    result.section_end_attitudes = std::move(attitudes);
+    result.input_error = std::move(input_error);
+    result.message = std::move(message);
+    result.sections.reserve(kMaxSections);
+    result.section_end_attitudes.reserve(kMaxSections);
+  }
   const int first = plan.first_section, last = plan.last_section;
   if (first < 1 || last > inputs.section_count || last < first ||
       (plan.start == nullptr && first != 1) ||
       (plan.start != nullptr && plan.start->next_section != first)) {
     result.input_error = "sections " + std::to_string(first) + " to " + std::to_string(last) +
                          " cannot be flown from the given start";
-    return result;
+    return;
   }
   GtsmModel model = plan.start ? GtsmModel(inputs, plan.start->model) : GtsmModel(inputs);
   model.set_lcs_blocks(plan.lcs_blocks);
@@ -515,9 +540,9 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
   if (plan.start) integrator.set_below_minimum_events(plan.start->below_minimum_events);
   for (int k = first; k <= last; ++k) {
     const SectionSettings& settings = inputs.sections[static_cast<size_t>(k - 1)];
-    SectionResult section = FlySection(settings, model, integrator, budget, &t, &y, recorder);
-    result.sections.push_back(section);
+    result.sections.push_back(FlySection(settings, model, integrator, budget, &t, &y, recorder));
     result.section_end_attitudes.push_back(model.memory().latest);
+    const SectionResult& section = result.sections.back();
     if (section.end == SectionEnd::kAborted) {
       result.failure = section.failure;
       result.message = section.message;
@@ -540,7 +565,6 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
     end_state->model = model.memory();
     end_state->below_minimum_events = integrator.below_minimum_events();
   }
-  return result;
 }
 
 TrajectoryResult FlyTrajectory(const model::ParameterSet& data1, int fsec,

@@ -245,6 +245,12 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
                              const FlightBudget& budget, FlightRecorder* recorder,
                              FlightCheckpoint* end_state);
 
+/// As above, into *result, whose vectors keep their storage: a caller that
+/// flies trial after trial (a GIS block) reuses one result and allocates
+/// nothing per flight. *result is overwritten whole.
+void FlySections(const TrajectoryInputs& inputs, const FlightPlan& plan, const FlightBudget& budget,
+                 FlightRecorder* recorder, FlightCheckpoint* end_state, TrajectoryResult* result);
+
 /// Flies the ascent of $DATA1 as given, sections 1..min(SEC, 7) (sections
 /// 8..SEC are the booster return, flown from the staging state by
 /// FlyReturnWithIteration), with fixed steps through section `fsec` ($DATA2

@@ -15,6 +15,13 @@ class EndConditionRecorder final : public FlightRecorder {
   explicit EndConditionRecorder(const std::vector<EndCondition>& conditions)
       : conditions_(conditions), values_(conditions.size(), 0.0), seen_(conditions.size(), false) {}
 
+  /// As constructed, for the next trajectory (the storage stays).
+  void Reset() {
+    std::fill(values_.begin(), values_.end(), 0.0);
+    std::fill(seen_.begin(), seen_.end(), false);
+    section_start_s_ = 0.0;
+  }
+
   void Record(Point point, int section, double t_s, const State&,
               const FlightModel& model) override {
     if (point == Point::kSectionStart) section_start_s_ = t_s;
@@ -132,6 +139,15 @@ GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet*
   lcs.last_section = def.last_section;
   lcs.control_variables = static_cast<int>(def.controls.size());
   FlightCheckpoint end;
+  // One plan, recorder and result for every trajectory of the block: a trial
+  // allocates nothing of its own.
+  FlightPlan plan;
+  plan.first_section = restart_section;
+  plan.last_section = def.last_section;  // each trajectory flies to the block's last section
+  plan.start = restart ? &*restart : nullptr;
+  EndConditionRecorder recorder(def.end_conditions);
+  TrajectoryResult flown;
+  outcome.residual_history.reserve(static_cast<size_t>(std::max(0, def.iteration_limit)) + 2);
   while (step.fly_again()) {
     outcome.controls.assign(step.controls.begin(), step.controls.begin() + residuals.size());
     for (size_t i = 0; i < def.controls.size(); ++i) {
@@ -143,13 +159,9 @@ GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet*
     if (!in) {
       return fail("trajectory " + std::to_string(outcome.trajectories) + ": " + error);
     }
-    FlightPlan plan;
-    plan.first_section = restart_section;
-    plan.last_section = def.last_section;  // each trajectory flies to the block's last section
-    plan.start = restart ? &*restart : nullptr;
-    plan.lcs_blocks = {lcs};
-    EndConditionRecorder recorder(def.end_conditions);
-    const TrajectoryResult flown = FlySections(*in, plan, budget, &recorder, &end);
+    plan.lcs_blocks.assign(1, lcs);
+    recorder.Reset();
+    FlySections(*in, plan, budget, &recorder, &end, &flown);
     outcome.derivative_evaluations += flown.derivative_evaluations;
     if (flown.failure == FlightFailure::kSubterranean) {
       return subterranean("trajectory " + std::to_string(outcome.trajectories), flown);
@@ -188,12 +200,8 @@ GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet*
     std::string error;
     const TrajectoryInputs* in = inputs->For(*d, &error);
     if (!in) return fail(error);
-    FlightPlan plan;
-    plan.first_section = restart_section;
-    plan.last_section = def.last_section;
-    plan.start = restart ? &*restart : nullptr;
-    plan.lcs_blocks = {lcs};
-    const TrajectoryResult flown = FlySections(*in, plan, budget, nullptr, &end);
+    plan.lcs_blocks.assign(1, lcs);
+    FlySections(*in, plan, budget, nullptr, &end, &flown);
     outcome.derivative_evaluations += flown.derivative_evaluations;
     if (!flown.succeeded()) return fail("the converged trajectory failed: " + FlightProblem(flown));
   }
@@ -221,8 +229,13 @@ bool SetTargetEndConditions(model::ParameterSet* d, std::string* error) {
 IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const Pass& pass,
                              const FlightBudget& budget, const IterationOptions& options,
                              FlightRecorder* recorder) {
-  IteratedFlightResult result;
-  result.data1 = data1;
+  // $DATA1 copied in place (a default IteratedFlightResult would first fill a
+  // set with the compiled values, only to overwrite it).
+  IteratedFlightResult result{.input_error = {},
+                              .blocks = {},
+                              .flight = {},
+                              .data1 = data1,
+                              .xnew1_slope = options.initial_slope};
   std::string error;
   if (!SetTargetEndConditions(&result.data1, &error)) {
     result.input_error = error;
@@ -230,6 +243,7 @@ IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const P
   }
   const model::ParameterSet& d = result.data1;
   std::vector<GisBlockDefinition> blocks;
+  blocks.reserve(kGisBlockCount);
   for (int m = 1; m <= kGisBlockCount; ++m) {
     std::optional<GisBlockDefinition> def = GisBlockFrom(d, m, &error);
     if (!def) {
@@ -261,6 +275,8 @@ IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const P
   }
   TrajectoryInputsCache& inputs = *carried;
   std::vector<LcsBlockContext> contexts;
+  contexts.reserve(blocks.size());
+  result.blocks.reserve(blocks.size());
   // One 1x1 slope for the whole pass (SV(24)): each 1x1 block starts from what
   // the previous one converged with.
   IterationOptions block_options = options;
