@@ -58,7 +58,11 @@ struct ElementNote {
 };
 
 /// The number of elements of an array of these extents (1: a scalar).
-int ElementCount(std::span<const int> extents);
+inline int ElementCount(std::span<const int> extents) {
+  int count = 1;
+  for (int extent : extents) count *= extent;
+  return count;
+}
 /// Zero-based flat index of one-based subscripts in an array of these
 /// extents, or nullopt when outside it.
 std::optional<int> FlatIndexIn(std::span<const int> extents, std::span<const int> subscripts);
@@ -82,7 +86,9 @@ struct ParameterSpec {
   std::span<const ElementNote> element_notes;  ///< sorted by flat_index
   int offset = 0;  ///< first slot of this parameter in its block's storage
 
-  int element_count() const;
+  /// The product of the extents (1 for a scalar). Inline: every read by
+  /// name and every span of a parameter's values asks for it.
+  int element_count() const { return ElementCount(extents); }
   int rank() const { return static_cast<int>(extents.size()); }
   bool is_scalar() const { return extents.empty(); }
 

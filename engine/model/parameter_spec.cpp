@@ -40,16 +40,8 @@ std::string_view UseName(Use use) {
   return "?";
 }
 
-int ParameterSpec::element_count() const { return ElementCount(extents); }
-
 std::optional<int> ParameterSpec::FlatIndex(std::span<const int> subs) const {
   return FlatIndexIn(extents, subs);
-}
-
-int ElementCount(std::span<const int> extents) {
-  int count = 1;
-  for (int extent : extents) count *= extent;
-  return count;
 }
 
 std::optional<int> FlatIndexIn(std::span<const int> extents, std::span<const int> subs) {

@@ -439,17 +439,18 @@ bool StepControl<N>::IsValid(std::string* error) const {
   for (int i = 0; i < N; ++i) {
     const double upper = upper_tolerance[i];
     const double lower = lower_tolerance[i];
-    const std::string state = "state " + std::to_string(i) + ": ";
+    // The state's name only for a message: every section start validates.
+    auto state = [i] { return "state " + std::to_string(i) + ": "; };
     if (!(std::isfinite(upper) && upper > 0.0)) {
-      return fail(state + "upper tolerance (TOL) must be positive and finite, got " +
+      return fail(state() + "upper tolerance (TOL) must be positive and finite, got " +
                   std::to_string(upper));
     }
     if (!(std::isfinite(lower) && lower >= 0.0)) {
-      return fail(state + "lower tolerance (HTL) must be non-negative and finite, got " +
+      return fail(state() + "lower tolerance (HTL) must be non-negative and finite, got " +
                   std::to_string(lower));
     }
     if (lower > upper) {
-      return fail(state + "lower tolerance (HTL) " + std::to_string(lower) +
+      return fail(state() + "lower tolerance (HTL) " + std::to_string(lower) +
                   " exceeds upper tolerance (TOL) " + std::to_string(upper));
     }
   }
