@@ -120,14 +120,14 @@ void StateDerivative(const MotionConstants& c, double t_s, const State& y,
   StateDerivative(c, t_s, y, TrigOf(y), forces, q_psf, dydt, values);
 }
 
-void StateDerivative(const MotionConstants& c, double t_s, const State& y, const StateTrig& trig,
-                     const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values) {
-  StateDerivative(c, t_s, y, trig, forces, q_psf, dydt, values, nullptr);
-}
+namespace {
 
-void StateDerivative(const MotionConstants& c, double t_s, const State& y, const StateTrig& trig,
-                     const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values,
-                     TrigMemo* memo) {
+// The equations from the state's and the forces' resolved values: one body
+// for both overloads below, inlined into each so that neither pays a call.
+[[gnu::always_inline]] inline void Equations(const MotionConstants& c, double t_s, const State& y,
+                                             const StateTrig& trig, const AppliedForces& forces,
+                                             const ResolvedForces& resolved, double q_psf,
+                                             State* dydt, MotionValues* values) {
   const double r = y[state::kRadius];
   const double v = y[state::kVelocity];
   const double gamma_deg = y[state::kFlightPathAngle];
@@ -144,7 +144,6 @@ void StateDerivative(const MotionConstants& c, double t_s, const State& y, const
   const earth::Gravity g = earth::ZonalGravity(c.earth, r, phi, sp, cp);
   const double gr = g.radial_ft_per_s2, gphi = g.meridional_ft_per_s2;
 
-  const ResolvedForces resolved = memo != nullptr ? Resolve(forces, memo) : Resolve(forces);
   const double f_beta = resolved.f_beta_lb, f_v = resolved.f_velocity_lb;
   const double f_gamma = resolved.f_gamma_lb, drag = resolved.drag_lb;
   // V* replaces V in the divisions while |V| < VELQ (EQTNL 2552-2555).
@@ -203,6 +202,19 @@ void StateDerivative(const MotionConstants& c, double t_s, const State& y, const
     InertialVelocity(c.earth, y, trig, &values->inertial_velocity_ft_per_s,
                      &values->inertial_flight_path_angle_deg);
   }
+}
+
+}  // namespace
+
+void StateDerivative(const MotionConstants& c, double t_s, const State& y, const StateTrig& trig,
+                     const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values) {
+  Equations(c, t_s, y, trig, forces, Resolve(forces), q_psf, dydt, values);
+}
+
+void StateDerivative(const MotionConstants& c, double t_s, const State& y, const StateTrig& trig,
+                     const AppliedForces& forces, double q_psf, State* dydt, MotionValues* values,
+                     TrigMemo* memo) {
+  Equations(c, t_s, y, trig, forces, Resolve(forces, memo), q_psf, dydt, values);
 }
 
 }  // namespace sssp::trajectory
