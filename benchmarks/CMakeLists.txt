@@ -2,6 +2,8 @@
 add_executable(engine_benchmarks engine_benchmarks.cpp)
 target_link_libraries(engine_benchmarks PRIVATE sssp_engine benchmark::benchmark)
 target_compile_definitions(engine_benchmarks PRIVATE SSSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Counted operator new for BM_WarmWorkerCase's allocations per case.
+target_sources(engine_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
 
 add_executable(sweep_benchmarks sweep_benchmarks.cpp)
 target_link_libraries(sweep_benchmarks PRIVATE sssp_sweep benchmark::benchmark)

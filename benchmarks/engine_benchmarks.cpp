@@ -5,6 +5,7 @@
 // look-ups. scripts/bench prints the ratios.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
@@ -13,11 +14,15 @@
 #include <vector>
 
 #include "engine/input/deck.h"
+#include "engine/input/json_case.h"
 #include "engine/model/parameter_registry.h"
+#include "engine/synthesis/case_evaluation.h"
+#include "engine/synthesis/synthesis.h"
 #include "engine/trajectory/equations_of_motion.h"
 #include "engine/trajectory/flight.h"
 #include "engine/trajectory/gis_flight.h"
 #include "tests/engine/trajectory/reference_ascent.h"
+#include "tests/support/allocation_counter.h"
 
 namespace {
 
@@ -113,6 +118,45 @@ void BM_ReferenceAscent(benchmark::State& bench) {
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ReferenceAscent);
+
+// A study worker's case: the trial deck's 100 payload variants (C(103) =
+// 20,000 to 29,900 lb, the comparison with the original program) one after
+// another through one workspace, as `sssp study run` hands cases to a worker
+// thread; evaluation only, no store. Counters a case: RHS evaluations and heap
+// allocations (operator new, counted by tests/support/allocation_counter).
+void BM_WarmWorkerCase(benchmark::State& bench) {
+  const auto cases =
+      sssp::input::ReadCasesFile(std::filesystem::path(SSSP_SOURCE_DIR) / "tests" / "data" /
+                                     "original" / "trial-25klb" / "trial-25klb.deck",
+                                 nullptr);
+  sssp::model::CaseInput input = cases.front();
+  sssp::synthesis::SynthesisWorkspace workspace;
+  const auto evaluate = [&](int variant) {
+    input.orbiter.Set("C", {103}, 20000.0 + 100.0 * (variant % 100));
+    return sssp::synthesis::EvaluateCase(input, {}, sssp::synthesis::EvaluationMode::kSynthesis,
+                                         &workspace);
+  };
+  evaluate(99);  // the workspace warm, as after a worker's first case
+  std::int64_t evaluations = 0, allocations = 0, count = 0;
+  for (auto _ : bench) {
+    const long before = sssp::testing::AllocationCount();
+    const sssp::synthesis::CaseResult result = evaluate(static_cast<int>(count));
+    allocations += sssp::testing::AllocationCount() - before;
+    evaluations += result.rhs_evaluations;
+    ++count;
+    if (!result.succeeded()) {
+      bench.SkipWithError(result.message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(result.metrics);
+  }
+  const double n = static_cast<double>(std::max<std::int64_t>(count, 1));
+  bench.counters["rhs_per_case"] = static_cast<double>(evaluations) / n;
+  bench.counters["allocations_per_case"] = static_cast<double>(allocations) / n;
+  bench.counters["cases_per_s"] =
+      benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_WarmWorkerCase)->Unit(benchmark::kMillisecond);
 
 // The reference run's ascent (tests/data/original/trial-25klb) with the
 // compiled profile's GIS blocks 1 and 2 from the deck's guesses
