@@ -97,7 +97,7 @@ std::optional<AtmosphereTable> AtmosphereTable::FromTrajectoryInput(
                         std::string(model::BlockName(data1.block())) + ", not $DATA1");
     return std::nullopt;
   }
-  const double xka0 = data1.Get("XKA0");
+  const double xka0 = data1.Get<"XKA0">();
   if (!(xka0 >= kMinTablePoints && xka0 <= kMaxTablePoints && xka0 == std::floor(xka0))) {
     SetError(error, "atmosphere table: XKA0 = " + model::FormatNumber(xka0) +
                         " must be a whole number from " + std::to_string(kMinTablePoints) + " to " +
@@ -113,7 +113,7 @@ std::optional<AtmosphereTable> AtmosphereTable::FromTrajectoryInput(
     throw std::logic_error("parameter registry lacks ALT, PRS or VLS");
   }
   return Create(data1.Values(*alt), data1.Values(*prs), data1.Values(*vls), static_cast<int>(xka0),
-                error, data1.Get("ALTQ"));
+                error, data1.Get<"ALTQ">());
 }
 
 AtmosphereTable::AtmosphereTable(std::span<const double> altitude_ft,

@@ -81,16 +81,22 @@ const ParameterSpec& ParameterSet::Spec(std::string_view name) const {
     return *memo.spec;
   }
   const ParameterSpec* spec = ParameterRegistry::Get().Find(block_, name);
-  if (spec) memo = {name.data(), name.size(), spec};
-  if (!spec) {
-    throw std::out_of_range("no parameter " + std::string(name) + " in $" +
-                            std::string(BlockName(block_)));
-  }
+  if (!spec) ThrowUnknownName(block_, name);
+  memo = {name.data(), name.size(), spec};
   return *spec;
 }
 
+void ParameterSet::ThrowUnknownName(Block block, std::string_view name) {
+  throw std::out_of_range("no parameter " + std::string(name) + " in $" +
+                          std::string(BlockName(block)));
+}
+
 double ParameterSet::Get(std::string_view name, std::initializer_list<int> subscripts) const {
-  const ParameterSpec& spec = Spec(name);
+  return ElementAt(Spec(name), subscripts);
+}
+
+double ParameterSet::ElementAt(const ParameterSpec& spec,
+                               std::initializer_list<int> subscripts) const {
   auto flat = spec.FlatIndex(std::span<const int>(subscripts.begin(), subscripts.size()));
   if (!flat) throw std::out_of_range("subscript outside " + spec.DeclaredName());
   return Get(spec, *flat);

@@ -3,6 +3,9 @@
 // compare it, hand it to the engine; nothing in it refers to a file.
 #pragma once
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -13,6 +16,17 @@
 #include "engine/model/parameter_registry.h"
 
 namespace sssp::model {
+
+/// A parameter's name given when compiling, as a template argument:
+/// `set.Get<"STEP">({k})`. The readers that run at every pass name their
+/// parameters this way, so each name is looked up in the registry once per
+/// process, not at every read.
+template <std::size_t N>
+struct ParameterName {
+  char chars[N]{};
+  constexpr ParameterName(const char (&name)[N]) { std::copy_n(name, N, chars); }
+  constexpr std::string_view view() const { return std::string_view(chars, N - 1); }
+};
 
 /// The values of one NAMELIST block: one double per element of every
 /// parameter of the block, laid out in registry order.
@@ -50,6 +64,14 @@ class ParameterSet {
   /// Get("C", {103}); throws std::out_of_range for an unknown name or subscript.
   double Get(std::string_view name, std::initializer_list<int> subscripts = {}) const;
   void Set(std::string_view name, std::initializer_list<int> subscripts, double value);
+  /// Get by a name known when compiling: the same element, the same recorded
+  /// read and the same std::out_of_range for an unknown name or subscript,
+  /// with the name resolved to its spec once per process and block (the
+  /// registry never changes).
+  template <ParameterName Name>
+  double Get(std::initializer_list<int> subscripts = {}) const {
+    return ElementAt(NamedSpec<Name>(block_), subscripts);
+  }
 
   /// Resets every element to the compiled value (SET0 of the original for $DATA3).
   void ResetToDefaults();
@@ -72,6 +94,18 @@ class ParameterSet {
   }
 
  private:
+  template <ParameterName Name>
+  static const ParameterSpec& NamedSpec(Block block) {
+    static const std::array<const ParameterSpec*, 3> specs = {
+        ParameterRegistry::Get().Find(Block::kData3, Name.view()),
+        ParameterRegistry::Get().Find(Block::kData2, Name.view()),
+        ParameterRegistry::Get().Find(Block::kData1, Name.view())};
+    const ParameterSpec* spec = specs[static_cast<std::size_t>(block)];
+    if (spec == nullptr) ThrowUnknownName(block, Name.view());
+    return *spec;
+  }
+  [[noreturn]] static void ThrowUnknownName(Block block, std::string_view name);
+  double ElementAt(const ParameterSpec& spec, std::initializer_list<int> subscripts) const;
   const ParameterSpec& Spec(std::string_view name) const;
   void MarkRead(int first, int count) const;
 

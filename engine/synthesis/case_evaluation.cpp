@@ -67,7 +67,7 @@ CaseResult EvaluateTrajectory(const model::CaseInput& input, const CaseBudget& b
   flight_budget.max_steps = budget.max_integration_steps;
   flight_budget.max_derivative_evaluations = budget.max_rhs_evaluations;
   flight_budget.deadline = Deadline(budget);
-  const int fsec = math::FlagValue(input.synthesis.Get("FSEC"));
+  const int fsec = math::FlagValue(input.synthesis.Get<"FSEC">());
   EndRecorder end;
   const tr::IteratedFlightResult run = [&] {
     if (warm_start == nullptr)

@@ -204,7 +204,7 @@ bool SizeBooster(Run& run) {
   const StageSizing& o = run.orbiter_sizing;
   // BOOCAL: the orbiter is the booster's payload.
   d.Set("C", {105}, o.gross_weight_lb);
-  const double cthrst_input = d.Get("CTHRST");
+  const double cthrst_input = d.Get<"CTHRST">();
   if (run.opt.BOOTW != 0) {
     // Fixed liftoff T/W: CTHRST is the sea-level liftoff T/W, sized in vacuum.
     d.Set("C", {129}, 0.0);
@@ -212,7 +212,7 @@ bool SizeBooster(Run& run) {
   } else {
     // Common engines: per-engine booster thrust TRATIO x the orbiter's.
     d.Set("CTHRST", {}, 0.0);
-    const double n_o = run.orbiter.Get("NENGS");
+    const double n_o = run.orbiter.Get<"NENGS">();
     d.Set("C", {129}, run.opt.TRATIO * o.total_vacuum_thrust_lb / n_o);
   }
   d.Set("MR", {3}, run.mu_b);
@@ -263,7 +263,7 @@ void HandToTrajectory(Run& run) {
     }
     if (o.NXFOB != 0) {
       // No crossfeed: the orbiter burns its own propellant before staging.
-      const double stgv1 = d1.Get("STGV", {1});
+      const double stgv1 = d1.Get<"STGV">({1});
       const double t2 = (bs.ascent_propellant_lb - bwdot1 * stgv1) / bwdot2;
       const double owdot1 = ottot * o.TFCTRO[0] / o.IVACO[0];
       const double owdot2 = ottot * o.TFCTRO[1] / o.IVACO[1];
@@ -301,27 +301,27 @@ void PredictSteering(Run& run) {
   const SynthesisOptions& o = run.opt;
   model::ParameterSet& d1 = run.data1;
   PitchPredictor& p = run.predictor;
-  const double pitx = d1.Get("PITX", {1});
+  const double pitx = d1.Get<"PITX">({1});
   double x = run.liftoff_tw_sl - 1.0;
   if (o.NXFOB != 0) {
     // No crossfeed: the mean of the section-2 and liftoff sea-level T/W, less one (5731-5732).
-    x = 0.5 * d1.Get("TWD11", {2}) / run.glow_lb * d1.Get("TWD13", {2}) / d1.Get("TWD12", {2}) +
+    x = 0.5 * d1.Get<"TWD11">({2}) / run.glow_lb * d1.Get<"TWD13">({2}) / d1.Get<"TWD12">({2}) +
         0.5 * run.liftoff_tw_sl - 1.0;
   }
   const double f = (1.0 + 2.80 * x * (run.mu_b - 2.5)) * (1.0 + 0.0072 / std::pow(x, 5));
   double y = 0.0;
   if (run.pass <= 1) {
-    const double tau = std::sqrt(std::sin(d1.Get("AZM") * 0.01745329251));
+    const double tau = std::sqrt(std::sin(d1.Get<"AZM">() * 0.01745329251));
     p.c = 0.18 - 0.10 * tau;
     y = x - p.c;
     const double p50 = (30.0 - 15.0 * tau) * std::pow(y, 2.15);
     const double dqdp = p.dlogq_dpitx_factor * f;
     const double dmu = run.mu_b - 2.90;
     const double dgdq = -6.0 + 7.2 * dmu;
-    const int code = math::FlagValue(d1.Get("ECC1", {1}));
+    const int code = math::FlagValue(d1.Get<"ECC1">({1}));
     if (code == 92) p.slope = dqdp;
     if (code == 3) p.slope = dqdp * dgdq;
-    double target = d1.Get("EC1", {1});
+    double target = d1.Get<"EC1">({1});
     if (code == 3) target = 2.1 - dmu + target / dgdq;
     if (std::abs(p.slope) < 0.001) p.slope = 100.0;
     if (pitx <= 0.0) d1.Set("PITX", {1}, p50 + (target - 1.700) / dqdp);
@@ -332,20 +332,20 @@ void PredictSteering(Run& run) {
     d1.Set("PITX", {1},
            pitx * std::pow(y / p.y_previous, 2.15) * (1.0 + 0.10 * (run.mu_b - p.mu_b_previous)));
   }
-  d1.Set("PITX", {2}, d1.Get("PITX", {1}));
+  d1.Set("PITX", {2}, d1.Get<"PITX">({1}));
   // Orbiter burn time for linear-cotangent steering: constant thrust to the
   // axial-load limit TWD14(7), then throttled at constant acceleration.
-  const double w1 = -d1.Get("JETW", {3});
+  const double w1 = -d1.Get<"JETW">({3});
   const double w3 =
       w1 - run.orbiter_sizing.ascent_propellant_lb + run.orbiter_burned_before_staging_lb;
   const double thrust6 = run.orbiter_sizing.total_vacuum_thrust_lb * o.TFCTRO[5];
-  const double g_limit = d1.Get("TWD14", {7});
-  const double isp7 = d1.Get("TWD12", {7});
+  const double g_limit = d1.Get<"TWD14">({7});
+  const double isp7 = d1.Get<"TWD12">({7});
   if (g_limit > 0.0 && isp7 > 0.0 && thrust6 > 0.0 && w3 > 0.0) {
     const double ws = thrust6 / g_limit;
     const double wdot = thrust6 / isp7;
     const double burn_s = (w1 - ws) / wdot + isp7 / g_limit * std::log(ws / w3);
-    const double alpha_rate = -d1.Get("SALP", {6}) / (burn_s - d1.Get("STGV", {5})) * 0.7;
+    const double alpha_rate = -d1.Get<"SALP">({6}) / (burn_s - d1.Get<"STGV">({5})) * 0.7;
     d1.Set("ALPDT", {7}, alpha_rate);
     d1.Set("ALPDT", {6}, alpha_rate);
     d1.Set("ALPDT", {5}, burn_s);
@@ -379,7 +379,7 @@ bool SizingPass(Run& run) {
     if (o.BOOTW == 0 && acnt < o.TWLOI) {
       const double tol = run.state == Run::PassState::kLast ? o.TOLTW : 0.5 * o.TOLTW;
       if (std::abs(run.liftoff_tw_sl - o.TWLO) > tol) {
-        run.orbiter.Set("CTHRST", {}, run.orbiter.Get("CTHRST") / run.liftoff_tw_sl * o.TWLO);
+        run.orbiter.Set("CTHRST", {}, run.orbiter.Get<"CTHRST">() / run.liftoff_tw_sl * o.TWLO);
         continue;
       }
     }
@@ -392,13 +392,13 @@ bool SizingPass(Run& run) {
       if (std::abs(diff / o.GWREQ_lb) >= kGwreqTolerance) {
         double slope;
         if (acel > 1) {
-          slope = (diff - sdiff) / (run.orbiter.Get("C", {103}) - sapay);
+          slope = (diff - sdiff) / (run.orbiter.Get<"C">({103}) - sapay);
         } else {
           slope = (run.pass > 1 || gus > 0) ? run.gwreq_slope : kFirstPayloadSlope;
         }
         run.gwreq_slope = slope;
         sdiff = diff;
-        sapay = run.orbiter.Get("C", {103});
+        sapay = run.orbiter.Get<"C">({103});
         run.orbiter.Set("C", {103}, sapay - diff / slope);
         if (acel > kMaxGwreqTries) {
           run.result.notes.push_back("GWREQ: iteration count exceeded");
@@ -457,7 +457,7 @@ bool SizingPass(Run& run) {
           if (run.range_factor_nmi > 100.0) {
             run.booster.Set(
                 "C", {214},
-                run.booster.Get("C", {214}) + run.fbpar * (run.mu_b - smr) / run.range_factor_nmi);
+                run.booster.Get<"C">({214}) + run.fbpar * (run.mu_b - smr) / run.range_factor_nmi);
           }
           run.mu_o = run.mu_o * smr / run.mu_b;
           record.mu_sized = run.mu_o;
@@ -603,7 +603,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   run.result.booster_ideal_velocity_fps = run.result.staging.ideal_velocity_fps;
   run.result.orbiter_burn_time_s = run.result.injection.time_s - ends->at(4).t_s;
   run.result.booster_burn_time_s = ends->at(2).t_s;
-  run.result.orbiter_ignition_weight_lb = -run.data1.Get("JETW", {3});
+  run.result.orbiter_ignition_weight_lb = -run.data1.Get<"JETW">({3});
   return true;
 }
 
@@ -611,7 +611,7 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
 void UpdateRange(Run& run) {
   if (run.opt.range.FLYBCK == 5) return;
   RangeInputs in = run.opt.range;
-  in.target_log10_q = run.data1.Get("EC1", {1});
+  in.target_log10_q = run.data1.Get<"EC1">({1});
   StagingConditions s;
   s.velocity_fps = run.result.staging.velocity_relative_fps;
   s.altitude_ft = run.result.staging.altitude_ft;
@@ -706,10 +706,10 @@ std::string ValidateOptions(const model::CaseInput& input, const SynthesisOption
     }
   }
   if (o.SYNIT < 1) return "$DATA2 SYNIT: must be at least 1";
-  if (o.BOOTW == 0 && !(input.orbiter.Get("NENGS") > 0.0)) {
+  if (o.BOOTW == 0 && !(input.orbiter.Get<"NENGS">() > 0.0)) {
     return "orbiter $DATA3 NENGS: must be > 0 with BOOTW=0 (booster thrust per orbiter engine)";
   }
-  const double mu_b = input.booster.Get("MR", {3});
+  const double mu_b = input.booster.Get<"MR">({3});
   if (!(mu_b > 1.0)) return "booster $DATA3 MR(3): the booster main-impulse mass ratio must be > 1";
   if (o.solids.present() && !(o.solids.vacuum_isp_s > 0.0))
     return "$DATA2 SISP: must be > 0 with SOLID > 0";
@@ -753,9 +753,9 @@ void NoteOverriddenInputs(const model::ParameterSet& given, const model::Paramet
   }
   for (int k : {5, 6, 7}) handed("ALPDT", {k});
   // GIS blocks 3-4 belong to the integrated booster return alone.
-  const bool return_flown = o.range.FLYBCK == 5 && profile.Get("SEC") > 7.5;
+  const bool return_flown = o.range.FLYBCK == 5 && profile.Get<"SEC">() > 7.5;
   for (int block : {3, 4}) {
-    if (profile.Get("GIS", {block}) > 0.5 && !return_flown) {
+    if (profile.Get<"GIS">({block}) > 0.5 && !return_flown) {
       notes->push_back("$DATA1 GIS(" + std::to_string(block) +
                        "): blocks 3-4 iterate only on the integrated booster return "
                        "(FLYBCK = 5 with SEC > 7); this block is not flown");
@@ -847,67 +847,67 @@ const char* SynthesisFailureName(SynthesisFailure failure) {
 
 SynthesisOptions ReadSynthesisOptions(const model::ParameterSet& d) {
   SynthesisOptions o;
-  o.IDVEL_fps = d.Get("IDVEL");
+  o.IDVEL_fps = d.Get<"IDVEL">();
   for (int k = 1; k <= 4; ++k) {
     const size_t i = static_cast<size_t>(k - 1);
-    o.IVACB[i] = d.Get("IVACB", {k});
-    o.ISLB[i] = d.Get("ISLB", {k});
-    o.TFCTRB[i] = d.Get("TFCTRB", {k});
+    o.IVACB[i] = d.Get<"IVACB">({k});
+    o.ISLB[i] = d.Get<"ISLB">({k});
+    o.TFCTRB[i] = d.Get<"TFCTRB">({k});
   }
   for (int k = 1; k <= 7; ++k) {
     const size_t i = static_cast<size_t>(k - 1);
-    o.IVACO[i] = d.Get("IVACO", {k});
-    o.ISLO[i] = d.Get("ISLO", {k});
-    o.TFCTRO[i] = d.Get("TFCTRO", {k});
+    o.IVACO[i] = d.Get<"IVACO">({k});
+    o.ISLO[i] = d.Get<"ISLO">({k});
+    o.TFCTRO[i] = d.Get<"TFCTRO">({k});
   }
-  o.PERISP = d.Get("PERISP");
-  o.QMAX_psf = d.Get("QMAX");
-  o.QMXS_psf = d.Get("QMXS");
-  o.SYNIT = math::FlagValue(d.Get("SYNIT"));
-  o.TOLMU = d.Get("TOLMU");
-  o.TRATIO = d.Get("TRATIO");
-  o.TWLO = d.Get("TWLO");
-  o.TOLTW = d.Get("TOLTW");
-  o.TWLOI = math::FlagValue(d.Get("TWLOI"));
-  o.FIRE = math::FlagValue(d.Get("FIRE"));
-  o.BOOTW = math::FlagValue(d.Get("BOOTW"));
-  o.NXFOB = math::FlagValue(d.Get("NXFOB"));
-  o.FSEC = math::FlagValue(d.Get("FSEC"));
-  o.WOREQ_lb = d.Get("WOREQ");
-  o.WPOREQ_lb = d.Get("WPOREQ");
-  o.GWREQ_lb = d.Get("GWREQ");
-  o.FBPAR = d.Get("FBPAR");
-  o.SLVOUT = math::FlagValue(d.Get("SLVOUT"));
-  o.WTOUT = math::FlagValue(d.Get("WTOUT"));
-  o.COPIES = math::FlagValue(d.Get("COPIES"));
+  o.PERISP = d.Get<"PERISP">();
+  o.QMAX_psf = d.Get<"QMAX">();
+  o.QMXS_psf = d.Get<"QMXS">();
+  o.SYNIT = math::FlagValue(d.Get<"SYNIT">());
+  o.TOLMU = d.Get<"TOLMU">();
+  o.TRATIO = d.Get<"TRATIO">();
+  o.TWLO = d.Get<"TWLO">();
+  o.TOLTW = d.Get<"TOLTW">();
+  o.TWLOI = math::FlagValue(d.Get<"TWLOI">());
+  o.FIRE = math::FlagValue(d.Get<"FIRE">());
+  o.BOOTW = math::FlagValue(d.Get<"BOOTW">());
+  o.NXFOB = math::FlagValue(d.Get<"NXFOB">());
+  o.FSEC = math::FlagValue(d.Get<"FSEC">());
+  o.WOREQ_lb = d.Get<"WOREQ">();
+  o.WPOREQ_lb = d.Get<"WPOREQ">();
+  o.GWREQ_lb = d.Get<"GWREQ">();
+  o.FBPAR = d.Get<"FBPAR">();
+  o.SLVOUT = math::FlagValue(d.Get<"SLVOUT">());
+  o.WTOUT = math::FlagValue(d.Get<"WTOUT">());
+  o.COPIES = math::FlagValue(d.Get<"COPIES">());
   for (int i = 1; i <= 3; ++i)
-    o.PRNTX[static_cast<size_t>(i - 1)] = math::FlagValue(d.Get("PRNTX", {i}));
-  o.range.FLYBCK = math::FlagValue(d.Get("FLYBCK"));
-  o.range.CLVG = d.Get("CLVG");
-  o.range.DRNG_nmi = d.Get("DRNG");
+    o.PRNTX[static_cast<size_t>(i - 1)] = math::FlagValue(d.Get<"PRNTX">({i}));
+  o.range.FLYBCK = math::FlagValue(d.Get<"FLYBCK">());
+  o.range.CLVG = d.Get<"CLVG">();
+  o.range.DRNG_nmi = d.Get<"DRNG">();
   CruiseInputs& c = o.cruise;
-  c.FBFUEL = math::FlagValue(d.Get("FBFUEL"));
-  c.ALD = d.Get("ALD");
-  c.SFC_per_h = d.Get("SFC");
-  c.VCRUSE_fps = d.Get("VCRUSE");
-  c.CA = d.Get("CA");
-  c.CB = d.Get("CB");
-  c.WFLYX_lb = d.Get("WFLYX");
-  c.RT_nmi = d.Get("RT");
-  c.R1_nmi = d.Get("R1");
-  c.R3_nmi = d.Get("R3");
-  c.SFC1 = d.Get("SFC1");
-  c.SFC2 = d.Get("SFC2");
-  c.SFC3 = d.Get("SFC3");
-  c.ALD1 = d.Get("ALD1");
-  c.ALD2 = d.Get("ALD2");
-  c.ALD3 = d.Get("ALD3");
-  c.VFLY1_fps = d.Get("VFLY1");
-  c.VFLY2_fps = d.Get("VFLY2");
-  c.VFLY3_fps = d.Get("VFLY3");
+  c.FBFUEL = math::FlagValue(d.Get<"FBFUEL">());
+  c.ALD = d.Get<"ALD">();
+  c.SFC_per_h = d.Get<"SFC">();
+  c.VCRUSE_fps = d.Get<"VCRUSE">();
+  c.CA = d.Get<"CA">();
+  c.CB = d.Get<"CB">();
+  c.WFLYX_lb = d.Get<"WFLYX">();
+  c.RT_nmi = d.Get<"RT">();
+  c.R1_nmi = d.Get<"R1">();
+  c.R3_nmi = d.Get<"R3">();
+  c.SFC1 = d.Get<"SFC1">();
+  c.SFC2 = d.Get<"SFC2">();
+  c.SFC3 = d.Get<"SFC3">();
+  c.ALD1 = d.Get<"ALD1">();
+  c.ALD2 = d.Get<"ALD2">();
+  c.ALD3 = d.Get<"ALD3">();
+  c.VFLY1_fps = d.Get<"VFLY1">();
+  c.VFLY2_fps = d.Get<"VFLY2">();
+  c.VFLY3_fps = d.Get<"VFLY3">();
   o.solids = tr::SolidMotorsFromData2(d);
-  o.SINERT_lb = d.Get("SINERT");
-  o.TSBO_s = d.Get("TSBO");
+  o.SINERT_lb = d.Get<"SINERT">();
+  o.TSBO_s = d.Get<"TSBO">();
   return o;
 }
 
@@ -924,7 +924,7 @@ void ApplyAscentProfile(const SynthesisOptions& o, model::ParameterSet& d1) {
   d1.Set("ECN2", {2}, 7.0);
   d1.Set("GIS", {1}, 1.0);
   d1.Set("GIS", {2}, 4.0);
-  if (d1.Get("SEC") < 7.0) d1.Set("SEC", {}, 7.0);
+  if (d1.Get<"SEC">() < 7.0) d1.Set("SEC", {}, 7.0);
   const std::array<double, 4> alpc{8.0, 8.0, 1.0, 1.0};
   for (int k = 1; k <= 4; ++k) d1.Set("ALPC", {k}, alpc[static_cast<size_t>(k - 1)]);
   d1.Set("SALP", {7}, 0.0);
@@ -943,9 +943,9 @@ void ApplyAscentProfile(const SynthesisOptions& o, model::ParameterSet& d1) {
   d1.Set("STGD", {2}, -1.0);
   for (int k : {3, 4, 5, 7}) d1.Set("STGD", {k}, 1.0);
   d1.Set("PLD", {}, 0.0);
-  if (d1.Get("HANM") > 0.0) {
+  if (d1.Get<"HANM">() > 0.0) {
     // Orbit targeting: insertion on apogee, perigee and true anomaly.
-    if (d1.Get("ORB", {7}) < 1.0) d1.Set("ORB", {7}, 1.0);
+    if (d1.Get<"ORB">({7}) < 1.0) d1.Set("ORB", {7}, 1.0);
     d1.Set("ECC1", {2}, 101.0);
     d1.Set("ECC2", {2}, 102.0);
     d1.Set("STGC", {7}, 103.0);
@@ -980,7 +980,7 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
     Fail(run, SynthesisFailure::kInvalidInput, why);
     return std::move(run.result);
   }
-  if (o.FIRE == 1 && math::FlagValue(input.trajectory.Get("STGC", {1})) == 1) {
+  if (o.FIRE == 1 && math::FlagValue(input.trajectory.Get<"STGC">({1})) == 1) {
     // Manual §4.3.2.2 asks for STGC(1) = 1 to end section 1 on time, but code 1
     // is the geocentric radius: the original then fails the section-1
     // termination at t = 0. Section 1 ends on time, as the manual means.
@@ -988,7 +988,7 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
     run.result.notes.push_back(
         "warning: $DATA1 STGC(1) = 1 (manual §4.3.2.2) is the geocentric radius; section 1 "
         "ends on time STGV(1) = " +
-        model::FormatNumber(input.trajectory.Get("STGV", {1})) + " s from liftoff (STGC(1) = 0)");
+        model::FormatNumber(input.trajectory.Get<"STGV">({1})) + " s from liftoff (STGC(1) = 0)");
   }
   ApplyAscentProfile(o, run.data1);
   NoteOverriddenInputs(input.trajectory, run.data1, o, &run.result.notes);
@@ -997,7 +997,7 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
   // VEHDF: the ΔV split between the stages.
   run.isp_o = o.IVACO[4];
   run.isp_b = (1.0 - o.PERISP) * o.ISLB[0] + o.PERISP * o.IVACB[1];
-  run.mu_b = input.booster.Get("MR", {3});
+  run.mu_b = input.booster.Get<"MR">({3});
   run.mu_o = std::exp((o.IDVEL_fps - run.isp_b * kG0 * std::log(run.mu_b)) / (run.isp_o * kG0));
   if (o.cruise.FBFUEL == 1) {
     run.range_factor_nmi = o.cruise.ALD / o.cruise.SFC_per_h * o.cruise.VCRUSE_fps / 1.689;

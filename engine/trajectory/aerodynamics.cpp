@@ -220,8 +220,8 @@ std::vector<std::string> AeroTables::Warnings(const model::ParameterSet& data1) 
   if (data1.block() != model::Block::kData1) return warnings;
   for (int set = 1; set <= kAeroTableSets; ++set) {
     for (int n = 1; n <= 2; ++n) {
-      const double xka2 = data1.Get("XKA2", {n, set});
-      const double xka3 = data1.Get("XKA3", {n, set});
+      const double xka2 = data1.Get<"XKA2">({n, set});
+      const double xka3 = data1.Get<"XKA3">({n, set});
       if (xka3 != 0.0 && xka3 != xka2) {
         warnings.push_back(Element2("XKA3", n, set) + " = " + model::FormatNumber(xka3) +
                            " differs from " + Element2("XKA2", n, set) + " = " +
@@ -363,11 +363,11 @@ std::optional<SectionAero> SectionAero::FromTrajectoryInput(const model::Paramet
   }
   const int k = section_number;
   SectionAero section;
-  section.aref2_ft2 = data1.Get("AREF2", {k});
-  section.aref3_ft2 = data1.Get("AREF3", {k});
+  section.aref2_ft2 = data1.Get<"AREF2">({k});
+  section.aref3_ft2 = data1.Get<"AREF3">({k});
   if (k <= kLastMatedSection) {
-    section.orbiter_aref2_ft2 = data1.Get("AREF2", {k + kMatedOrbiterAreaSectionOffset});
-    section.orbiter_aref3_ft2 = data1.Get("AREF3", {k + kMatedOrbiterAreaSectionOffset});
+    section.orbiter_aref2_ft2 = data1.Get<"AREF2">({k + kMatedOrbiterAreaSectionOffset});
+    section.orbiter_aref3_ft2 = data1.Get<"AREF3">({k + kMatedOrbiterAreaSectionOffset});
   }
   const std::pair<const char*, int*> flags[] = {
       {"AC1", &section.ac1}, {"AC2", &section.ac2}, {"AC3", &section.ac3}, {"ATMC", &section.atmc}};
@@ -380,7 +380,7 @@ std::optional<SectionAero> SectionAero::FromTrajectoryInput(const model::Paramet
     }
     *target = static_cast<int>(value);
   }
-  section.altq_ft = data1.Get("ALTQ");
+  section.altq_ft = data1.Get<"ALTQ">();
   if (!section.IsValid(error)) return std::nullopt;
   return section;
 }

@@ -89,7 +89,7 @@ bool BuildPiece(int piece, const model::ParameterSet& d, int fsec, const SolidMo
       return true;
     }
     case kSectionCountPiece:
-      in->section_count = math::FlagValue(d.Get("SEC"));
+      in->section_count = math::FlagValue(d.Get<"SEC">());
       if (in->section_count < 1 || in->section_count > kMaxSections) {
         return fail("SEC must be 1 to 15 sections");
       }

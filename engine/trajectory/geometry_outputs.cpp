@@ -127,15 +127,15 @@ GeometryDefinition GeometryDefinitionFrom(const model::ParameterSet& d, const St
   g.input_azimuth_deg = input_azimuth_deg.value_or(y0[state::kAzimuth]);
   for (int m = 1; m <= kTargetBlockCount; ++m) {
     TargetDefinition& t = g.targets[static_cast<std::size_t>(m - 1)];
-    t.CRGF = d.Get("CRGF", {m});
-    t.TLAT_deg = d.Get("TLAT", {m});
-    t.TLNG_deg = d.Get("TLNG", {m});
-    t.RDALT_ft = d.Get("RDALT", {m});
+    t.CRGF = d.Get<"CRGF">({m});
+    t.TLAT_deg = d.Get<"TLAT">({m});
+    t.TLNG_deg = d.Get<"TLNG">({m});
+    t.RDALT_ft = d.Get<"RDALT">({m});
   }
-  g.ZOUT = d.Get("ZOUT");
-  g.AZMI_deg = d.Get("AZMI");
-  g.GTIP_deg = d.Get("GTIP");
-  g.CNV3_ft_per_nmi = d.Get("CNV3");
+  g.ZOUT = d.Get<"ZOUT">();
+  g.AZMI_deg = d.Get<"AZMI">();
+  g.GTIP_deg = d.Get<"GTIP">();
+  g.CNV3_ft_per_nmi = d.Get<"CNV3">();
   return g;
 }
 
@@ -315,18 +315,18 @@ std::array<int, kGeometrySectionCount> TargetBlocksBySection(const model::Parame
   std::array<GisBlockLayout, kTargetBlockCount> blocks;
   for (int m = 1; m <= kTargetBlockCount; ++m) {
     GisBlockLayout& b = blocks[static_cast<std::size_t>(m - 1)];
-    b.GIS = d.Get("GIS", {m});
-    b.CRGF = d.Get("CRGF", {m});
-    b.CVN = {d.Get("CVN1", {m}), d.Get("CVN2", {m}), d.Get("CVN3", {m})};
-    b.ECN = {d.Get("ECN1", {m}), d.Get("ECN2", {m}), d.Get("ECN3", {m})};
+    b.GIS = d.Get<"GIS">({m});
+    b.CRGF = d.Get<"CRGF">({m});
+    b.CVN = {d.Get<"CVN1">({m}), d.Get<"CVN2">({m}), d.Get<"CVN3">({m})};
+    b.ECN = {d.Get<"ECN1">({m}), d.Get<"ECN2">({m}), d.Get<"ECN3">({m})};
   }
-  return TargetBlocksBySection(blocks, math::FlagValue(d.Get("SEC")));
+  return TargetBlocksBySection(blocks, math::FlagValue(d.Get<"SEC">()));
 }
 
 GeometrySectionSettings GeometrySectionSettingsFrom(const model::ParameterSet& d, int section) {
   GeometrySectionSettings s;
-  s.WOUT = d.Get("WOUT", {section});
-  s.keep_angle_cycles = StoredFlag(d.Get("PRIF", {section})) >= 0.5;
+  s.WOUT = d.Get<"WOUT">({section});
+  s.keep_angle_cycles = StoredFlag(d.Get<"PRIF">({section})) >= 0.5;
   if (section >= 1 && section <= kGeometrySectionCount) {
     s.target_block = TargetBlocksBySection(d)[static_cast<std::size_t>(section - 1)];
   }

@@ -321,7 +321,7 @@ IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const P
   return result;
 }
 
-int SectionCount(const model::ParameterSet& d) { return math::FlagValue(d.Get("SEC")); }
+int SectionCount(const model::ParameterSet& d) { return math::FlagValue(d.Get<"SEC">()); }
 
 }  // namespace
 

@@ -38,17 +38,17 @@ double CycleAngle_deg(double angle_deg) {
 
 MotionConstants MotionConstantsFrom(const model::ParameterSet& d) {
   MotionConstants c;
-  c.earth.A_ft = d.Get("A");
-  c.earth.B_ft = d.Get("B");
-  c.earth.CK_ft3_per_s2 = d.Get("CK");
-  c.earth.WE_deg_per_s = d.Get("WE");
-  c.earth.D2 = d.Get("D2");
-  c.earth.D3 = d.Get("D3");
-  c.earth.D4 = d.Get("D4");
-  c.G0_ft_per_s2 = d.Get("G0");
-  c.AGQ_deg = d.Get("AGQ");
-  c.ATQ_s = d.Get("ATQ");
-  c.VELQ_ft_per_s = d.Get("VELQ");
+  c.earth.A_ft = d.Get<"A">();
+  c.earth.B_ft = d.Get<"B">();
+  c.earth.CK_ft3_per_s2 = d.Get<"CK">();
+  c.earth.WE_deg_per_s = d.Get<"WE">();
+  c.earth.D2 = d.Get<"D2">();
+  c.earth.D3 = d.Get<"D3">();
+  c.earth.D4 = d.Get<"D4">();
+  c.G0_ft_per_s2 = d.Get<"G0">();
+  c.AGQ_deg = d.Get<"AGQ">();
+  c.ATQ_s = d.Get<"ATQ">();
+  c.VELQ_ft_per_s = d.Get<"VELQ">();
   return c;
 }
 
@@ -60,30 +60,30 @@ std::optional<InitialConditions> ComputeInitialConditions(const model::Parameter
   };
   const earth::EarthConstants earth = MotionConstantsFrom(d).earth;
   InitialConditions ic;
-  double azimuth_deg = d.Get("AZM");
-  double longitude_deg = d.Get("LNG");
+  double azimuth_deg = d.Get<"AZM">();
+  double longitude_deg = d.Get<"LNG">();
   // Cycle check of AZM and LNG unless some section asks to keep angles as they are.
-  const int sections = static_cast<int>(d.Get("SEC"));
+  const int sections = static_cast<int>(d.Get<"SEC">());
   bool keep_cycles = false;
-  for (int k = 1; k <= sections && k <= 15; ++k) keep_cycles |= d.Get("PRIF", {k}) > 0.5;
+  for (int k = 1; k <= sections && k <= 15; ++k) keep_cycles |= d.Get<"PRIF">({k}) > 0.5;
   if (!keep_cycles) {
     azimuth_deg = CycleAngle_deg(azimuth_deg);
     longitude_deg = CycleAngle_deg(longitude_deg);
   }
-  const double latitude_deg = d.Get("LAT");
+  const double latitude_deg = d.Get<"LAT">();
   const double surface_ft = InitialSurfaceRadius_ft(earth, latitude_deg);
-  double radius_ft = d.Get("RAD");
-  if (d.Get("ALTF") > 0.5) {
+  double radius_ft = d.Get<"RAD">();
+  if (d.Get<"ALTF">() > 0.5) {
     ic.altitude_ft = radius_ft - surface_ft;
   } else {
-    ic.altitude_ft = d.Get("ALT0");
+    ic.altitude_ft = d.Get<"ALT0">();
     radius_ft = ic.altitude_ft + surface_ft;
   }
   if (!(radius_ft > 0.0)) return fail("the initial radius is not positive (RAD, ALT0, ALTF)");
 
-  double velocity = d.Get("VEL");
-  double gamma_deg = d.Get("GAM");
-  const double vgai = d.Get("VGAI");
+  double velocity = d.Get<"VEL">();
+  double gamma_deg = d.Get<"GAM">();
+  const double vgai = d.Get<"VGAI">();
   if (vgai >= 0.5) {
     // VEL, GAM and AZM are inertial (VGAI = 1), or AZM is the orbit inclination
     // (VGAI = 2 ascending, 3 descending): convert to the rotating Earth.
@@ -128,18 +128,18 @@ std::optional<InitialConditions> ComputeInitialConditions(const model::Parameter
     }
   }
   // The pitch attitude from the angle of attack, or the reverse (PSIF).
-  if (d.Get("PSIF") > 0.5) {
-    ic.pitch_attitude_deg = d.Get("PSI");
+  if (d.Get<"PSIF">() > 0.5) {
+    ic.pitch_attitude_deg = d.Get<"PSI">();
     ic.alpha_deg = 90.0 - ic.pitch_attitude_deg - gamma_deg;
   } else {
-    ic.alpha_deg = d.Get("ALP");
+    ic.alpha_deg = d.Get<"ALP">();
     ic.pitch_attitude_deg = 90.0 - ic.alpha_deg - gamma_deg;
   }
-  ic.roll_deg = d.Get("SIG");
-  ic.yaw_deg = d.Get("LAM");
-  const double weight = d.Get("WGH") + d.Get("PLD");
+  ic.roll_deg = d.Get<"SIG">();
+  ic.yaw_deg = d.Get<"LAM">();
+  const double weight = d.Get<"WGH">() + d.Get<"PLD">();
   if (!(weight > 0.0)) return fail("the initial weight WGH + PLD is not positive");
-  ic.t0_s = d.Get("T0");
+  ic.t0_s = d.Get<"T0">();
   ic.state[state::kRadius] = radius_ft;
   ic.state[state::kVelocity] = velocity;
   ic.state[state::kFlightPathAngle] = gamma_deg;
@@ -149,11 +149,12 @@ std::optional<InitialConditions> ComputeInitialConditions(const model::Parameter
   // estimated flight time TWE, the short (long) way (TRAJA 1573-1594). The
   // original's long way mirrors the short azimuth (360 - beta) rather than
   // reversing it; kept.
-  if (const double azmf = d.Get("AZMF"); azmf >= 0.5) {
+  if (const double azmf = d.Get<"AZMF">(); azmf >= 0.5) {
     const int code = static_cast<int>(azmf + 0.1);
     const int block = code > 4 ? code - 4 : code;
-    const double target_lat = d.Get("TLAT", {block}) * kRadPerDeg;
-    const double target_lng = (d.Get("TLNG", {block}) + d.Get("WE") * d.Get("TWE")) * kRadPerDeg;
+    const double target_lat = d.Get<"TLAT">({block}) * kRadPerDeg;
+    const double target_lng =
+        (d.Get<"TLNG">({block}) + d.Get<"WE">() * d.Get<"TWE">()) * kRadPerDeg;
     const double lat = latitude_deg * kRadPerDeg, lng = longitude_deg * kRadPerDeg;
     const double lx = std::cos(lat) * std::cos(lng), ly = std::cos(lat) * std::sin(lng);
     const double lz = std::sin(lat);

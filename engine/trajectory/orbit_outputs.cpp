@@ -189,15 +189,15 @@ bool OrbitOutputSettings::IsValid(std::string* error) const {
 OrbitOutputSettings OrbitOutputSettingsFrom(const model::ParameterSet& d, int k,
                                             double initial_radius_ft) {
   OrbitOutputSettings s;
-  s.ORB = d.Get("ORB", {k});
-  s.HTL5_deg = d.Get("HTL5", {k});
-  s.keep_angle_cycles = d.Get("PRIF", {k}) + 0.1 > 0.5;  // Q(65,K) = PRIF(K) + .1
-  s.HANM_nmi = d.Get("HANM");
-  s.HPNM_nmi = d.Get("HPNM");
-  s.TRANOM_deg = d.Get("TRANOM");
+  s.ORB = d.Get<"ORB">({k});
+  s.HTL5_deg = d.Get<"HTL5">({k});
+  s.keep_angle_cycles = d.Get<"PRIF">({k}) + 0.1 > 0.5;  // Q(65,K) = PRIF(K) + .1
+  s.HANM_nmi = d.Get<"HANM">();
+  s.HPNM_nmi = d.Get<"HPNM">();
+  s.TRANOM_deg = d.Get<"TRANOM">();
   s.RAD_ft = initial_radius_ft;
-  s.CNV3_ft_per_nmi = d.Get("CNV3");
-  s.CNV4_km_per_ft = d.Get("CNV4");
+  s.CNV3_ft_per_nmi = d.Get<"CNV3">();
+  s.CNV4_km_per_ft = d.Get<"CNV4">();
   return s;
 }
 

@@ -308,13 +308,13 @@ ThrustTables ThrustTablesFromData1(const model::ParameterSet& data1) {
   for (int l = 0; l < kThrustTableCount; ++l) {
     ThrustTable& table = tables.tables[static_cast<size_t>(l)];
     // TRAJA 1408: XNP(L) = TWD5(L) + .1, truncated where used.
-    const double points = data1.Get("TWD5", {l + 1}) + 0.1;
+    const double points = data1.Get<"TWD5">({l + 1}) + 0.1;
     table.points = points >= 0.0 && points < 1000.0 ? static_cast<int>(points) : 0;
     for (int i = 0; i < kThrustTableMaxPoints; ++i) {
       const auto k = static_cast<size_t>(i);
-      table.time_s[k] = data1.Get("TWD7", {i + 1, l + 1});
-      table.vacuum_thrust_lb[k] = data1.Get("TWD8", {i + 1, l + 1});
-      table.weight_flow_lb_per_s[k] = data1.Get("TWD9", {i + 1, l + 1});
+      table.time_s[k] = data1.Get<"TWD7">({i + 1, l + 1});
+      table.vacuum_thrust_lb[k] = data1.Get<"TWD8">({i + 1, l + 1});
+      table.weight_flow_lb_per_s[k] = data1.Get<"TWD9">({i + 1, l + 1});
       if (table.weight_flow_lb_per_s[k] != 0.0) table.weight_flow_given = true;
     }
   }
@@ -323,11 +323,11 @@ ThrustTables ThrustTablesFromData1(const model::ParameterSet& data1) {
 
 SolidMotors SolidMotorsFromData2(const model::ParameterSet& data2) {
   SolidMotors solids;
-  solids.count = data2.Get("SOLID");
-  solids.thrust_constant_lb = data2.Get("AS");
-  solids.thrust_slope_lb_per_s = data2.Get("BS");
-  solids.vacuum_isp_s = data2.Get("SISP");
-  solids.exit_area_in2 = data2.Get("SAE");
+  solids.count = data2.Get<"SOLID">();
+  solids.thrust_constant_lb = data2.Get<"AS">();
+  solids.thrust_slope_lb_per_s = data2.Get<"BS">();
+  solids.vacuum_isp_s = data2.Get<"SISP">();
+  solids.exit_area_in2 = data2.Get<"SAE">();
   return solids;
 }
 
@@ -406,7 +406,7 @@ SectionPropulsionBuild MakeSectionPropulsion(const model::ParameterSet& data1, i
   }
   const int k = section_number;
   s.section_number = k;
-  s.twc = data1.Get("TWC", {k});
+  s.twc = data1.Get<"TWC">({k});
   const PropulsionControl control = DecodeTwc(s.twc);
   if (!control.ok()) {
     build.message = "section " + std::to_string(k) + ": " + control.message;
@@ -414,27 +414,27 @@ SectionPropulsionBuild MakeSectionPropulsion(const model::ParameterSet& data1, i
   }
   s.simpo = control.simpo;
   s.table_index = control.table_index;
-  s.twd11 = data1.Get("TWD11", {k});
-  s.twd12 = data1.Get("TWD12", {k});
-  s.twd13 = data1.Get("TWD13", {k});
-  s.twd14_g = data1.Get("TWD14", {k});
+  s.twd11 = data1.Get<"TWD11">({k});
+  s.twd12 = data1.Get<"TWD12">({k});
+  s.twd13 = data1.Get<"TWD13">({k});
+  s.twd14_g = data1.Get<"TWD14">({k});
   // TRAJA 1344: Q(47,K) = TWD1 + .1, truncated in PRPSN, at least 1 (3581-3582).
   // Sections beyond 15 are kept as 16 so that IsValid names them.
-  const double reference = data1.Get("TWD1", {k}) + 0.1;
+  const double reference = data1.Get<"TWD1">({k}) + 0.1;
   s.reference_section = !(reference >= 1.0) ? 1
                         : reference >= 16.0 ? 16
                                             : static_cast<int>(reference);
-  s.twd2_s = data1.Get("TWD2", {k});
-  s.motor_groups = data1.Get("TWD3", {k});
-  s.cant_angle_deg = data1.Get("TWD4", {k});
-  s.exit_area_in2 = data1.Get("TWD6", {k});
-  s.table_vacuum_isp_s = data1.Get("TWD10", {k});
-  s.reference_pressure_psia = data1.Get("P0");
+  s.twd2_s = data1.Get<"TWD2">({k});
+  s.motor_groups = data1.Get<"TWD3">({k});
+  s.cant_angle_deg = data1.Get<"TWD4">({k});
+  s.exit_area_in2 = data1.Get<"TWD6">({k});
+  s.table_vacuum_isp_s = data1.Get<"TWD10">({k});
+  s.reference_pressure_psia = data1.Get<"P0">();
   s.solids = solids;
   // TRAJA: Q(27,K) = ATMC + .1; EQTNL 2570 tests Q(27,K) > 1.5.
-  s.gimac_flow = data1.Get("ATMC", {k}) + 0.1 > 1.5;
-  s.gimac = {data1.Get("GMC1", {k}), data1.Get("GMC2", {k}), data1.Get("GMC3", {k}),
-             data1.Get("GMC4", {k})};
+  s.gimac_flow = data1.Get<"ATMC">({k}) + 0.1 > 1.5;
+  s.gimac = {data1.Get<"GMC1">({k}), data1.Get<"GMC2">({k}), data1.Get<"GMC3">({k}),
+             data1.Get<"GMC4">({k})};
   std::string error;
   if (!s.IsValid(tables, &error)) build.message = error;
   return build;

@@ -42,32 +42,32 @@ const char* FlightFailureName(FlightFailure failure) {
 SectionSettings SectionSettingsFrom(const model::ParameterSet& d, int k, int fsec) {
   SectionSettings s;
   s.number = k;
-  s.control.step_s = d.Get("STEP", {k});
-  s.control.min_step_s = d.Get("HMIN", {k});
-  s.control.growth_factor = d.Get("HCOEF", {k});
-  s.control.reduction_factor = d.Get("RCOEF", {k});
-  const std::array<double, 8> tol = {d.Get("TOL1", {k}), d.Get("TOL2", {k}), d.Get("TOL3", {k}),
-                                     d.Get("TOL4", {k}), d.Get("TOL5", {k}), d.Get("TOL6", {k}),
-                                     d.Get("TOL7", {k}), d.Get("TOL8", {k})};
-  const std::array<double, 8> htl = {d.Get("HTL1", {k}), d.Get("HTL2", {k}), d.Get("HTL3", {k}),
-                                     d.Get("HTL4", {k}), d.Get("HTL5", {k}), d.Get("HTL6", {k}),
-                                     d.Get("HTL7", {k}), d.Get("HTL8", {k})};
+  s.control.step_s = d.Get<"STEP">({k});
+  s.control.min_step_s = d.Get<"HMIN">({k});
+  s.control.growth_factor = d.Get<"HCOEF">({k});
+  s.control.reduction_factor = d.Get<"RCOEF">({k});
+  const std::array<double, 8> tol = {d.Get<"TOL1">({k}), d.Get<"TOL2">({k}), d.Get<"TOL3">({k}),
+                                     d.Get<"TOL4">({k}), d.Get<"TOL5">({k}), d.Get<"TOL6">({k}),
+                                     d.Get<"TOL7">({k}), d.Get<"TOL8">({k})};
+  const std::array<double, 8> htl = {d.Get<"HTL1">({k}), d.Get<"HTL2">({k}), d.Get<"HTL3">({k}),
+                                     d.Get<"HTL4">({k}), d.Get<"HTL5">({k}), d.Get<"HTL6">({k}),
+                                     d.Get<"HTL7">({k}), d.Get<"HTL8">({k})};
   s.control.upper_tolerance = ExpandSectionTolerances(tol);
   s.control.lower_tolerance = ExpandSectionTolerances(htl);
   s.control.fixed_step = k <= fsec;
-  s.control.abort_on_min_step = std::max(0, math::FlagValue(d.Get("STPF")));
-  s.termination_code = math::FlagValue(d.Get("STGC", {k}));
-  s.termination_value = d.Get("STGV", {k});
-  s.termination_tolerance = d.Get("STGT", {k});
-  s.termination_direction = d.Get("STGD", {k}) < 0.0 ? -1.0 : 1.0;
-  s.backup_time_s = d.Get("BCKT", {k});
-  s.backup_tolerance_s = d.Get("BCKTT", {k});
-  s.print_every = std::max(1, math::FlagValue(d.Get("XOUT", {k})));
-  s.jettison_lb = d.Get("JETW", {k});
-  s.ideal_velocity_reset = math::FlagValue(d.Get("VSET", {k}));
-  s.ideal_velocity_increment = d.Get("VINC", {k});
-  s.payload_lb = d.Get("PLD");
-  s.keep_angle_cycles = d.Get("PRIF", {k}) > 0.5;
+  s.control.abort_on_min_step = std::max(0, math::FlagValue(d.Get<"STPF">()));
+  s.termination_code = math::FlagValue(d.Get<"STGC">({k}));
+  s.termination_value = d.Get<"STGV">({k});
+  s.termination_tolerance = d.Get<"STGT">({k});
+  s.termination_direction = d.Get<"STGD">({k}) < 0.0 ? -1.0 : 1.0;
+  s.backup_time_s = d.Get<"BCKT">({k});
+  s.backup_tolerance_s = d.Get<"BCKTT">({k});
+  s.print_every = std::max(1, math::FlagValue(d.Get<"XOUT">({k})));
+  s.jettison_lb = d.Get<"JETW">({k});
+  s.ideal_velocity_reset = math::FlagValue(d.Get<"VSET">({k}));
+  s.ideal_velocity_increment = d.Get<"VINC">({k});
+  s.payload_lb = d.Get<"PLD">();
+  s.keep_angle_cycles = d.Get<"PRIF">({k}) > 0.5;
   return s;
 }
 

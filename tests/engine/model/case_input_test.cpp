@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
 namespace sssp::model {
 namespace {
 
@@ -21,6 +25,37 @@ TEST(ParameterSet, RejectsUnknownNamesAndSubscripts) {
   EXPECT_THROW(set.Get("NOPE"), std::out_of_range);
   EXPECT_THROW(set.Get("C", {301}), std::out_of_range);
   EXPECT_THROW(set.Get("C", {1, 1}), std::out_of_range);
+}
+
+// The per-pass readers name their parameters as template arguments; a read so
+// named is the read by a run-time name: the same element, the same recorded
+// read (which decides what a GIS trial rebuilds) and the same errors, in
+// whichever block the set is.
+TEST(ParameterSet, ANameGivenWhenCompilingReadsAsTheSameNameAtRunTime) {
+  ParameterSet set(Block::kData1);
+  set.Set("STEP", {3}, 1.25);
+  set.Set("LAT", {}, 28.5);
+  EXPECT_EQ(set.Get<"STEP">({3}), set.Get("STEP", {3}));
+  EXPECT_EQ(set.Get<"STEP">({3}), 1.25);
+  EXPECT_EQ(set.Get<"LAT">(), 28.5);
+
+  std::vector<std::uint32_t> by_name(set.storage().size(), 0);
+  std::vector<std::uint32_t> by_template(set.storage().size(), 0);
+  set.RecordReads(&by_name, 1);
+  set.Get("STEP", {3});
+  set.RecordReads(&by_template, 1);
+  set.Get<"STEP">({3});
+  set.RecordReads(nullptr, 0);
+  EXPECT_EQ(by_template, by_name);
+  EXPECT_EQ(std::count(by_template.begin(), by_template.end(), 1u), 1);
+
+  EXPECT_THROW(set.Get<"STEP">({16}), std::out_of_range);
+  EXPECT_THROW(set.Get<"STEP">({1, 1}), std::out_of_range);
+  EXPECT_THROW(set.Get<"NOPE">(), std::out_of_range);
+  const ParameterSet data3(Block::kData3);
+  EXPECT_THROW(data3.Get<"STEP">({1}), std::out_of_range);  // a $DATA1 name only
+  EXPECT_EQ(data3.Get<"C">({103}), data3.Get("C", {103}));
+  EXPECT_THROW(set.Get<"C">({103}), std::out_of_range);  // C is $DATA3's
 }
 
 // Manual §4.1.2.2: the $DATA2 print flag MPRNT from JO and JB.
