@@ -97,6 +97,15 @@ double ParameterSet::Get(std::string_view name, std::initializer_list<int> subsc
 
 double ParameterSet::ElementAt(const ParameterSpec& spec,
                                std::initializer_list<int> subscripts) const {
+  // Most per-pass reads are a scalar or one section's element: their flat
+  // index without FlatIndex's loop (the same index, the same bounds).
+  if (subscripts.size() == spec.extents.size()) {
+    if (subscripts.size() == 0) return Get(spec, 0);
+    if (subscripts.size() == 1) {
+      const int k = *subscripts.begin();
+      if (k >= 1 && k <= spec.extents[0]) return Get(spec, k - 1);
+    }
+  }
   auto flat = spec.FlatIndex(std::span<const int>(subscripts.begin(), subscripts.size()));
   if (!flat) throw std::out_of_range("subscript outside " + spec.DeclaredName());
   return Get(spec, *flat);

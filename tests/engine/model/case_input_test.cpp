@@ -49,7 +49,11 @@ TEST(ParameterSet, ANameGivenWhenCompilingReadsAsTheSameNameAtRunTime) {
   EXPECT_EQ(by_template, by_name);
   EXPECT_EQ(std::count(by_template.begin(), by_template.end(), 1u), 1);
 
+  EXPECT_EQ(set.Get<"STEP">({1}), set.Get("STEP", {1}));
+  EXPECT_EQ(set.Get<"STEP">({15}), set.Get("STEP", {15}));
+  EXPECT_THROW(set.Get<"STEP">({0}), std::out_of_range);
   EXPECT_THROW(set.Get<"STEP">({16}), std::out_of_range);
+  EXPECT_THROW(set.Get<"LAT">({1}), std::out_of_range);
   EXPECT_THROW(set.Get<"STEP">({1, 1}), std::out_of_range);
   EXPECT_THROW(set.Get<"NOPE">(), std::out_of_range);
   const ParameterSet data3(Block::kData3);
