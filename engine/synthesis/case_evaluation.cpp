@@ -67,7 +67,7 @@ CaseResult EvaluateTrajectory(const model::CaseInput& input, const CaseBudget& b
   flight_budget.max_steps = budget.max_integration_steps;
   flight_budget.max_derivative_evaluations = budget.max_rhs_evaluations;
   flight_budget.deadline = Deadline(budget);
-  const int fsec = math::FlagValue(input.synthesis.Get("FSEC"));
+  const int fsec = math::FlagValue(input.synthesis.Get<"FSEC">());
   EndRecorder end;
   const tr::IteratedFlightResult run = [&] {
     if (warm_start == nullptr)
@@ -154,14 +154,14 @@ CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
   synthesis_budget.max_integration_steps = budget.max_integration_steps;
   synthesis_budget.max_rhs_evaluations = budget.max_rhs_evaluations;
   synthesis_budget.deadline = Deadline(budget);
-  const SynthesisResult r =
+  SynthesisResult r =
       Synthesize(input, synthesis_budget, nullptr, workspace, warm_start, converged_state);
   CaseResult out;
   if (!r.succeeded()) {
     out.failure_code = SynthesisFailureName(r.failure);
     out.message = r.message;
   }
-  out.notes = r.notes;
+  out.notes = std::move(r.notes);  // nothing below reads them
   out.iterations = static_cast<int>(r.passes.size());
   out.rhs_evaluations = r.rhs_evaluations;
   out.integration_steps = r.integration_steps;

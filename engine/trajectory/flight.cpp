@@ -89,7 +89,7 @@ bool BuildPiece(int piece, const model::ParameterSet& d, int fsec, const SolidMo
       return true;
     }
     case kSectionCountPiece:
-      in->section_count = math::FlagValue(d.Get("SEC"));
+      in->section_count = math::FlagValue(d.Get<"SEC">());
       if (in->section_count < 1 || in->section_count > kMaxSections) {
         return fail("SEC must be 1 to 15 sections");
       }
@@ -326,7 +326,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   AttitudeAngles angles = now_.attitude.angles;
 
   // Geometry and atmosphere. The state's sines and cosines serve every use below.
-  const StateTrig trig = TrigOf(y);
+  const StateTrig trig = TrigOf(y, &trig_memo_);
   const double latitude_rad = y[state::kLatitude] * kRadPerDeg;
   const double surface =
       earth::SurfaceRadius_ft(in_.motion.earth, latitude_rad, trig.sin_phi, trig.cos_phi);
@@ -357,7 +357,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
     trial_angles.roll_deg = sigma_deg;
     trial_angles.alpha_deg = alpha_deg;
     const AppliedForces f = ForcesAt(t_s, y, trial_angles);
-    StateDerivative(in_.motion, t_s, y, trig, f, now_.q_psf, &trial, nullptr);
+    StateDerivative(in_.motion, t_s, y, trig, f, now_.q_psf, &trial, nullptr, &trig_memo_);
     return trial[state::kFlightPathAngle];
   };
   if (UsesAlphaForGammaDot(a)) {
@@ -380,7 +380,8 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   const AppliedForces forces = ForcesAt(t_s, y, angles);
   // The output values only where the output parameters are computed: the end of a step.
   MotionValues mv;
-  StateDerivative(in_.motion, t_s, y, trig, forces, now_.q_psf, dydt, end_of_step ? &mv : nullptr);
+  StateDerivative(in_.motion, t_s, y, trig, forces, now_.q_psf, dydt, end_of_step ? &mv : nullptr,
+                  &trig_memo_);
   m_.previous_thrust_lb = forces.thrust_lb;
   m_.latest = angles;
   m_.last_mach = now_.mach;
@@ -464,6 +465,7 @@ bool GtsmModel::Evaluate(double t_s, const State& y, bool end_of_step, State* dy
   ComputeOrbitOutputs(in_.motion, in_.section_orbit[i], t_s, y, &z);
   GeometryInputs geometry_inputs;
   geometry_inputs.azimuth_rate_deg_per_s = (*dydt)[state::kAzimuth];
+  geometry_inputs.state_trig = &trig;
   ComputeGeometryOutputs(*in_.geometry, in_.section_geometry[i], t_s, y, geometry_inputs, &z);
   return ok;
 }
@@ -496,27 +498,51 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
                              const FlightBudget& budget, FlightRecorder* recorder,
                              FlightCheckpoint* end_state) {
   TrajectoryResult result;
+  FlySections(inputs, plan, budget, recorder, end_state, &result);
+  return result;
+}
+
+void FlySections(const TrajectoryInputs& inputs, const FlightPlan& plan, const FlightBudget& budget,
+                 FlightRecorder* recorder, FlightCheckpoint* end_state,
+                 TrajectoryResult* result_out) {
+  TrajectoryResult& result = *result_out;
+  {
+    // Everything afresh but the storage of the vectors and strings.
+    std::vector<SectionResult> sections = std::move(result.sections);
+    std::vector<AttitudeAngles> attitudes = std::move(result.section_end_attitudes);
+    std::string input_error = std::move(result.input_error), message = std::move(result.message);
+    sections.clear();
+    attitudes.clear();
+    input_error.clear();
+    message.clear();
+    result = TrajectoryResult{};
+    result.sections = std::move(sections);
+    result.section_end_attitudes = std::move(attitudes);
+    result.input_error = std::move(input_error);
+    result.message = std::move(message);
+    result.sections.reserve(kMaxSections);
+    result.section_end_attitudes.reserve(kMaxSections);
+  }
   const int first = plan.first_section, last = plan.last_section;
   if (first < 1 || last > inputs.section_count || last < first ||
       (plan.start == nullptr && first != 1) ||
       (plan.start != nullptr && plan.start->next_section != first)) {
     result.input_error = "sections " + std::to_string(first) + " to " + std::to_string(last) +
                          " cannot be flown from the given start";
-    return result;
+    return;
   }
   GtsmModel model = plan.start ? GtsmModel(inputs, plan.start->model) : GtsmModel(inputs);
   model.set_lcs_blocks(plan.lcs_blocks);
-  TrajectoryIntegrator integrator(
-      [&model](double t, const State& y, State* dydt) { return model.Derivative(t, y, dydt); },
-      inputs.sections[static_cast<size_t>(first - 1)].control);
+  GtsmIntegrator integrator(ModelDerivative<GtsmModel>{&model},
+                            inputs.sections[static_cast<size_t>(first - 1)].control);
   double t = plan.start ? plan.start->t_s : inputs.initial.t0_s;
   State y = plan.start ? plan.start->y : inputs.initial.state;
   if (plan.start) integrator.set_below_minimum_events(plan.start->below_minimum_events);
   for (int k = first; k <= last; ++k) {
     const SectionSettings& settings = inputs.sections[static_cast<size_t>(k - 1)];
-    SectionResult section = FlySection(settings, model, integrator, budget, &t, &y, recorder);
-    result.sections.push_back(section);
+    result.sections.push_back(FlySection(settings, model, integrator, budget, &t, &y, recorder));
     result.section_end_attitudes.push_back(model.memory().latest);
+    const SectionResult& section = result.sections.back();
     if (section.end == SectionEnd::kAborted) {
       result.failure = section.failure;
       result.message = section.message;
@@ -539,7 +565,6 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
     end_state->model = model.memory();
     end_state->below_minimum_events = integrator.below_minimum_events();
   }
-  return result;
 }
 
 TrajectoryResult FlyTrajectory(const model::ParameterSet& data1, int fsec,

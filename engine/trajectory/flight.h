@@ -175,6 +175,9 @@ class GtsmModel final : public FlightModel {
 
   // Scratch of the current evaluation.
   std::string problem_;
+  // The sines and cosines of the last evaluation's angles (results do not
+  // depend on it: a remembered value is the value computed afresh).
+  TrigMemo trig_memo_;
   struct Evaluation {
     atmosphere::AtmosphereSample air;
     double mach = 0.0, q_psf = 0.0;
@@ -184,6 +187,15 @@ class GtsmModel final : public FlightModel {
     bool out_of_range = false;
   } now_;
 };
+
+/// The integrator of the vehicle model's flight: every stage calls
+/// GtsmModel::Derivative directly.
+using GtsmIntegrator = ModelIntegrator<GtsmModel>;
+
+/// FlySection (sections.h) for the vehicle model.
+SectionResult FlySection(const SectionSettings& settings, GtsmModel& model,
+                         GtsmIntegrator& integrator, const FlightBudget& budget, double* t_s,
+                         State* y, FlightRecorder* recorder);
 
 /// A flight stopped at the start of section `next_section`: what a GIS block
 /// restarts from, and the booster return's start (GTSM, TRAJB's ST/ZS save).
@@ -232,6 +244,12 @@ struct FlightPlan {
 TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& plan,
                              const FlightBudget& budget, FlightRecorder* recorder,
                              FlightCheckpoint* end_state);
+
+/// As above, into *result, whose vectors keep their storage: a caller that
+/// flies trial after trial (a GIS block) reuses one result and allocates
+/// nothing per flight. *result is overwritten whole.
+void FlySections(const TrajectoryInputs& inputs, const FlightPlan& plan, const FlightBudget& budget,
+                 FlightRecorder* recorder, FlightCheckpoint* end_state, TrajectoryResult* result);
 
 /// Flies the ascent of $DATA1 as given, sections 1..min(SEC, 7) (sections
 /// 8..SEC are the booster return, flown from the staging state by
