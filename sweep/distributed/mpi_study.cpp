@@ -17,6 +17,7 @@
 #include <iostream>
 #include <list>
 #include <optional>
+#include <string>
 #include <thread>
 #include <unordered_map>
 #include <vector>
@@ -38,6 +39,13 @@
 
 namespace sssp::sweep {
 namespace {
+
+// One message in one write: mpirun forwards a rank's standard output and
+// error on separate channels, so a line written piece by piece can be split
+// by the other stream's output (a test reads them together).
+void WholeLine(std::ostream& out, const std::string& line) {
+  out << (line + '\n') << std::flush;
+}
 
 constexpr int kTagReport = 1;  // worker -> rank 0: a WorkerReport (JSON text)
 constexpr int kTagChunk = 2;   // rank 0 -> worker: EncodeChunk's placements (empty: no more)
@@ -242,12 +250,12 @@ MpiStudyOutcome Coordinate(const Study& study, const Expansion& expansion,
     registration.engine_version = std::string(GetBuildInfo().version);
     const RegisterResult registered = store->RegisterStudy(study, expansion, registration);
     if (registered.outcome == Registration::kRefused) {
-      std::cerr << options.study_file.string() << ": error: " << registered.message << '\n';
+      WholeLine(std::cerr, options.study_file.string() + ": error: " + registered.message);
       outcome = MpiStudyOutcome::kBadInput;
     } else {
       // As `sssp study run` says it (a --rerun with nothing to redo).
       if (!registered.note.empty())
-        std::cerr << options.study_file.string() << ": note: " << registered.note << '\n';
+        WholeLine(std::cerr, options.study_file.string() + ": note: " + registered.note);
       study_id = registered.study_id;
       total_cases = registered.total_cases;
       finished_before = Finished(store->Report(study.name));
