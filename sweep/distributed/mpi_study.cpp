@@ -17,6 +17,7 @@
 #include <iostream>
 #include <list>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -552,6 +553,14 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
   std::vector<std::string> errors;
   try {
     study = ReadStudyFile(options.study_file);
+    if (study.design.type == DesignType::kOptimize) {
+      // Its evaluations follow one another within a start (sweep/optimize):
+      // there is no list of cases to hand out.
+      throw std::invalid_argument(
+          options.study_file.string() +
+          ": error: an optimize study runs with `sssp study run` (its starts run on the "
+          "threads of one machine); sssp-mpi runs grids, samples and listed cases");
+    }
     if (!options.warm_start.empty()) SetWarmStart(&study, *ParseWarmStartMode(options.warm_start));
     // What places and resolves the cases, without expanding them.
     key = StudyKey(study);
@@ -559,6 +568,8 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
   } catch (const input::InputError& e) {
     for (const input::Diagnostic& d : e.errors()) errors.push_back(d.Format());
     if (errors.empty()) errors.push_back(e.what());
+  } catch (const std::invalid_argument& e) {
+    errors.push_back(e.what());
   }
   int first_failed = errors.empty() ? INT_MAX : rank;
   AllReduceInt(&first_failed, MPI_MIN);

@@ -170,6 +170,20 @@ TEST(MpiStudy, OneRankIsAUsageErrorAndABadStudyIsBadInput) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
 
+// An optimize study places its cases as its starts go, one after another:
+// sssp-mpi refuses it, saying what runs it, instead of storing nothing.
+TEST(MpiStudy, AnOptimizeStudyIsRefusedWithWhatRunsIt) {
+  const auto dir = testing::ScratchDir();
+  const std::string study = (SourceDir() / "studies" / "convair-1970-min-glow.json").string();
+  const auto db = dir / "o.sqlite";
+  const auto run = RunCommand(MpiRun(2, study + " --db " + db.string() + " --threads 1"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(study + ": error: an optimize study runs with `sssp study run`"),
+            std::string::npos)
+      << run.output;
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
 TEST(MpiStudy, RanksThatReadDifferentStudiesAreRefusedBeforeAnythingIsStored) {
   const auto dir = testing::ScratchDir();
   const auto a = WriteSlowStudy(dir, "a.json", 6), b = WriteSlowStudy(dir, "b.json", 7);
