@@ -46,6 +46,7 @@ add_library(sssp_sweep
   report/charts.cpp
   report/case_history.cpp
   report/html_report.cpp
+  report/html_text.cpp
   report/optimize_section.cpp
   report/study_table.cpp
   analysis/export.cpp)

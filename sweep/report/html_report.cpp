@@ -14,6 +14,7 @@
 #include "sweep/analysis/sampled_sensitivity.h"
 #include "sweep/analysis/sensitivity.h"
 #include "sweep/report/case_history.h"
+#include "sweep/report/html_text.h"
 #include "sweep/report/optimize_section.h"
 #include "sweep/report/study_table.h"
 #include "sweep/store/sqlite.h"
@@ -31,28 +32,7 @@ namespace {
 const std::vector<std::string> kDefaultMetrics = {"glow_lb", "booster_gross_lb", "orbiter_gross_lb",
                                                   "staging_velocity_fps", "staging_altitude_ft"};
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string Escape(const std::string& text) { return HtmlEscape(text); }
 
 // JSON inside a <script> element: "</" would end the element.
 std::string ScriptJson(const Json& value) {

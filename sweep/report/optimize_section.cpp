@@ -6,32 +6,12 @@
 #include "engine/model/format.h"
 #include "sweep/analysis/constraint.h"
 #include "sweep/optimize/optimizer_store.h"
+#include "sweep/report/html_text.h"
 
 namespace sssp::sweep {
 namespace {
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+std::string Escape(const std::string& text) { return HtmlEscape(text); }
 
 std::string Number(const Json& v) {
   return v.is_number() ? Escape(model::FormatNumber(v.get<double>())) : std::string("–");
