@@ -12,6 +12,7 @@ target_link_libraries(study_fuzzer PRIVATE sssp_engine_input)
 add_executable(expectations_fuzzer expectations_fuzzer.cpp
   ${PROJECT_SOURCE_DIR}/sweep/analysis/expectations.cpp
   ${PROJECT_SOURCE_DIR}/sweep/analysis/sensitivity.cpp
+  ${PROJECT_SOURCE_DIR}/sweep/store/case_status.cpp
   ${PROJECT_SOURCE_DIR}/sweep/store/sqlite.cpp
   ${PROJECT_SOURCE_DIR}/engine/report/csv_writer.cpp)
 target_link_libraries(expectations_fuzzer PRIVATE sssp_engine_input SQLite::SQLite3)
