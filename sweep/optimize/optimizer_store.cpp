@@ -3,6 +3,7 @@
 #include <limits>
 #include <map>
 
+#include "sweep/store/case_status.h"
 #include "sweep/store/schema_migration.h"
 
 namespace sssp::sweep {
@@ -56,19 +57,20 @@ bool InsertOptimizerCase(Connection& db, const std::string& table,
                          const std::vector<double>& values, int start, int iteration) {
   std::string sql = "INSERT OR IGNORE INTO " + QuotedIdentifier(table) +
                     " (case_index, identity, role, inputs, optimizer_start, optimizer_iteration";
-  std::string placeholders = "?1, ?2, 'optimizer', ?3, ?4, ?5";
+  // Every value bound, the role word included (sweep/store/case_status.h).
+  std::string parameters = "?1, ?2, ?3, ?4, ?5, ?6";
   for (size_t k = 0; k < variables.size(); ++k) {
     sql += ", " + QuotedIdentifier(variables[k]);
-    placeholders += ", ?" + std::to_string(6 + k);
+    parameters += ", ?" + std::to_string(7 + k);
   }
-  Statement insert(db, sql + ") VALUES (" + placeholders + ")");
-  insert.Bind(1, case_index).Bind(2, identity);
+  Statement insert(db, sql + ") VALUES (" + parameters + ")");
+  insert.Bind(1, case_index).Bind(2, identity).Bind(3, std::string(RoleText(CaseRole::kOptimizer)));
   if (inputs.empty())
-    insert.BindNull(3);
+    insert.BindNull(4);
   else
-    insert.Bind(3, inputs);
-  insert.Bind(4, start).Bind(5, iteration);
-  for (size_t k = 0; k < values.size(); ++k) insert.Bind(static_cast<int>(6 + k), values[k]);
+    insert.Bind(4, inputs);
+  insert.Bind(5, start).Bind(6, iteration);
+  for (size_t k = 0; k < values.size(); ++k) insert.Bind(static_cast<int>(7 + k), values[k]);
   insert.Run();
   return db.Changes() > 0;
 }
