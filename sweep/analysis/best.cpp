@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "engine/report/csv_writer.h"
+#include "sweep/analysis/printed_table.h"
 #include "sweep/analysis/sensitivity.h"
-#include "sweep/analysis/text_table.h"
 
 namespace sssp::sweep {
 namespace {
@@ -91,10 +91,6 @@ std::optional<DesignTable> ReadFeasible(StudyReader& reader,
     take(design);
   }
   return table;
-}
-
-std::string Shown(double value) {
-  return std::isfinite(value) ? FormatValue(value) : std::string();
 }
 
 const char* SenseText(Sense sense) { return sense == Sense::kMinimize ? "min" : "max"; }
@@ -194,13 +190,13 @@ std::string FormatDesignTable(const DesignTable& table) {
   header.push_back("status");
   for (const std::string& m : table.objectives) header.push_back(m);
   for (const MetricConstraint& c : table.constraints) header.push_back("margin " + c.text);
-  TextTable text(header);
+  PrintedTable text(header);
   for (const RankedDesign& d : table.rows) {
     std::vector<std::string> row = {std::to_string(d.case_index)};
-    for (double v : d.variables) row.push_back(Shown(v));
+    for (double v : d.variables) row.push_back(FormatValue(FiniteMeasure(v)));
     row.emplace_back(StatusText(d.status));
-    for (double v : d.objectives) row.push_back(Shown(v));
-    for (double v : d.margins) row.push_back(Shown(v));
+    for (double v : d.objectives) row.push_back(FormatValue(FiniteMeasure(v)));
+    for (double v : d.margins) row.push_back(FormatValue(FiniteMeasure(v)));
     text.Add(row);
   }
   out << text.Format();
@@ -236,7 +232,7 @@ std::string FormatDesignCsv(const DesignTable& table) {
 std::string FormatDesignJson(const DesignTable& table) {
   using json = nlohmann::ordered_json;
   const FeasibilityCounts& n = table.counts;
-  auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  auto number = [](double v) { return JsonMeasure(FiniteMeasure(v)); };
   json objectives = json::array();
   for (size_t k = 0; k < table.objectives.size(); ++k)
     objectives.push_back({{"metric", table.objectives[k]}, {"sense", SenseText(table.senses[k])}});

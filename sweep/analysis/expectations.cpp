@@ -12,7 +12,7 @@
 #include "engine/input/deck.h"
 #include "engine/input/json_document.h"
 #include "engine/input/json_positions.h"
-#include "sweep/analysis/text_table.h"
+#include "sweep/analysis/printed_table.h"
 
 namespace sssp::sweep {
 namespace {
@@ -107,11 +107,10 @@ std::string Expectation::Label() const {
 
 namespace {
 
-ExpectationSet ReadExpectationsUnguarded(std::string_view text, const std::filesystem::path& file) {
-  const std::string file_name = file.string();
-  const json doc = input::ParseJsonDocument(text, file_name);
-  Reader r{Positions(text, file_name), {}};
-  ExpectationSet set;
+// The top level: no unknown key, the study's name, the description and the
+// tolerance; throws the errors so far when there is no expectations array to
+// read on.
+void ReadTopLevel(const json& doc, Reader& r, ExpectationSet& set) {
   if (!doc.is_object()) {
     r.Error("", "", "an expectations file is a JSON object");
     throw InputError(r.errors);
@@ -137,8 +136,115 @@ ExpectationSet ReadExpectationsUnguarded(std::string_view text, const std::files
             "expectations is a non-empty array");
     throw InputError(r.errors);
   }
+}
+
+// The expectation's kind; false (with the error recorded) when it has none
+// that is known.
+bool ReadKind(const json& item, const std::string& at, Reader& r, Expectation& e) {
+  if (!item.contains("kind") || !item["kind"].is_string()) {
+    r.Error(item.contains("kind") ? at + "/kind" : at, "",
+            "kind is one of metric, derivative, elasticity, second_derivative, exchange_ratio");
+    return false;
+  }
+  bool kind_ok = false;
+  e.kind = KindNamed(item["kind"].get<std::string>(), &kind_ok);
+  if (!kind_ok)
+    r.Error(at + "/kind", "",
+            "unknown kind '" + item["kind"].get<std::string>() +
+                "' (metric, derivative, elasticity, second_derivative, exchange_ratio)");
+  return kind_ok;
+}
+
+// The metric and the variables the expectation names, and (when its kind is
+// known) whether they are the ones its kind takes.
+void ReadNames(const json& item, const std::string& at, bool kind_ok, Reader& r, Expectation& e) {
+  if (!r.Name(item, at, "metric", e.metric) && !item.contains("metric"))
+    r.Error(at, "", "an expectation names its metric");
+  const bool has_variable = r.Name(item, at, "variable", e.variable);
+  const bool has_of = r.Name(item, at, "of", e.of_variable);
+  const bool has_per = r.Name(item, at, "per", e.per_variable);
+  if (!kind_ok) return;
+  const bool ratio = e.kind == ExpectationKind::kExchangeRatio;
+  const bool by_variable = e.kind == ExpectationKind::kDerivative ||
+                           e.kind == ExpectationKind::kElasticity ||
+                           e.kind == ExpectationKind::kSecondDerivative;
+  if (by_variable && !has_variable && !item.contains("variable"))
+    r.Error(at, "", std::string("a ") + ExpectationKindName(e.kind) + " names its variable");
+  if (!by_variable && item.contains("variable"))
+    r.Error(at + "/variable", "",
+            std::string("a ") + ExpectationKindName(e.kind) + " takes no variable" +
+                (ratio ? " (it names of and per)" : ""));
+  if (ratio && ((!has_of && !item.contains("of")) || (!has_per && !item.contains("per"))))
+    r.Error(at, "", "an exchange_ratio names of and per");
+  if (!ratio) {
+    for (const char* key : {"of", "per"}) {
+      if (item.contains(key))
+        r.Error(at + "/" + key, "", std::string(key) + " belongs to an exchange_ratio");
+    }
+  }
+  if (ratio && has_of && has_per && e.of_variable == e.per_variable)
+    r.Error(at + "/per", "", "of and per name the same variable");
+}
+
+// The allowed band: given as [min, max], or expected with abs and/or rel.
+void ReadBand(const json& item, const std::string& at, Reader& r, Expectation& e) {
+  std::optional<double> expected, abs, rel;
+  r.Number(item, at, "expected", -INFINITY, expected);
+  r.Number(item, at, "abs", 0.0, abs);
+  r.Number(item, at, "rel", 0.0, rel);
+  e.expected = expected;
+  if (item.contains("band")) {
+    const json& band = item["band"];
+    if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number() ||
+        !std::isfinite(band[0].get<double>()) || !std::isfinite(band[1].get<double>())) {
+      r.Error(at + "/band", "", "band is [min, max], two finite numbers");
+    } else if (band[0].get<double>() > band[1].get<double>()) {
+      r.Error(at + "/band", "", "band is [min, max] with min <= max");
+    } else {
+      e.low = band[0].get<double>();
+      e.high = band[1].get<double>();
+    }
+    if (item.contains("abs") || item.contains("rel"))
+      r.Error(at + "/band", "", "a band excludes abs and rel");
+  } else if (!item.contains("expected")) {
+    r.Error(at, "", "an expectation gives expected with abs and/or rel, or a band");
+  } else if (!item.contains("abs") && !item.contains("rel")) {
+    r.Error(at, "", "expected needs its tolerance: abs and/or rel (or give a band)");
+  } else if (expected) {
+    const double w = std::max(abs.value_or(0.0), rel.value_or(0.0) * std::abs(*expected));
+    e.low = *expected - w;
+    e.high = *expected + w;
+  }
+}
+
+// One expectation object at JSON pointer `at`; its errors go to `r`.
+Expectation ReadExpectation(const json& item, const std::string& at, Reader& r) {
   static const std::set<std::string> kKeys = {"kind",     "metric", "variable", "of",   "per",
                                               "expected", "abs",    "rel",      "band", "note"};
+  Expectation e;
+  e.pointer = at;
+  e.position = r.positions.Locate(at);
+  for (const auto& [key, value] : item.items()) {
+    if (!kKeys.count(key)) r.Error(at + "/" + key, "", "unknown key '" + key + "'");
+  }
+  const bool kind_ok = ReadKind(item, at, r, e);
+  ReadNames(item, at, kind_ok, r, e);
+  ReadBand(item, at, r, e);
+  if (item.contains("note")) {
+    if (item["note"].is_string())
+      e.note = item["note"].get<std::string>();
+    else
+      r.Error(at + "/note", "", "note is a string");
+  }
+  return e;
+}
+
+ExpectationSet ReadExpectationsUnguarded(std::string_view text, const std::filesystem::path& file) {
+  const std::string file_name = file.string();
+  const json doc = input::ParseJsonDocument(text, file_name);
+  Reader r{Positions(text, file_name), {}};
+  ExpectationSet set;
+  ReadTopLevel(doc, r, set);
   const json& list = doc["expectations"];
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string at = "/expectations/" + std::to_string(i);
@@ -148,83 +254,7 @@ ExpectationSet ReadExpectationsUnguarded(std::string_view text, const std::files
       continue;
     }
     const size_t errors_before = r.errors.size();
-    Expectation e;
-    e.pointer = at;
-    e.position = r.positions.Locate(at);
-    for (const auto& [key, value] : item.items()) {
-      if (!kKeys.count(key)) r.Error(at + "/" + key, "", "unknown key '" + key + "'");
-    }
-    bool kind_ok = false;
-    if (!item.contains("kind") || !item["kind"].is_string()) {
-      r.Error(item.contains("kind") ? at + "/kind" : at, "",
-              "kind is one of metric, derivative, elasticity, second_derivative, exchange_ratio");
-    } else {
-      e.kind = KindNamed(item["kind"].get<std::string>(), &kind_ok);
-      if (!kind_ok)
-        r.Error(at + "/kind", "",
-                "unknown kind '" + item["kind"].get<std::string>() +
-                    "' (metric, derivative, elasticity, second_derivative, exchange_ratio)");
-    }
-    if (!r.Name(item, at, "metric", e.metric) && !item.contains("metric"))
-      r.Error(at, "", "an expectation names its metric");
-    const bool has_variable = r.Name(item, at, "variable", e.variable);
-    const bool has_of = r.Name(item, at, "of", e.of_variable);
-    const bool has_per = r.Name(item, at, "per", e.per_variable);
-    if (kind_ok) {
-      const bool ratio = e.kind == ExpectationKind::kExchangeRatio;
-      const bool by_variable = e.kind == ExpectationKind::kDerivative ||
-                               e.kind == ExpectationKind::kElasticity ||
-                               e.kind == ExpectationKind::kSecondDerivative;
-      if (by_variable && !has_variable && !item.contains("variable"))
-        r.Error(at, "", std::string("a ") + ExpectationKindName(e.kind) + " names its variable");
-      if (!by_variable && item.contains("variable"))
-        r.Error(at + "/variable", "",
-                std::string("a ") + ExpectationKindName(e.kind) + " takes no variable" +
-                    (ratio ? " (it names of and per)" : ""));
-      if (ratio && ((!has_of && !item.contains("of")) || (!has_per && !item.contains("per"))))
-        r.Error(at, "", "an exchange_ratio names of and per");
-      if (!ratio) {
-        for (const char* key : {"of", "per"}) {
-          if (item.contains(key))
-            r.Error(at + "/" + key, "", std::string(key) + " belongs to an exchange_ratio");
-        }
-      }
-      if (ratio && has_of && has_per && e.of_variable == e.per_variable)
-        r.Error(at + "/per", "", "of and per name the same variable");
-    }
-    std::optional<double> expected, abs, rel;
-    r.Number(item, at, "expected", -INFINITY, expected);
-    r.Number(item, at, "abs", 0.0, abs);
-    r.Number(item, at, "rel", 0.0, rel);
-    e.expected = expected;
-    if (item.contains("band")) {
-      const json& band = item["band"];
-      if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number() ||
-          !std::isfinite(band[0].get<double>()) || !std::isfinite(band[1].get<double>())) {
-        r.Error(at + "/band", "", "band is [min, max], two finite numbers");
-      } else if (band[0].get<double>() > band[1].get<double>()) {
-        r.Error(at + "/band", "", "band is [min, max] with min <= max");
-      } else {
-        e.low = band[0].get<double>();
-        e.high = band[1].get<double>();
-      }
-      if (item.contains("abs") || item.contains("rel"))
-        r.Error(at + "/band", "", "a band excludes abs and rel");
-    } else if (!item.contains("expected")) {
-      r.Error(at, "", "an expectation gives expected with abs and/or rel, or a band");
-    } else if (!item.contains("abs") && !item.contains("rel")) {
-      r.Error(at, "", "expected needs its tolerance: abs and/or rel (or give a band)");
-    } else if (expected) {
-      const double w = std::max(abs.value_or(0.0), rel.value_or(0.0) * std::abs(*expected));
-      e.low = *expected - w;
-      e.high = *expected + w;
-    }
-    if (item.contains("note")) {
-      if (item["note"].is_string())
-        e.note = item["note"].get<std::string>();
-      else
-        r.Error(at + "/note", "", "note is a string");
-    }
+    Expectation e = ReadExpectation(item, at, r);
     if (r.errors.size() == errors_before) set.expectations.push_back(std::move(e));
   }
   if (!r.errors.empty()) throw InputError(r.errors);
@@ -326,7 +356,7 @@ std::vector<ExpectationOutcome> EvaluateExpectations(const ExpectationSet& set,
 }
 
 std::string FormatOutcomes(const std::vector<ExpectationOutcome>& outcomes) {
-  TextTable table({"", "expectation", "measured", "expected", "allowed", "flag", "reason"});
+  PrintedTable table({"", "expectation", "measured", "expected", "allowed", "flag", "reason"});
   int failed = 0;
   for (const ExpectationOutcome& o : outcomes) {
     const Expectation& e = *o.expectation;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -15,9 +16,10 @@ namespace sssp::sweep {
 
 enum class ExportFormat { kCsv, kJsonLines };
 
-/// Writes every case of study `name`; returns the number of records. Throws
-/// StoreError (a database fault) or std::invalid_argument (no such study).
-std::int64_t ExportStudy(ResultsStore& store, const std::string& name, ExportFormat format,
-                         std::ostream& out);
+/// Writes every case of study `name`; returns the number of records, or
+/// nothing with `error` set when no study is named `name` (nothing is
+/// written then). Throws StoreError (a database fault).
+std::optional<std::int64_t> ExportStudy(ResultsStore& store, const std::string& name,
+                                        ExportFormat format, std::ostream& out, std::string* error);
 
 }  // namespace sssp::sweep

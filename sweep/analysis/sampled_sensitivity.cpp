@@ -7,8 +7,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "sweep/analysis/printed_table.h"
 #include "sweep/analysis/sensitivity.h"
-#include "sweep/analysis/text_table.h"
 #include "sweep/store/sqlite.h"
 #include "sweep/study/sampling.h"
 
@@ -57,10 +57,6 @@ Eigen::MatrixXd WithoutColumn(const Eigen::MatrixXd& x, Eigen::Index column) {
     if (c != column) out.col(k++) = x.col(c);
   }
   return out;
-}
-
-std::optional<double> Finite(double value) {
-  return std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
 }
 
 // The q-quantile of sorted values, linear between order statistics.
@@ -261,6 +257,61 @@ bool IsSampledDesign(const std::string& design_type) {
   return design_type == "latin_hypercube" || design_type == "sobol" || design_type == "saltelli";
 }
 
+namespace {
+
+// The correlations of `metric` over the samples of the design: every case of
+// an LHS or Sobol-sequence study, the A and B rows of a saltelli one; and how
+// many samples had the metric.
+CorrelationMeasures CorrelateSamples(const StoredStudy& study, bool saltelli,
+                                     const std::string& metric, int* samples) {
+  const Eigen::Index d = static_cast<Eigen::Index>(study.variables.size());
+  std::vector<const StoredCase*> used;
+  for (const StoredCase& c : study.cases) {
+    const bool sample = !saltelli || c.role == CaseRole::kSampleA || c.role == CaseRole::kSampleB;
+    if (sample && Value(c, metric)) used.push_back(&c);
+  }
+  Eigen::MatrixXd x(static_cast<Eigen::Index>(used.size()), d);
+  Eigen::VectorXd y(x.rows());
+  for (Eigen::Index r = 0; r < x.rows(); ++r) {
+    for (Eigen::Index i = 0; i < d; ++i) {
+      auto it = used[r]->variables.find(study.variables[i]);
+      x(r, i) = it == used[r]->variables.end() ? kNaN : it->second;
+    }
+    y[r] = *Value(*used[r], metric);
+  }
+  *samples = static_cast<int>(used.size());
+  return ComputeCorrelations(x, y);
+}
+
+// The Sobol indices of `metric` from the saltelli groups whose every case has
+// it (their count in `complete`); none from fewer than two groups or a metric
+// of no variance.
+std::optional<SobolIndices> SaltelliIndices(const std::vector<SaltelliGroup>& groups,
+                                            const std::string& metric, Eigen::Index d,
+                                            const SobolOptions& options, int* complete) {
+  std::vector<const SaltelliGroup*> whole;
+  for (const SaltelliGroup& g : groups) {
+    bool ok = Value(*g.a, metric) && Value(*g.b, metric);
+    for (const StoredCase* ab : g.ab) ok = ok && Value(*ab, metric);
+    if (ok) whole.push_back(&g);
+  }
+  *complete = static_cast<int>(whole.size());
+  if (*complete < 2) return std::nullopt;
+  const Eigen::Index n = *complete;
+  Eigen::VectorXd f_a(n), f_b(n);
+  Eigen::MatrixXd f_ab(n, d);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    f_a[j] = *Value(*whole[j]->a, metric);
+    f_b[j] = *Value(*whole[j]->b, metric);
+    for (Eigen::Index i = 0; i < d; ++i) f_ab(j, i) = *Value(*whole[j]->ab[i], metric);
+  }
+  std::optional<SobolIndices> indices = ComputeSobolIndices(f_a, f_b, f_ab, options);
+  if (!(indices->variance > 0.0)) indices.reset();
+  return indices;
+}
+
+}  // namespace
+
 std::optional<SampledSensitivityTable> ComputeSampledSensitivities(const StoredStudy& study,
                                                                    const SobolOptions& options,
                                                                    std::string* error) {
@@ -286,62 +337,23 @@ std::optional<SampledSensitivityTable> ComputeSampledSensitivities(const StoredS
   table.metrics = study.metrics;
   table.sobol = options;
   const Eigen::Index d = static_cast<Eigen::Index>(study.variables.size());
-  auto variable_row = [&](const StoredCase& c, Eigen::MatrixXd& x, Eigen::Index row) {
-    for (Eigen::Index i = 0; i < d; ++i) {
-      auto it = c.variables.find(study.variables[i]);
-      x(row, i) = it == c.variables.end() ? kNaN : it->second;
-    }
-  };
   for (const std::string& metric : study.metrics) {
-    // The correlations use the samples of the design: every case of an LHS
-    // or Sobol-sequence study, the A and B rows of a saltelli one.
-    std::vector<const StoredCase*> used;
-    for (const StoredCase& c : study.cases) {
-      const bool sample = !saltelli || c.role == CaseRole::kSampleA || c.role == CaseRole::kSampleB;
-      if (sample && Value(c, metric)) used.push_back(&c);
-    }
-    Eigen::MatrixXd x(static_cast<Eigen::Index>(used.size()), d);
-    Eigen::VectorXd y(x.rows());
-    for (Eigen::Index r = 0; r < x.rows(); ++r) {
-      variable_row(*used[r], x, r);
-      y[r] = *Value(*used[r], metric);
-    }
-    const CorrelationMeasures c = ComputeCorrelations(x, y);
-    table.samples.push_back(static_cast<int>(used.size()));
-
-    std::optional<SobolIndices> indices;
+    int samples = 0;
+    const CorrelationMeasures c = CorrelateSamples(study, saltelli, metric, &samples);
+    table.samples.push_back(samples);
     int complete = 0;
-    if (saltelli) {
-      std::vector<const SaltelliGroup*> whole;
-      for (const SaltelliGroup& g : groups) {
-        bool ok = Value(*g.a, metric) && Value(*g.b, metric);
-        for (const StoredCase* ab : g.ab) ok = ok && Value(*ab, metric);
-        if (ok) whole.push_back(&g);
-      }
-      complete = static_cast<int>(whole.size());
-      if (complete >= 2) {
-        const Eigen::Index n = complete;
-        Eigen::VectorXd f_a(n), f_b(n);
-        Eigen::MatrixXd f_ab(n, d);
-        for (Eigen::Index j = 0; j < n; ++j) {
-          f_a[j] = *Value(*whole[j]->a, metric);
-          f_b[j] = *Value(*whole[j]->b, metric);
-          for (Eigen::Index i = 0; i < d; ++i) f_ab(j, i) = *Value(*whole[j]->ab[i], metric);
-        }
-        indices = ComputeSobolIndices(f_a, f_b, f_ab, options);
-        if (!(indices->variance > 0.0)) indices.reset();
-      }
-    }
+    const std::optional<SobolIndices> indices =
+        saltelli ? SaltelliIndices(groups, metric, d, options, &complete) : std::nullopt;
     table.groups.push_back(complete);
     for (Eigen::Index i = 0; i < d; ++i) {
       SampledSensitivity s;
       s.metric = metric;
       s.variable = study.variables[i];
-      s.pearson = Finite(c.pearson[i]);
-      s.spearman = Finite(c.spearman[i]);
-      s.src = Finite(c.src[i]);
-      s.prcc = Finite(c.prcc[i]);
-      s.r2 = Finite(c.r2);
+      s.pearson = FiniteMeasure(c.pearson[i]);
+      s.spearman = FiniteMeasure(c.spearman[i]);
+      s.src = FiniteMeasure(c.src[i]);
+      s.prcc = FiniteMeasure(c.prcc[i]);
+      s.r2 = FiniteMeasure(c.r2);
       if (indices) {
         s.first_order = indices->first_order[i];
         s.total = indices->total[i];
@@ -422,13 +434,13 @@ std::string FormatSampledTable(const SampledSensitivityTable& table,
         << table.sobol.bootstrap << " resamples, seed " << table.sobol.seed << ")";
   }
   out << "\n\n";
-  std::vector<std::string> header = {"metric", "variable", "n",  "pearson",
-                                     "spearman", "src",    "prcc", "r2"};
+  std::vector<std::string> header = {"metric",   "variable", "n",    "pearson",
+                                     "spearman", "src",      "prcc", "r2"};
   if (saltelli) {
     for (const char* h : {"groups", "S1", "S1 low", "S1 high", "ST", "ST low", "ST high"})
       header.push_back(h);
   }
-  TextTable text(header);
+  PrintedTable text(header);
   const size_t d = table.variables.size();
   for (size_t k = 0; k < table.rows.size(); ++k) {
     const SampledSensitivity& s = table.rows[k];

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "engine/report/csv_writer.h"
-#include "sweep/analysis/text_table.h"
+#include "sweep/analysis/printed_table.h"
 
 namespace sssp::sweep {
 namespace {
@@ -250,8 +250,9 @@ std::string FormatSensitivityTable(const SensitivityTable& table, const Sensitiv
   out << "study " << table.study << ": base case " << table.base_status
       << "; nonlinear when |forward - backward| > " << FormatValue(table.tolerance)
       << " * max(|forward|, |backward|)\n\n";
-  TextTable derivatives({"metric", "variable", "base", "step", "metric at base", "d metric/d var",
-                         "elasticity", "forward", "backward", "d2 metric/d var2", "flag"});
+  PrintedTable derivatives({"metric", "variable", "base", "step", "metric at base",
+                            "d metric/d var", "elasticity", "forward", "backward",
+                            "d2 metric/d var2", "flag"});
   for (const Sensitivity& s : table.sensitivities) {
     if (!Shown(filter.metrics, s.metric)) continue;
     derivatives.Add({s.metric, s.variable, FormatValue(s.base_value), FormatValue(s.step),
@@ -260,7 +261,7 @@ std::string FormatSensitivityTable(const SensitivityTable& table, const Sensitiv
                      FormatValue(s.second_derivative), DifferenceFlagName(s.flag)});
   }
   out << derivatives.Format();
-  TextTable ratios({"at fixed", "of", "per", "d of/d per", "flag"});
+  PrintedTable ratios({"at fixed", "of", "per", "d of/d per", "flag"});
   for (const ExchangeRatio& r : table.exchange_ratios) {
     if (!RatioShown(filter, r.metric)) continue;
     ratios.Add({r.metric, r.of_variable, r.per_variable, FormatValue(r.ratio), r.flag});
@@ -272,9 +273,9 @@ std::string FormatSensitivityTable(const SensitivityTable& table, const Sensitiv
 std::string FormatSensitivityCsv(const SensitivityTable& table, const SensitivityFilter& filter) {
   std::ostringstream out;
   report::CsvWriter csv(out);
-  for (const char* name : {"kind", "study", "metric", "variable", "per_variable", "base_value",
-                           "step", "base_metric", "value", "elasticity", "forward", "backward",
-                           "second_derivative", "flag"}) {
+  for (const char* name :
+       {"kind", "study", "metric", "variable", "per_variable", "base_value", "step", "base_metric",
+        "value", "elasticity", "forward", "backward", "second_derivative", "flag"}) {
     csv.Text(name);
   }
   csv.EndRecord();

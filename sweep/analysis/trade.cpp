@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "engine/report/csv_writer.h"
+#include "sweep/analysis/printed_table.h"
 #include "sweep/analysis/sensitivity.h"
-#include "sweep/analysis/text_table.h"
 
 namespace sssp::sweep {
 namespace {
@@ -287,7 +287,7 @@ std::string FormatTradeTable(const TradeTable& table) {
   out << "\n";
   std::vector<std::string> header = {table.y + " \\ " + table.x};
   for (double x : table.x_values) header.push_back(Number(x));
-  TextTable text(header);
+  PrintedTable text(header);
   for (size_t j = 0; j < table.y_values.size(); ++j) {
     std::vector<std::string> row = {Number(table.y_values[j])};
     for (const TradeCell& cell : table.cells[j]) row.push_back(cell.Text());

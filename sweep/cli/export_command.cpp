@@ -1,6 +1,7 @@
 #include "sweep/cli/export_command.h"
 
 #include <iostream>
+#include <optional>
 
 #include "sweep/analysis/export.h"
 #include "sweep/analysis/results_reader.h"
@@ -44,12 +45,17 @@ int ExportCommand::Run() const {
       std::cerr << error << '\n';
       return cli::kExitBadInput;
     }
-    const std::int64_t records = ExportStudy(*store, name, format, out.stream());
+    const std::optional<std::int64_t> records =
+        ExportStudy(*store, name, format, out.stream(), &error);
+    if (!records) {
+      std::cerr << db_ << ": error: " << error << '\n';
+      return cli::kExitBadInput;
+    }
     if (!out.Commit(&error)) {
       std::cerr << error << '\n';
       return cli::kExitBadInput;
     }
-    if (!output_.empty()) std::cerr << output_ << ": " << records << " cases\n";
+    if (!output_.empty()) std::cerr << output_ << ": " << *records << " cases\n";
     return cli::kExitOk;
   } catch (const StoreError& e) {
     std::cerr << "error: " << e.what() << '\n';

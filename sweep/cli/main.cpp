@@ -275,65 +275,86 @@ int ShowParameters(const std::string& block_name, const std::string& name) {
   return 0;
 }
 
-// The command line's work; main() wraps it in the handler of last resort.
-int Main(int argc, char** argv) {
-  CLI::App app{"sssp — the Space Shuttle Synthesis Program as a design-space sweep service"};
-  app.require_subcommand(1);
-  app.footer(HelpFooter("sssp run studies/decks/baseline-25klb.deck",
-                        {kExitBadInput, kExitNotConverged, sssp::cli::kExitInterrupted,
-                         sssp::cli::kExitDatabase, sssp::cli::kExitInternalError}) +
-             "Each command's --help gives its own example and exit codes.\n");
-  app.set_version_flag("--version", "sssp " + sssp::DescribeBuild());
+// The commands this file carries out itself (deck, trajectory, params,
+// schema) and the values their options fill.
+class LocalCommands {
+ public:
+  explicit LocalCommands(CLI::App& app) {
+    AddDeckCommands(app);
+    trajectory_ = app.add_subcommand(
+        "trajectory", "Fly the $DATA1 sections of a deck or JSON case as given (GTSM alone)");
+    trajectory_->add_option("FILE", file_, "Card deck or JSON case file")->required();
+    trajectory_->add_option("--csv", csv_path_,
+                            "Write the time history as CSV ('-' for standard output)");
+    trajectory_->footer(
+        HelpFooter("sssp trajectory studies/decks/gtsm-single-stage.deck --csv flight.csv",
+                   {kExitBadInput, kExitNotConverged}));
+    limits_.AddFileOption(trajectory_);
 
-  // Every command is built; CLI11 picks the one the command line names.
-  std::string file, output, block, name, schema_kind;
-  sssp::cli::InputLimits limits;
-  CLI::App* deck = app.add_subcommand("deck", "Read, check and convert input decks and JSON cases");
-  deck->require_subcommand(1);
-  deck->footer(HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
-  CLI::App* to_json = deck->add_subcommand("to-json", "Write a deck (or JSON case) as JSON");
-  to_json->add_option("FILE", file, "Card deck or JSON case file")->required();
-  to_json->add_option("-o,--output", output, "Output file (default: standard output)");
-  to_json->footer(HelpFooter("sssp deck to-json studies/decks/baseline-25klb.deck -o baseline.json",
-                             {kExitBadInput}));
-  CLI::App* punch =
-      deck->add_subcommand("punch", "Write a JSON case (or deck) as a cleaned NAMELIST deck");
-  punch->add_option("FILE", file, "JSON case file or card deck")->required();
-  punch->add_option("-o,--output", output, "Output file (default: standard output)");
-  punch->footer(HelpFooter("sssp deck punch baseline.json -o cleaned.deck", {kExitBadInput}));
-  CLI::App* check = deck->add_subcommand("check", "Read a deck or JSON case and report problems");
-  check->add_option("FILE", file, "Card deck or JSON case file")->required();
-  check->footer(HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
-  for (CLI::App* reader : {to_json, punch, check}) limits.AddFileOption(reader);
+    params_ = app.add_subcommand("params", "Describe the manual's input parameters");
+    params_->add_option("NAME", name_, "Parameter name (all parameters when omitted)");
+    params_->add_option("-b,--block", block_,
+                        "DATA1|DATA2|DATA3 (or trajectory|synthesis|orbiter)");
+    params_->footer(HelpFooter("sssp params C --block orbiter", {kExitBadInput}));
 
-  std::string csv_path;
-  CLI::App* trajectory = app.add_subcommand(
-      "trajectory", "Fly the $DATA1 sections of a deck or JSON case as given (GTSM alone)");
-  trajectory->add_option("FILE", file, "Card deck or JSON case file")->required();
-  trajectory->add_option("--csv", csv_path,
-                         "Write the time history as CSV ('-' for standard output)");
-  trajectory->footer(
-      HelpFooter("sssp trajectory studies/decks/gtsm-single-stage.deck --csv flight.csv",
-                 {kExitBadInput, kExitNotConverged}));
-  limits.AddFileOption(trajectory);
+    schema_ = app.add_subcommand("schema", "Print a JSON Schema of the input formats");
+    schema_->add_option("KIND", schema_kind_, "case")->required()->check(CLI::IsMember({"case"}));
+    schema_->add_option("-o,--output", output_, "Output file (default: standard output)");
+    schema_->footer(HelpFooter("sssp schema case -o case.schema.json", {kExitBadInput}));
+  }
+  LocalCommands(const LocalCommands&) = delete;  // CLI11 holds the members' addresses
+  LocalCommands& operator=(const LocalCommands&) = delete;
 
-  CLI::App* params = app.add_subcommand("params", "Describe the manual's input parameters");
-  params->add_option("NAME", name, "Parameter name (all parameters when omitted)");
-  params->add_option("-b,--block", block, "DATA1|DATA2|DATA3 (or trajectory|synthesis|orbiter)");
-  params->footer(HelpFooter("sssp params C --block orbiter", {kExitBadInput}));
+  /// The exit code of the command parsed, or nothing when it is none of these.
+  std::optional<int> Run() const {
+    const std::uintmax_t max_file_bytes = limits_.max_file_bytes();
+    if (to_json_->parsed()) return DeckToJson(file_, output_, max_file_bytes);
+    if (punch_->parsed()) return DeckPunch(file_, output_, max_file_bytes);
+    if (check_->parsed()) return DeckCheck(file_, max_file_bytes);
+    if (params_->parsed()) return ShowParameters(block_, name_);
+    if (trajectory_->parsed()) return FlyTrajectories(file_, csv_path_, max_file_bytes);
+    if (schema_->parsed())
+      return WriteOutput(output_, sssp::input::CaseSchema().dump(2) + "\n", "");
+    return std::nullopt;
+  }
 
-  CLI::App* schema = app.add_subcommand("schema", "Print a JSON Schema of the input formats");
-  schema->add_option("KIND", schema_kind, "case")->required()->check(CLI::IsMember({"case"}));
-  schema->add_option("-o,--output", output, "Output file (default: standard output)");
-  schema->footer(HelpFooter("sssp schema case -o case.schema.json", {kExitBadInput}));
+ private:
+  void AddDeckCommands(CLI::App& app) {
+    CLI::App* deck =
+        app.add_subcommand("deck", "Read, check and convert input decks and JSON cases");
+    deck->require_subcommand(1);
+    deck->footer(
+        HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
+    to_json_ = deck->add_subcommand("to-json", "Write a deck (or JSON case) as JSON");
+    to_json_->add_option("FILE", file_, "Card deck or JSON case file")->required();
+    to_json_->add_option("-o,--output", output_, "Output file (default: standard output)");
+    to_json_->footer(HelpFooter(
+        "sssp deck to-json studies/decks/baseline-25klb.deck -o baseline.json", {kExitBadInput}));
+    punch_ =
+        deck->add_subcommand("punch", "Write a JSON case (or deck) as a cleaned NAMELIST deck");
+    punch_->add_option("FILE", file_, "JSON case file or card deck")->required();
+    punch_->add_option("-o,--output", output_, "Output file (default: standard output)");
+    punch_->footer(HelpFooter("sssp deck punch baseline.json -o cleaned.deck", {kExitBadInput}));
+    check_ = deck->add_subcommand("check", "Read a deck or JSON case and report problems");
+    check_->add_option("FILE", file_, "Card deck or JSON case file")->required();
+    check_->footer(
+        HelpFooter("sssp deck check studies/decks/two-case-example.deck", {kExitBadInput}));
+    for (CLI::App* reader : {to_json_, punch_, check_}) limits_.AddFileOption(reader);
+  }
 
-  sssp::sweep::StudyCommand study_command(app);
-  sssp::cli::RunCommand run_command(app);
-  sssp::sweep::AnalysisCommand analysis_command(app);
-  sssp::sweep::BestCommand best_command(app);
-  sssp::sweep::ReportCommand report_command(app);
-  sssp::sweep::ExportCommand export_command(app);
-  sssp::sweep::DbCommand db_command(app);
+  std::string file_, output_, block_, name_, schema_kind_, csv_path_;
+  sssp::cli::InputLimits limits_;
+  CLI::App* to_json_ = nullptr;
+  CLI::App* punch_ = nullptr;
+  CLI::App* check_ = nullptr;
+  CLI::App* trajectory_ = nullptr;
+  CLI::App* params_ = nullptr;
+  CLI::App* schema_ = nullptr;
+};
+
+// Parses the command line: nothing when a command is to run, else the exit
+// code of what parsing did (help or the version printed, a usage error).
+std::optional<int> ParseCommandLine(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -346,6 +367,29 @@ int Main(int argc, char** argv) {
     app.exit(e);
     return kExitUsage;
   }
+  return std::nullopt;
+}
+
+// The command line's work; main() wraps it in the handler of last resort.
+int Main(int argc, char** argv) {
+  CLI::App app{"sssp — the Space Shuttle Synthesis Program as a design-space sweep service"};
+  app.require_subcommand(1);
+  app.footer(HelpFooter("sssp run studies/decks/baseline-25klb.deck",
+                        {kExitBadInput, kExitNotConverged, sssp::cli::kExitInterrupted,
+                         sssp::cli::kExitDatabase, sssp::cli::kExitInternalError}) +
+             "Each command's --help gives its own example and exit codes.\n");
+  app.set_version_flag("--version", "sssp " + sssp::DescribeBuild());
+
+  // Every command is built; CLI11 picks the one the command line names.
+  LocalCommands local_commands(app);
+  sssp::sweep::StudyCommand study_command(app);
+  sssp::cli::RunCommand run_command(app);
+  sssp::sweep::AnalysisCommand analysis_command(app);
+  sssp::sweep::BestCommand best_command(app);
+  sssp::sweep::ReportCommand report_command(app);
+  sssp::sweep::ExportCommand export_command(app);
+  sssp::sweep::DbCommand db_command(app);
+  if (const std::optional<int> parsed = ParseCommandLine(app, argc, argv)) return *parsed;
 
   try {
     if (study_command.parsed()) return study_command.Run();
@@ -355,14 +399,7 @@ int Main(int argc, char** argv) {
     if (report_command.parsed()) return report_command.Run();
     if (export_command.parsed()) return export_command.Run();
     if (db_command.parsed()) return db_command.Run();
-    if (to_json->parsed()) return DeckToJson(file, output, limits.max_file_bytes());
-    if (punch->parsed()) return DeckPunch(file, output, limits.max_file_bytes());
-    if (check->parsed()) return DeckCheck(file, limits.max_file_bytes());
-    if (params->parsed()) return ShowParameters(block, name);
-    if (trajectory->parsed()) return FlyTrajectories(file, csv_path, limits.max_file_bytes());
-    if (schema->parsed()) {
-      return WriteOutput(output, sssp::input::CaseSchema().dump(2) + "\n", "");
-    }
+    if (const std::optional<int> code = local_commands.Run()) return *code;
   } catch (const InputError& e) {
     for (const Diagnostic& d : e.errors()) std::cerr << d.Format() << '\n';
     return kExitBadInput;

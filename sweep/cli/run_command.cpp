@@ -55,8 +55,7 @@ namespace {
 // The summary sheet; with `listing`, as the original prints it: the weight
 // statements (every sizing with WTOUT != 0, else the last pass's), then COPIES
 // copies of the summary sheet, as SUMOUT prints them.
-void PrintListing(const synthesis::SynthesisResult& r, const std::string& title,
-                  bool listing) {
+void PrintListing(const synthesis::SynthesisResult& r, const std::string& title, bool listing) {
   if (listing) {
     weights::ListingOptions listing;
     listing.title = title;
@@ -68,8 +67,7 @@ void PrintListing(const synthesis::SynthesisResult& r, const std::string& title,
     std::cout << weights::FormatWeightStatement(r.orbiter, listing)
               << weights::FormatWeightStatement(r.booster, listing);
   }
-  std::cout << report::FormatSummarySheet(r, title,
-                                          listing ? std::max(0, r.options.COPIES) : 1);
+  std::cout << report::FormatSummarySheet(r, title, listing ? std::max(0, r.options.COPIES) : 1);
 }
 
 // What the IOS card asks for when a stage block is read (FRENCH, READY,
@@ -92,7 +90,79 @@ void PrintInputBlocks(const model::CaseInput& c, const input::IosCard& reads, st
   if (reads.JB != 0 && p.MPNCHB == 1) punch_stage(c.booster);
 }
 
+// The case's results as one element of the --json array.
+nlohmann::json CaseJson(std::size_t c, const std::string& title,
+                        const synthesis::SynthesisResult& r, bool have_vehicle) {
+  nlohmann::json entry;
+  entry["case"] = c + 1;
+  entry["title"] = title;
+  entry["status"] = r.succeeded() ? "converged" : "failed";
+  if (!r.succeeded()) {
+    entry["failure_code"] = synthesis::SynthesisFailureName(r.failure);
+    entry["message"] = r.message;
+  }
+  entry["notes"] = r.notes;
+  nlohmann::json passes = nlohmann::json::array();
+  for (const auto& p : r.passes) {
+    passes.push_back({{"pass", p.pass},
+                      {"mu_sized", p.mu_sized},
+                      {"mu_flown", p.mu_flown},
+                      {"tolerance", p.tolerance},
+                      {"glow_lb", p.glow_lb},
+                      {"sizings", p.sizings},
+                      {"trajectories", p.trajectories}});
+  }
+  entry["passes"] = passes;
+  entry["rhs_evaluations"] = r.rhs_evaluations;
+  entry["integration_steps"] = r.integration_steps;
+  if (have_vehicle) {
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& m : synthesis::SummaryMetrics(r)) metrics[m.name] = m.value;
+    entry["metrics"] = metrics;
+  }
+  return entry;
+}
+
+// The case's status line on standard error; returns the exit code it earns
+// (0 converged, bad input or not converged).
+int PrintCaseStatus(std::size_t c, const std::string& title, const synthesis::SynthesisResult& r) {
+  int exit_code = 0;
+  std::cerr << "case " << c + 1 << " \"" << title << "\": ";
+  if (r.succeeded()) {
+    std::cerr << "converged in " << r.passes.size() << " passes";
+  } else {
+    std::cerr << "failed (" << synthesis::SynthesisFailureName(r.failure) << "): " << r.message;
+    exit_code =
+        r.failure == synthesis::SynthesisFailure::kInvalidInput ? kExitBadInput : kExitNotConverged;
+  }
+  for (const auto& n : r.notes) std::cerr << "; " << n;
+  std::cerr << '\n';
+  return exit_code;
+}
+
 }  // namespace
+
+// What the listing and the punch file show of a case before it runs: the
+// input blocks its IOS card asks for and, with PRNTX(1), the $DATA1 input.
+void RunCommand::PrintCaseInput(std::size_t c, const input::CaseRecord& record,
+                                const synthesis::SynthesisOptions& options,
+                                std::ostream& punch) const {
+  const model::CaseInput& case_input = record.input;
+  if (listing_) {
+    PrintInputBlocks(case_input, record.ios, std::cout, punch_path_.empty() ? std::cout : punch);
+  } else if (!punch_path_.empty()) {
+    std::ostringstream listing;  // the summary sheet or -q: the punch only
+    PrintInputBlocks(case_input, record.ios, listing, punch);
+  }
+  if (listing_ && options.PRNTX[0] != 0) {
+    // PRNTX(1): the $DATA1 input as the compiled profile leaves it, before
+    // the synthesis supplies its values; YOUT chooses the tables.
+    model::ParameterSet data1 = case_input.trajectory;
+    synthesis::ApplyAscentProfile(options, data1);
+    std::cout << report::FormatTrajectoryInput(data1,
+                                               report::InputPrintFor(data1.Get("YOUT"), c == 0));
+  }
+}
 
 int RunCommand::Run() const {
   // Every case is checked before the first runs; then they are read again
@@ -128,55 +198,15 @@ int RunCommand::Run() const {
     if (recorder) recorder->SetCase(static_cast<int>(c + 1));
     const synthesis::SynthesisOptions options =
         synthesis::ReadSynthesisOptions(case_input.synthesis);
-    if (listing_) {
-      PrintInputBlocks(case_input, record.ios, std::cout,
-                       punch_path_.empty() ? std::cout : punch_file.stream());
-    } else if (!punch_path_.empty()) {
-      std::ostringstream listing;  // the summary sheet or -q: the punch only
-      PrintInputBlocks(case_input, record.ios, listing, punch_file.stream());
-    }
-    if (listing_ && options.PRNTX[0] != 0) {
-      // PRNTX(1): the $DATA1 input as the compiled profile leaves it, before
-      // the synthesis supplies its values; YOUT chooses the tables.
-      model::ParameterSet data1 = case_input.trajectory;
-      synthesis::ApplyAscentProfile(options, data1);
-      std::cout << report::FormatTrajectoryInput(data1,
-                                                 report::InputPrintFor(data1.Get("YOUT"), c == 0));
-    }
+    PrintCaseInput(c, record, options, punch_file.stream());
     const synthesis::SynthesisResult r = synthesis::Synthesize(
         case_input, synthesis::SynthesisBudget{}, recorder ? &*recorder : nullptr);
-    nlohmann::json entry;
-    entry["case"] = c + 1;
-    entry["title"] = case_input.title;
-    entry["status"] = r.succeeded() ? "converged" : "failed";
-    if (!r.succeeded()) {
-      entry["failure_code"] = synthesis::SynthesisFailureName(r.failure);
-      entry["message"] = r.message;
-    }
-    entry["notes"] = r.notes;
-    nlohmann::json passes = nlohmann::json::array();
-    for (const auto& p : r.passes) {
-      passes.push_back({{"pass", p.pass},
-                        {"mu_sized", p.mu_sized},
-                        {"mu_flown", p.mu_flown},
-                        {"tolerance", p.tolerance},
-                        {"glow_lb", p.glow_lb},
-                        {"sizings", p.sizings},
-                        {"trajectories", p.trajectories}});
-    }
-    entry["passes"] = passes;
-    entry["rhs_evaluations"] = r.rhs_evaluations;
-    entry["integration_steps"] = r.integration_steps;
     const bool have_vehicle = !r.passes.empty() && r.orbiter.gross_weight_lb > 0.0;
-    if (have_vehicle) {
-      nlohmann::json metrics = nlohmann::json::object();
-      for (const auto& m : synthesis::SummaryMetrics(r)) metrics[m.name] = m.value;
-      entry["metrics"] = metrics;
-    }
     // The elements of one array dumped with indent 2, one at a time.
     if (!json_path_.empty()) {
       json_file.stream() << (json_entries++ == 0 ? "[\n  " : ",\n  ")
-                         << input::IndentNested(entry.dump(2), 1);
+                         << input::IndentNested(
+                                CaseJson(c, case_input.title, r, have_vehicle).dump(2), 1);
     }
     if (!quiet_ && have_vehicle) PrintListing(r, case_input.title, listing_);
     if (!anchors_path_.empty() && r.succeeded()) {
@@ -184,17 +214,7 @@ int RunCommand::Run() const {
                 << ":\n\n"
                 << report::FormatFigureComparison(report::CompareWithPublished(r, figures));
     }
-    std::cerr << "case " << c + 1 << " \"" << case_input.title << "\": ";
-    if (r.succeeded()) {
-      std::cerr << "converged in " << r.passes.size() << " passes";
-    } else {
-      std::cerr << "failed (" << synthesis::SynthesisFailureName(r.failure) << "): " << r.message;
-      exit_code = std::max(exit_code, r.failure == synthesis::SynthesisFailure::kInvalidInput
-                                          ? kExitBadInput
-                                          : kExitNotConverged);
-    }
-    for (const auto& n : r.notes) std::cerr << "; " << n;
-    std::cerr << '\n';
+    exit_code = std::max(exit_code, PrintCaseStatus(c, case_input.title, r));
     return true;
   });
   if (!json_path_.empty()) json_file.stream() << (json_entries == 0 ? "[]" : "\n]") << '\n';

@@ -11,8 +11,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstddef>
+#include <ostream>
 #include <string>
 
+#include "engine/input/deck.h"
+#include "engine/synthesis/synthesis.h"
 #include "sweep/cli/input_limits.h"
 
 namespace sssp::cli {
@@ -24,6 +28,9 @@ class RunCommand {
   int Run() const;
 
  private:
+  void PrintCaseInput(std::size_t c, const input::CaseRecord& record,
+                      const synthesis::SynthesisOptions& options, std::ostream& punch) const;
+
   CLI::App* run_ = nullptr;
   std::string file_, json_path_, trajectory_path_, punch_path_, anchors_path_;
   bool quiet_ = false;

@@ -30,15 +30,17 @@ std::vector<std::string> PublicHeaders() {
   return headers;
 }
 
-// One line per include of a public header that names a header off the list.
+// One line per include of a public header (or of `includer`) that names a
+// header off the list.
 std::vector<std::string> IncludesOfInternals(const std::vector<std::string>& public_headers,
-                                             const std::vector<SourceInclude>& includes) {
+                                             const std::vector<SourceInclude>& includes,
+                                             const std::string& includer = "the public header") {
   const std::set<std::string> listed(public_headers.begin(), public_headers.end());
   std::vector<std::string> found;
   for (const SourceInclude& include : includes) {
     if (!listed.contains(include.included)) {
-      found.push_back(include.file + ":" + std::to_string(include.line) + ": the public header " +
-                      "includes \"" + include.included +
+      found.push_back(include.file + ":" + std::to_string(include.line) + ": " + includer +
+                      " includes \"" + include.included +
                       "\", which is not public (list it in cmake/SsspInstall.cmake, or keep it "
                       "out of the public header)");
     }
@@ -83,9 +85,26 @@ TEST(PublicHeaders, TheApplicationAndTheInternalsAreNotPublic) {
         "engine/model/text_table.h", "engine/input/json_document.h",
         "engine/input/json_positions.h", "sweep/store/schema_migration.h",
         "sweep/runner/outcome_queue.h", "sweep/runner/progress_line.h",
-        "sweep/analysis/text_table.h", "sweep/distributed/outcome_wire.h"}) {
+        "sweep/analysis/printed_table.h", "sweep/distributed/outcome_wire.h"}) {
     EXPECT_EQ(std::count(headers.begin(), headers.end(), internal), 0) << internal;
   }
+}
+
+// The Python module (sweep/python, docs/python.md) is a program over the
+// installed API as anyone else's would be: besides its own headers it
+// includes public ones alone.
+TEST(PublicHeaders, ThePythonModuleIncludesOnlyPublicHeaders) {
+  const std::vector<std::string> headers = PublicHeaders();
+  std::vector<SourceInclude> includes;
+  for (const std::string& file : SourceFiles(SourceDir(), "sweep/python")) {
+    for (const SourceInclude& include : QuotedIncludes(file, ReadSource(SourceDir(), file))) {
+      if (!include.included.starts_with("sweep/python/")) includes.push_back(include);
+    }
+  }
+  ASSERT_GT(includes.size(), 10u) << "the module's sources were not read";
+  const std::vector<std::string> found =
+      IncludesOfInternals(headers, includes, "the Python module");
+  EXPECT_TRUE(found.empty()) << Lines(found);
 }
 
 TEST(PublicHeaders, AnIncludeOfAnInternalHeaderIsReportedWithItsLine) {

@@ -34,7 +34,7 @@ sssp_expect_files(${prefix} ${expected})
 set(include_root ${prefix}/${INCLUDEDIR}/sssp)
 foreach(internal sweep/cli sweep/distributed engine/model/parameter_table_reader.h
         engine/input/json_document.h sweep/store/schema_migration.h
-        sweep/runner/outcome_queue.h sweep/runner/progress_line.h sweep/analysis/text_table.h)
+        sweep/runner/outcome_queue.h sweep/runner/progress_line.h sweep/analysis/printed_table.h)
   if(EXISTS ${include_root}/${internal})
     message(FATAL_ERROR "an internal header was installed: ${include_root}/${internal}")
   endif()

@@ -1,9 +1,11 @@
 // What the analysis tables are printed with: a plain-text table for a
 // terminal (left-aligned columns two spaces apart, a header and a rule), the
-// --metric filter, and a measure that may be missing as JSON.
+// --metric filter, and a measure that may be missing, as text and as JSON. (Not to be
+// confused with engine/model/text_table.h, a CSV file read into memory.)
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -16,14 +18,24 @@ inline bool Shown(const std::vector<std::string>& names, const std::string& name
   return names.empty() || std::find(names.begin(), names.end(), name) != names.end();
 }
 
-/// A measure as JSON: its number, or null where it could not be computed.
-inline nlohmann::ordered_json JsonMeasure(std::optional<double> value) {
+/// A computed measure: nothing where the arithmetic gave NaN or an infinity
+/// (a correlation of a constant, a margin of a failed case).
+inline std::optional<double> FiniteMeasure(double value) {
+  return std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
+}
+
+/// A measure (or any value a database may hold as NULL) as JSON: its value,
+/// or null where it could not be computed or is not stored.
+template <typename Value>
+nlohmann::ordered_json JsonMeasure(const std::optional<Value>& value) {
   return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
-class TextTable {
+/// A table printed for a terminal: the header, a rule of dashes, then the
+/// rows, each column as wide as its widest cell.
+class PrintedTable {
  public:
-  explicit TextTable(std::vector<std::string> header) : header_(std::move(header)) {}
+  explicit PrintedTable(std::vector<std::string> header) : header_(std::move(header)) {}
   void Add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
   size_t rows() const { return rows_.size(); }
 
