@@ -17,7 +17,6 @@
 #include <iostream>
 #include <list>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -190,269 +189,294 @@ size_t ChunkSize(const MpiStudyOptions& options, int worker_threads) {
   return static_cast<size_t>(std::max(8, 2 * worker_threads));
 }
 
-// The variable values of stored pending cases, read by case_index from the
-// study's table: what a worker is sent of a case. The stored values are the
-// placement's, bit for bit, also for the cases an --extend numbered after the
-// first registration (whose case_index is no longer their placement's).
-class StoredPlacements {
- public:
-  StoredPlacements(Connection& db, const Study& study) {
-    std::string sql = "SELECT ";
-    for (size_t k = 0; k < study.variables.size(); ++k)
-      sql += (k ? ", " : "") + QuotedIdentifier(study.variables[k].name);
-    if (study.variables.empty()) sql += "NULL";
-    sql +=
-        " FROM " + QuotedIdentifier(ResultsStore::TableName(study.name)) + " WHERE case_index = ?1";
-    select_ = std::make_unique<Statement>(db, sql);
-    variables_ = study.variables.size();
+// What a worker is sent of a claimed case: its stored variable values, which
+// are the placement's bit for bit (also for the cases an --extend numbered
+// after the first registration, whose case_index is no longer their
+// placement's).
+CasePlacement PlacementOf(const PendingCase& c, size_t variables) {
+  if (c.values.size() != variables) {
+    throw StoreError("case " + std::to_string(c.case_index) + " has " +
+                     std::to_string(c.values.size()) + " stored variables, the study " +
+                     std::to_string(variables));
   }
-
-  CasePlacement Of(const PendingCase& c) {
-    CasePlacement placement;
-    placement.index = c.case_index;
-    placement.role = c.role;
-    placement.role_variable = c.role_variable;
-    select_->Reset();
-    select_->Bind(1, c.case_index);
-    if (!select_->Step())
-      throw StoreError("case " + std::to_string(c.case_index) + " is gone from its study");
-    placement.values.resize(variables_);
-    for (size_t k = 0; k < variables_; ++k) {
-      if (select_->IsNull(static_cast<int>(k)))
-        throw StoreError("case " + std::to_string(c.case_index) +
-                         " has no stored value of variable " + std::to_string(k + 1));
-      placement.values[k] = select_->Double(static_cast<int>(k));
-    }
-    select_->Reset();
-    return placement;
+  CasePlacement placement;
+  placement.index = c.case_index;
+  placement.role = c.role;
+  placement.role_variable = c.role_variable;
+  placement.values.resize(variables);
+  for (size_t k = 0; k < variables; ++k) {
+    if (!c.values[k])
+      throw StoreError("case " + std::to_string(c.case_index) +
+                       " has no stored value of variable " + std::to_string(k + 1));
+    placement.values[k] = *c.values[k];
   }
-
- private:
-  std::unique_ptr<Statement> select_;
-  size_t variables_ = 0;
-};
+  return placement;
+}
 
 // Rank 0: registers, hands out chunks of the pending cases as the store
 // gives them (a piece at a time: rank 0 never holds the study), stores
-// results. Returns the outcome.
-MpiStudyOutcome Coordinate(const Study& study, const Expansion& expansion,
-                           const MpiStudyOptions& options, int ranks) {
-  MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
-  std::unique_ptr<ResultsStore> store;
-  std::unique_ptr<StoredCaseFeed> feed;
-  std::unique_ptr<StoredPlacements> placements;
-  std::unique_ptr<CaseWriter> writer;  // rank 0 writes through the CaseSink of the database
-  std::int64_t study_id = 0, finished_before = 0, writer_id = 0, total_cases = 0, to_run = 0;
-  try {
-    store = std::make_unique<ResultsStore>(options.db);
-    RegisterOptions registration;
-    registration.extend = options.extend;
-    registration.rerun = options.rerun;
-    registration.engine_version = std::string(GetBuildInfo().version);
-    const RegisterResult registered = store->RegisterStudy(study, expansion, registration);
-    if (registered.outcome == Registration::kRefused) {
-      WholeLine(std::cerr, options.study_file.string() + ": error: " + registered.message);
-      outcome = MpiStudyOutcome::kBadInput;
-    } else {
-      // As `sssp study run` says it (a --rerun with nothing to redo).
-      if (!registered.note.empty())
-        WholeLine(std::cerr, options.study_file.string() + ": note: " + registered.note);
-      study_id = registered.study_id;
-      total_cases = registered.total_cases;
-      finished_before = Finished(store->Report(study.name));
-      writer_id = store->StartRun(study_id, CurrentProvenance(options.threads, ranks));
-      feed = std::make_unique<StoredCaseFeed>(options.db, study_id, writer_id);
-      to_run = feed->Total();
-      placements = std::make_unique<StoredPlacements>(store->connection(), study);
-      writer = std::make_unique<CaseWriter>(store->connection(), study_id, writer_id);
-    }
-  } catch (const StoreError& e) {
-    std::cerr << options.db.string() << ": error: " << e.what() << '\n';
-    outcome = MpiStudyOutcome::kDatabaseError;
-  }
-  BroadcastOutcome(&outcome);
-  if (outcome != MpiStudyOutcome::kAllConverged) return outcome;
-  std::cout << "study " << study.name << " on " << ranks - 1 << " evaluating ranks: " << total_cases
-            << " cases, " << to_run << " to run\n"
-            << std::flush;
+// results the moment they arrive.
+class Coordinator {
+ public:
+  Coordinator(const Study& study, const MpiStudyOptions& options, int ranks)
+      : study_(study),
+        options_(options),
+        ranks_(ranks),
+        workers_(static_cast<size_t>(ranks)),
+        working_(ranks - 1) {}
 
-  RunOptions progress_options;
-  progress_options.progress = &std::cerr;
-  progress_options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
-  progress_options.progress_seconds = options.progress_seconds;
-  ProgressLine progress(progress_options, to_run);
-  // What coordinating costs rank 0 (it should wait, not spin): reported at the end.
-  const Clock::time_point start = Clock::now();
-  const double cpu_start = ProcessCpuSeconds();
+  /// Registers the study and starts this run on it: kAllConverged when the
+  /// run goes on, else why not (said on standard error).
+  MpiStudyOutcome Start(const Expansion& expansion);
+  /// Serves the workers until each has sent its last report, then ends the
+  /// run. Returns how the study ended.
+  MpiStudyOutcome Run();
 
-  // What each worker holds: the cases handed to it and not yet returned,
+ private:
+  // What a worker holds: the cases handed to it and not yet returned,
   // case_index -> identity (what the store checks a result against).
   struct Worker {
     std::unordered_map<std::int64_t, std::string> outstanding;
     int threads = 1;
   };
-  std::vector<Worker> workers(static_cast<size_t>(ranks));
-  std::deque<PendingCase> claimed;  // from the feed, not yet handed out
-  bool feed_exhausted = false;
-  int working = ranks - 1;
-  bool stopping = false, marked_interrupted = false, store_failed = false;
-  std::int64_t received = 0, received_failed = 0, unexpected = 0;
-  Outbox outbox;
+
+  CaseSink& sink() { return *writer_; }
+  void Serve(ProgressLine& progress);
+  void FailStore(const StoreError& e);
+  void MarkInterruptedOnce();
+  void BeatWhenDue();
+  void Answer(int from, const std::string& text);
+  void Store(Worker& worker, std::vector<CaseOutcome>& outcomes);
+  std::vector<CasePlacement> NextChunk(Worker& worker);
+  MpiStudyOutcome Finish(double wall_s, double cpu_s);
+
+  const Study& study_;
+  const MpiStudyOptions& options_;
+  const int ranks_;
+  std::unique_ptr<ResultsStore> store_;
+  std::unique_ptr<StoredCaseFeed> feed_;
+  std::unique_ptr<CaseWriter> writer_;  // rank 0 writes through the CaseSink of the database
+  std::int64_t study_id_ = 0, finished_before_ = 0, writer_id_ = 0, total_cases_ = 0, to_run_ = 0;
+  std::vector<Worker> workers_;
+  std::deque<PendingCase> claimed_;  // from the feed, not yet handed out
+  bool feed_exhausted_ = false;
+  int working_ = 0;  // workers that have not sent their last report
+  bool stopping_ = false, marked_interrupted_ = false, store_failed_ = false;
+  std::int64_t received_ = 0, received_failed_ = 0, unexpected_ = 0;
+  Outbox outbox_;
+  Clock::time_point last_heartbeat_;
+};
+
+MpiStudyOutcome Coordinator::Start(const Expansion& expansion) {
+  try {
+    store_ = std::make_unique<ResultsStore>(options_.db);
+    RegisterOptions registration;
+    registration.extend = options_.extend;
+    registration.rerun = options_.rerun;
+    registration.engine_version = std::string(GetBuildInfo().version);
+    const RegisterResult registered = store_->RegisterStudy(study_, expansion, registration);
+    if (registered.outcome == Registration::kRefused) {
+      WholeLine(std::cerr, options_.study_file.string() + ": error: " + registered.message);
+      return MpiStudyOutcome::kBadInput;
+    }
+    // As `sssp study run` says it (a --rerun with nothing to redo).
+    if (!registered.note.empty())
+      WholeLine(std::cerr, options_.study_file.string() + ": note: " + registered.note);
+    study_id_ = registered.study_id;
+    total_cases_ = registered.total_cases;
+    finished_before_ = Finished(store_->Report(study_.name));
+    writer_id_ = store_->StartRun(study_id_, CurrentProvenance(options_.threads, ranks_));
+    feed_ = std::make_unique<StoredCaseFeed>(options_.db, study_id_, writer_id_);
+    to_run_ = feed_->Total();
+    writer_ = std::make_unique<CaseWriter>(store_->connection(), study_id_, writer_id_);
+  } catch (const StoreError& e) {
+    std::cerr << options_.db.string() << ": error: " << e.what() << '\n';
+    return MpiStudyOutcome::kDatabaseError;
+  }
+  return MpiStudyOutcome::kAllConverged;
+}
+
+MpiStudyOutcome Coordinator::Run() {
+  std::cout << "study " << study_.name << " on " << ranks_ - 1
+            << " evaluating ranks: " << total_cases_ << " cases, " << to_run_ << " to run\n"
+            << std::flush;
+  RunOptions progress_options;
+  progress_options.progress = &std::cerr;
+  progress_options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
+  progress_options.progress_seconds = options_.progress_seconds;
+  ProgressLine progress(progress_options, to_run_);
+  // What coordinating costs rank 0 (it should wait, not spin): reported at the end.
+  const Clock::time_point start = Clock::now();
+  const double cpu_start = ProcessCpuSeconds();
+  Serve(progress);
+  outbox_.Drain();
+  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const double cpu_s = ProcessCpuSeconds() - cpu_start;
+  progress.Update(received_, received_failed_, true);
+  if (store_failed_) return MpiStudyOutcome::kDatabaseError;
+  if (unexpected_ > 0) {
+    std::cerr << "warning: " << unexpected_
+              << " results were for cases not handed to the rank that sent them; not stored\n";
+  }
+  return Finish(wall_s, cpu_s);
+}
+
+// Answers every report until each worker has sent its last.
+void Coordinator::Serve(ProgressLine& progress) {
+  // The lease lives by its heartbeat: renewed at every commit and, while no
+  // result arrives (long cases, a stalled worker), by BeatWhenDue.
+  last_heartbeat_ = Clock::now();
   Backoff backoff;
   std::string text;
-  CaseSink& sink = *writer;
-  // The lease lives by its heartbeat: renewed at every commit and, while no
-  // result arrives (long cases, a stalled worker), at least every
-  // kHeartbeatSeconds (a Commit with nothing written only beats), as the
-  // threaded runner renews it.
-  const std::chrono::duration<double> heartbeat_every(kHeartbeatSeconds);
-  Clock::time_point last_heartbeat = Clock::now();
-  auto fail_store = [&](const StoreError& e) {
-    sink.Rollback();
-    std::cerr << options.db.string() << ": error: " << e.what() << '\n';
-    store_failed = true;
-    stopping = true;
-  };
-  while (working > 0) {
-    outbox.Poll();
-    if (!stopping && StopRequested(options)) stopping = true;
-    if (stopping && !marked_interrupted && !store_failed) {
-      // At once, not at the end: `mpirun` kills every rank soon after it is
-      // signalled, and the study must not be left "running".
-      marked_interrupted = true;
-      try {
-        store->FinishRun(study_id, writer_id, false);
-      } catch (const StoreError& e) {
-        fail_store(e);
-      }
-    }
-    if (!marked_interrupted && !store_failed && Clock::now() - last_heartbeat > heartbeat_every) {
-      try {
-        sink.Commit();
-        last_heartbeat = Clock::now();
-      } catch (const StoreError& e) {
-        fail_store(e);
-      }
-    }
+  while (working_ > 0) {
+    outbox_.Poll();
+    if (!stopping_ && StopRequested(options_)) stopping_ = true;
+    MarkInterruptedOnce();
+    BeatWhenDue();
     int from = 0;
     if (!TryReceive(MPI_ANY_SOURCE, kTagReport, MPI_CHAR, &text, &from)) {
-      progress.Update(received, received_failed, false);
+      progress.Update(received_, received_failed_, false);
       backoff.Wait();
       continue;
     }
     backoff.Reset();
-    WorkerReport report;
-    try {
-      report = DecodeReport(text);
-    } catch (const WireError& e) {
-      throw MpiStudyAborted(
-          MpiStudyOutcome::kDatabaseError,
-          "rank " + std::to_string(from) + " sent a report rank 0 cannot read: " + e.what());
-    }
-    Worker& worker = workers[static_cast<size_t>(from)];
-    worker.threads = std::max(1, report.threads);
-    if (report.stopping) stopping = true;
-    if (!report.outcomes.empty() && !store_failed) {
-      try {
-        for (CaseOutcome& o : report.outcomes) {
-          // Only a case this rank was handed is stored.
-          const auto handed = worker.outstanding.find(o.case_index);
-          if (handed == worker.outstanding.end()) {
-            ++unexpected;
-            continue;
-          }
-          o.identity = std::move(handed->second);
-          worker.outstanding.erase(handed);
-          sink.Write(o);
-          ++received;
-          if (!o.result.succeeded()) ++received_failed;
-        }
-        sink.Commit();
-        last_heartbeat = Clock::now();
-      } catch (const StoreError& e) {
-        fail_store(e);
-      }
-    }
-    if (report.wants_chunk) {
-      std::vector<CasePlacement> chunk;
-      const size_t size = ChunkSize(options, worker.threads);
-      try {
-        while (!stopping && chunk.size() < size) {
-          if (claimed.empty() && !feed_exhausted) {
-            for (PendingCase& c : feed->Next(kFeedPiece)) claimed.push_back(std::move(c));
-            feed_exhausted = claimed.empty();
-          }
-          if (claimed.empty()) break;
-          chunk.push_back(placements->Of(claimed.front()));
-          worker.outstanding.emplace(claimed.front().case_index,
-                                     std::move(claimed.front().identity));
-          claimed.pop_front();
-        }
-      } catch (const StoreError& e) {
-        fail_store(e);
-      }
-      outbox.SendText(EncodeChunk(chunk), from, kTagChunk);
-    }
-    if (report.done) --working;
+    Answer(from, text);
   }
-  outbox.Drain();
-  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const double cpu_s = ProcessCpuSeconds() - cpu_start;
-  progress.Update(received, received_failed, true);
-  if (store_failed) return MpiStudyOutcome::kDatabaseError;
-  if (unexpected > 0) {
-    std::cerr << "warning: " << unexpected
-              << " results were for cases not handed to the rank that sent them; not stored\n";
-  }
+}
+
+void Coordinator::FailStore(const StoreError& e) {
+  sink().Rollback();
+  std::cerr << options_.db.string() << ": error: " << e.what() << '\n';
+  store_failed_ = true;
+  stopping_ = true;
+}
+
+// At once, not at the end: `mpirun` kills every rank soon after it is
+// signalled, and the study must not be left "running".
+void Coordinator::MarkInterruptedOnce() {
+  if (!stopping_ || marked_interrupted_ || store_failed_) return;
+  marked_interrupted_ = true;
   try {
-    const auto report = store->Report(study.name);
-    const bool interrupted = report && report->pending > 0 && stopping;
-    store->FinishRun(study_id, writer_id, !interrupted);
+    store_->FinishRun(study_id_, writer_id_, false);
+  } catch (const StoreError& e) {
+    FailStore(e);
+  }
+}
+
+// While no result arrives the lease is renewed at least every
+// kHeartbeatSeconds (a Commit with nothing written only beats), as the
+// threaded runner renews it.
+void Coordinator::BeatWhenDue() {
+  const std::chrono::duration<double> heartbeat_every(kHeartbeatSeconds);
+  if (marked_interrupted_ || store_failed_ || Clock::now() - last_heartbeat_ <= heartbeat_every)
+    return;
+  try {
+    sink().Commit();
+    last_heartbeat_ = Clock::now();
+  } catch (const StoreError& e) {
+    FailStore(e);
+  }
+}
+
+// One report of rank `from`: its results stored, its next chunk sent.
+void Coordinator::Answer(int from, const std::string& text) {
+  WorkerReport report;
+  try {
+    report = DecodeReport(text);
+  } catch (const WireError& e) {
+    throw MpiStudyAborted(
+        MpiStudyOutcome::kDatabaseError,
+        "rank " + std::to_string(from) + " sent a report rank 0 cannot read: " + e.what());
+  }
+  Worker& worker = workers_[static_cast<size_t>(from)];
+  worker.threads = std::max(1, report.threads);
+  if (report.stopping) stopping_ = true;
+  if (!report.outcomes.empty() && !store_failed_) Store(worker, report.outcomes);
+  if (report.wants_chunk) outbox_.SendText(EncodeChunk(NextChunk(worker)), from, kTagChunk);
+  if (report.done) --working_;
+}
+
+// Only a case this worker was handed is stored; one commit for the report.
+void Coordinator::Store(Worker& worker, std::vector<CaseOutcome>& outcomes) {
+  try {
+    for (CaseOutcome& o : outcomes) {
+      const auto handed = worker.outstanding.find(o.case_index);
+      if (handed == worker.outstanding.end()) {
+        ++unexpected_;
+        continue;
+      }
+      o.identity = std::move(handed->second);
+      worker.outstanding.erase(handed);
+      sink().Write(o);
+      ++received_;
+      if (!o.result.succeeded()) ++received_failed_;
+    }
+    sink().Commit();
+    last_heartbeat_ = Clock::now();
+  } catch (const StoreError& e) {
+    FailStore(e);
+  }
+}
+
+// The worker's next chunk, claimed from the feed a piece at a time; empty
+// when there is no more (or the run stops).
+std::vector<CasePlacement> Coordinator::NextChunk(Worker& worker) {
+  std::vector<CasePlacement> chunk;
+  const size_t size = ChunkSize(options_, worker.threads);
+  try {
+    while (!stopping_ && chunk.size() < size) {
+      if (claimed_.empty() && !feed_exhausted_) {
+        for (PendingCase& c : feed_->Next(kFeedPiece)) claimed_.push_back(std::move(c));
+        feed_exhausted_ = claimed_.empty();
+      }
+      if (claimed_.empty()) break;
+      chunk.push_back(PlacementOf(claimed_.front(), study_.variables.size()));
+      worker.outstanding.emplace(claimed_.front().case_index, std::move(claimed_.front().identity));
+      claimed_.pop_front();
+    }
+  } catch (const StoreError& e) {
+    FailStore(e);
+  }
+  return chunk;
+}
+
+// Ends the run (complete, or interrupted with cases pending) and says what
+// the database took.
+MpiStudyOutcome Coordinator::Finish(double wall_s, double cpu_s) {
+  try {
+    const auto report = store_->Report(study_.name);
+    const bool interrupted = report && report->pending > 0 && stopping_;
+    store_->FinishRun(study_id_, writer_id_, !interrupted);
     char usage[128];
     std::snprintf(usage, sizeof usage,
                   "rank 0 used %.2f s of CPU in the %.1f s it coordinated (%.1f %%)", cpu_s, wall_s,
                   wall_s > 0 ? 100.0 * cpu_s / wall_s : 0.0);
     // What the database took, not what arrived: a case stored meanwhile by
     // another writer is not counted twice.
-    std::cout << "stored " << Finished(report) - finished_before << " cases ("
+    std::cout << "stored " << Finished(report) - finished_before_ << " cases ("
               << (report ? report->failed : 0) << " failed in all, "
               << (report ? report->pending : 0) << " pending); view "
-              << ResultsStore::TableName(study.name) << "; " << usage << '\n';
+              << ResultsStore::TableName(study_.name) << "; " << usage << '\n';
     if (interrupted) {
-      std::cerr << "interrupted: " << Finished(report) - finished_before
+      std::cerr << "interrupted: " << Finished(report) - finished_before_
                 << " cases committed; run again to resume\n";
       return MpiStudyOutcome::kInterrupted;
     }
     return report && report->failed > 0 ? MpiStudyOutcome::kSomeCaseFailed
                                         : MpiStudyOutcome::kAllConverged;
   } catch (const StoreError& e) {
-    std::cerr << options.db.string() << ": error: " << e.what() << '\n';
+    std::cerr << options_.db.string() << ": error: " << e.what() << '\n';
     return MpiStudyOutcome::kDatabaseError;
   }
 }
 
-// One case resolved from its placement and evaluated, containing anything
-// either throws, as the threaded runner's EvaluateContained does for a stored case.
-CaseOutcome EvaluatePlaced(const Study& study, const CasePlacement& placement,
-                           const RunOptions& run, synthesis::SynthesisWorkspace* workspace) {
-  CaseOutcome out;
-  out.case_index = placement.index;
-  const Clock::time_point start = Clock::now();
-  try {
-    const model::CaseInput input = PlacedInput(study, placement);
-    out.result =
-        synthesis::EvaluateCase(input, run.budget, run.mode, workspace, run.warm_start.get());
-  } catch (const std::exception& e) {
-    out.result = synthesis::CaseResult{};
-    out.result.failure_code = "internal_error";
-    out.result.message = e.what();
-  } catch (...) {
-    out.result = synthesis::CaseResult{};
-    out.result.failure_code = "internal_error";
-    out.result.message = "an exception that is not a std::exception";
-  }
-  out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  return out;
+MpiStudyOutcome Coordinate(const Study& study, const Expansion& expansion,
+                           const MpiStudyOptions& options, int ranks) {
+  Coordinator coordinator(study, options, ranks);
+  MpiStudyOutcome outcome = coordinator.Start(expansion);
+  BroadcastOutcome(&outcome);
+  if (outcome != MpiStudyOutcome::kAllConverged) return outcome;
+  return coordinator.Run();
 }
 
 // Ranks 1..N-1: evaluate on every core, the next chunk always asked for
@@ -503,7 +527,9 @@ void Evaluate(const Study& study, const MpiStudyOptions& options) {
         ++unfinished;
         arena.enqueue(
             group.defer([&queue, &run, &study, &workspaces, placement = std::move(placement)] {
-              queue.Push(EvaluatePlaced(study, placement, run, &workspaces.local()));
+              queue.Push(EvaluateContained(
+                  placement.index, [&] { return PlacedInput(study, placement); }, run,
+                  &workspaces.local()));
             }));
       }
     }
@@ -533,59 +559,53 @@ void Evaluate(const Study& study, const MpiStudyOptions& options) {
   outbox.Drain();
 }
 
-}  // namespace
-
-MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  if (ranks < 2) {
-    std::cerr << "error: an MPI study needs at least two ranks (rank 0 stores, the others "
-                 "evaluate); on one machine use `sssp study run`\n";
-    return MpiStudyOutcome::kBadInput;
+// The study as each rank reads it: an optimize study refused, a
+// --warm-start override applied. Throws input::InputError.
+Study ReadStudyForRanks(const MpiStudyOptions& options) {
+  Study study = ReadStudyFile(options.study_file);
+  if (study.design.type == DesignType::kOptimize) {
+    // Its evaluations follow one another within a start (sweep/optimize):
+    // there is no list of cases to hand out.
+    throw input::InputError({{input::Severity::kError,
+                              {options.study_file.string(), 0, 0},
+                              "design.type",
+                              "an optimize study runs with `sssp study run` (its starts run on "
+                              "the threads of one machine); sssp-mpi runs grids, samples and "
+                              "listed cases"}});
   }
-  // Every rank reads the study; only rank 0 expands it, lazily, as it
-  // registers it (workers are sent each case's variable values). The lowest
-  // rank that cannot read it says why.
-  Study study;
-  std::optional<Expansion> expansion;
-  std::string key;
-  std::vector<std::string> errors;
-  try {
-    study = ReadStudyFile(options.study_file);
-    if (study.design.type == DesignType::kOptimize) {
-      // Its evaluations follow one another within a start (sweep/optimize):
-      // there is no list of cases to hand out.
-      throw std::invalid_argument(
-          options.study_file.string() +
-          ": error: an optimize study runs with `sssp study run` (its starts run on the "
-          "threads of one machine); sssp-mpi runs grids, samples and listed cases");
+  if (!options.warm_start.empty()) {
+    const std::optional<WarmStartMode> mode = ParseWarmStartMode(options.warm_start);
+    if (!mode) {
+      throw input::InputError({{input::Severity::kError,
+                                {},
+                                "--warm-start",
+                                "is off or base, not '" + options.warm_start + "'"}});
     }
-    if (!options.warm_start.empty()) SetWarmStart(&study, *ParseWarmStartMode(options.warm_start));
-    // What places and resolves the cases, without expanding them.
-    key = StudyKey(study);
-    if (rank == 0) expansion.emplace(study);  // checks a saltelli design's rows are distinct
-  } catch (const input::InputError& e) {
-    for (const input::Diagnostic& d : e.errors()) errors.push_back(d.Format());
-    if (errors.empty()) errors.push_back(e.what());
-  } catch (const std::invalid_argument& e) {
-    errors.push_back(e.what());
+    SetWarmStart(&study, *mode);
   }
+  return study;
+}
+
+// Whether every rank read the study (`errors`: this rank's); else the lowest
+// rank that could not says why.
+bool EveryRankRead(const std::vector<std::string>& errors, int rank) {
   int first_failed = errors.empty() ? INT_MAX : rank;
   AllReduceInt(&first_failed, MPI_MIN);
-  if (first_failed != INT_MAX) {
-    if (rank == first_failed) {
-      for (const std::string& error : errors) {
-        if (rank != 0) std::cerr << "rank " << rank << " on " << HostName() << ": ";
-        std::cerr << error << '\n';
-      }
+  if (first_failed == INT_MAX) return true;
+  if (rank == first_failed) {
+    for (const std::string& error : errors) {
+      if (rank != 0) std::cerr << "rank " << rank << " on " << HostName() << ": ";
+      std::cerr << error << '\n';
     }
-    return MpiStudyOutcome::kBadInput;
   }
-  // Rank 0's study and engine are the study's: a rank that read another file
-  // (another version of the study or of its base deck) would evaluate other
-  // cases, and one of another sssp version other numbers. Two studies with
-  // the same key expand to the same cases.
+  return false;
+}
+
+// Rank 0's study and engine are the study's: a rank that read another file
+// (another version of the study or of its base deck) would evaluate other
+// cases, and one of another sssp version other numbers. Two studies with
+// the same key expand to the same cases. Every rank that differs says so.
+bool EveryRankReadTheSame(const std::string& key, int rank, const MpiStudyOptions& options) {
   const std::string version(GetBuildInfo().version);
   const std::string root_key = BroadcastText(key);
   const std::string root_version = BroadcastText(version);
@@ -598,7 +618,37 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
                  "nothing was run\n";
   }
   AllReduceInt(&differs, MPI_MAX);
-  if (differs) return MpiStudyOutcome::kBadInput;
+  return differs == 0;
+}
+
+}  // namespace
+
+MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (ranks < 2) {
+    std::cerr << "error: an MPI study needs at least two ranks (rank 0 stores, the others "
+                 "evaluate); on one machine use `sssp study run`\n";
+    return MpiStudyOutcome::kBadInput;
+  }
+  // Every rank reads the study; only rank 0 expands it, lazily, as it
+  // registers it (workers are sent each case's variable values).
+  Study study;
+  std::optional<Expansion> expansion;
+  std::string key;
+  std::vector<std::string> errors;
+  try {
+    study = ReadStudyForRanks(options);
+    // What places and resolves the cases, without expanding them.
+    key = StudyKey(study);
+    if (rank == 0) expansion.emplace(study);  // checks a saltelli design's rows are distinct
+  } catch (const input::InputError& e) {
+    for (const input::Diagnostic& d : e.errors()) errors.push_back(d.Format());
+    if (errors.empty()) errors.push_back(e.what());
+  }
+  if (!EveryRankRead(errors, rank) || !EveryRankReadTheSame(key, rank, options))
+    return MpiStudyOutcome::kBadInput;
 
   MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
   if (rank == 0) {

@@ -71,7 +71,7 @@ std::vector<CasePlacement> DecodeChunk(std::string_view bytes, size_t variables)
     c.index = Take<std::int64_t>(bytes, &at);
     const auto role = Take<std::int32_t>(bytes, &at);
     c.role = static_cast<CaseRole>(role);  // a scoped enum holds any int; checked next
-    if (c.role != CaseRole::kNone && *CaseRoleName(c.role) == '\0') {
+    if (c.role != CaseRole::kNone && RoleText(c.role).empty()) {
       throw WireError("chunk: case " + std::to_string(c.index) + " has no role " +
                       std::to_string(role));
     }

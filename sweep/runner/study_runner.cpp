@@ -77,18 +77,14 @@ std::vector<PendingCase> ListCaseFeed::Next(int max_cases) {
   return out;
 }
 
-CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+CaseOutcome EvaluateContained(std::int64_t case_index,
+                              const std::function<model::CaseInput()>& resolve_input,
                               const RunOptions& options, synthesis::SynthesisWorkspace* workspace) {
   CaseOutcome out;
-  out.case_index = c.case_index;
-  out.identity = c.identity;
+  out.case_index = case_index;
   const Clock::time_point start = Clock::now();
   try {
-    model::CaseInput input = base;
-    if (!c.inputs.empty()) {
-      input = ApplyInputDelta(base, nlohmann::ordered_json::parse(c.inputs),
-                              "case " + std::to_string(c.case_index));
-    }
+    const model::CaseInput input = resolve_input();
     out.result = options.evaluator ? options.evaluator(input, options.budget, options.mode)
                                    : synthesis::EvaluateCase(input, options.budget, options.mode,
                                                              workspace, options.warm_start.get());
@@ -102,6 +98,20 @@ CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base
     out.result.message = "an exception that is not a std::exception";
   }
   out.wall_s = Seconds(Clock::now() - start);
+  return out;
+}
+
+CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+                              const RunOptions& options, synthesis::SynthesisWorkspace* workspace) {
+  CaseOutcome out = EvaluateContained(
+      c.case_index,
+      [&] {
+        return c.inputs.empty() ? base
+                                : ApplyInputDelta(base, nlohmann::ordered_json::parse(c.inputs),
+                                                  "case " + std::to_string(c.case_index));
+      },
+      options, workspace);
+  out.identity = c.identity;
   return out;
 }
 

@@ -134,6 +134,13 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, CaseSink& sink
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
                               const RunOptions& options,
                               synthesis::SynthesisWorkspace* workspace = nullptr);
+/// The same for a case whose input `resolve_input` builds (sssp-mpi's
+/// workers resolve theirs from a placement, PlacedInput): what either
+/// throws is contained alike, and the outcome has no identity.
+CaseOutcome EvaluateContained(std::int64_t case_index,
+                              const std::function<model::CaseInput()>& resolve_input,
+                              const RunOptions& options,
+                              synthesis::SynthesisWorkspace* workspace = nullptr);
 
 /// What `sssp study run` and `sssp check` do with a study and a database:
 /// register, then (unless refused) run every pending case as one recorded run.

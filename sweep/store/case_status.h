@@ -1,7 +1,7 @@
-// The stored words for a case's status and role (schemas/results.sql), as
-// enums inside the program. The words are the database's and the JSON's;
-// code compares enums, so a misspelt status is a compile error, not a case
-// that silently matches nothing.
+// The stored words for a case's status (schemas/results.sql), as an enum
+// inside the program; a role's words live with its enum (sweep/study/case_role.h).
+// The words are the database's and the JSON's; code compares enums, so a
+// misspelt status is a compile error, not a case that silently matches nothing.
 #pragma once
 
 #include <optional>
@@ -16,13 +16,8 @@ enum class CaseStatus { kPending, kConverged, kFailed };
 
 /// The stored word: "pending", "converged", "failed".
 std::string_view StatusText(CaseStatus status);
-/// The stored word: "" for kNone, else "base", "minus", "plus", "sample_a", "sample_b",
-/// "sample_ab", "optimizer".
-std::string_view RoleText(CaseRole role);
 
 /// The enum of a stored word; nullopt for a word the schema does not know.
 std::optional<CaseStatus> ParseStatus(std::string_view text);
-/// The enum of a stored word ("" or NULL read as "" is kNone); nullopt for an unknown word.
-std::optional<CaseRole> ParseRole(std::string_view text);
 
 }  // namespace sssp::sweep

@@ -18,12 +18,12 @@ namespace sssp::sweep {
 namespace {
 
 // What identifies a shard's study: two inputs merge only when these agree.
-struct StudyKey {
+struct ShardStudyIdentity {
   std::string study, digest, engine_version;
-  bool operator<(const StudyKey& o) const {
+  bool operator<(const ShardStudyIdentity& o) const {
     return std::tie(study, digest, engine_version) < std::tie(o.study, o.digest, o.engine_version);
   }
-  bool operator==(const StudyKey& o) const = default;
+  bool operator==(const ShardStudyIdentity& o) const = default;
   std::string Describe() const {
     return "study " + study + " (digest " + digest + ", engine sssp " + engine_version + ")";
   }
@@ -34,7 +34,7 @@ struct Input {
   std::unique_ptr<ResultsStore> store;
   StudyInfo info;
   StudyReport report;
-  StudyKey key;
+  ShardStudyIdentity identity;
 };
 
 Input Open(const std::filesystem::path& path) {
@@ -50,23 +50,23 @@ Input Open(const std::filesystem::path& path) {
   }
   in.info = *in.store->Info(names[0]);
   in.report = *in.store->Report(names[0]);
-  in.key = {in.report.name, in.report.digest, in.report.engine_version};
+  in.identity = {in.report.name, in.report.digest, in.report.engine_version};
   return in;
 }
 
 // Every input must hold the study most of them hold; the others are named.
 void CheckSameStudy(const std::vector<Input>& inputs) {
-  std::map<StudyKey, int> votes;
-  for (const Input& in : inputs) ++votes[in.key];
+  std::map<ShardStudyIdentity, int> votes;
+  for (const Input& in : inputs) ++votes[in.identity];
   if (votes.size() == 1) return;
-  const StudyKey* common = &inputs.front().key;
-  for (const auto& [key, n] : votes) {
-    if (n > votes.at(*common)) common = &key;
+  const ShardStudyIdentity* common = &inputs.front().identity;
+  for (const auto& [identity, n] : votes) {
+    if (n > votes.at(*common)) common = &identity;
   }
   std::string odd, holder;
   for (const Input& in : inputs) {
-    if (!(in.key == *common)) {
-      odd += (odd.empty() ? "" : "; ") + in.path.string() + " holds " + in.key.Describe();
+    if (!(in.identity == *common)) {
+      odd += (odd.empty() ? "" : "; ") + in.path.string() + " holds " + in.identity.Describe();
     } else if (holder.empty()) {
       holder = in.path.string();
     }
@@ -214,7 +214,7 @@ MergeResult MergeShards(const std::filesystem::path& out_path,
   CheckSameStudy(inputs);
 
   MergeResult result;
-  result.study = inputs.front().key.study;
+  result.study = inputs.front().identity.study;
   Study study;
   try {
     study = StoredStudy(inputs.front());
@@ -224,15 +224,15 @@ MergeResult MergeShards(const std::filesystem::path& out_path,
   const Expansion expansion(study);
   ResultsStore out(out_path);
   RegisterOptions options;
-  options.engine_version = inputs.front().key.engine_version;
+  options.engine_version = inputs.front().identity.engine_version;
   const RegisterResult registered = out.RegisterStudy(study, expansion, options);
   if (registered.outcome == Registration::kRefused)
     throw MergeRefused(out_path.string() + ": " + registered.message);
   const std::optional<StudyReport> before = out.Report(study.name);
-  if (before->digest != inputs.front().key.digest) {
+  if (before->digest != inputs.front().identity.digest) {
     throw MergeRefused(out_path.string() + ": the study read back from " +
                        inputs.front().path.string() + " has digest " + before->digest +
-                       ", not the stored " + inputs.front().key.digest);
+                       ", not the stored " + inputs.front().identity.digest);
   }
   result.total = before->total;
 

@@ -72,14 +72,15 @@ StudyTable TableOf(Connection& db, std::int64_t study_id) {
 }
 
 // Up to ?2 pending cases after case_index ?1 that satisfy `also`, in
-// case_index order: case_index, identity, role, role_variable, inputs.
-// "+status" keeps SQLite walking the table from the cursor: with the status
-// index it would sort every pending row for each piece, quadratic in the
-// study's size.
-std::string PendingSql(const std::string& table, const std::string& also) {
-  return "SELECT case_index, identity, COALESCE(role, ''), role_variable, COALESCE(inputs, '')"
-         " FROM " +
-         QuotedIdentifier(table) +
+// case_index order: case_index, identity, role, role_variable, inputs, then
+// each variable's value. "+status" keeps SQLite walking the table from the
+// cursor: with the status index it would sort every pending row for each
+// piece, quadratic in the study's size.
+std::string PendingSql(const StudyTable& study, const std::string& also) {
+  std::string sql =
+      "SELECT case_index, identity, COALESCE(role, ''), role_variable, COALESCE(inputs, '')";
+  for (const std::string& v : study.variables) sql += ", " + QuotedIdentifier(v);
+  return sql + " FROM " + QuotedIdentifier(study.table) +
          " WHERE +status = ?4 AND case_index > ?1"
          " AND (" +
          also + ") ORDER BY case_index LIMIT ?2";
@@ -106,6 +107,9 @@ std::vector<PendingCase> ReadPending(Statement& select, const StudyTable& study)
       }
     }
     c.inputs = select.Text(4);
+    c.values.resize(study.variables.size());
+    for (size_t k = 0; k < c.values.size(); ++k)
+      c.values[k] = select.OptionalDouble(static_cast<int>(5 + k));
     out.push_back(std::move(c));
   }
   return out;
@@ -200,7 +204,7 @@ void RunLease::Heartbeat(std::int64_t writer_id) {
 std::vector<PendingCase> RunLease::PendingCases(std::int64_t study_id, std::int64_t after_index,
                                                 int max_cases) {
   const StudyTable study = TableOf(db_, study_id);
-  Statement select(db_, PendingSql(study.table, "1"));
+  Statement select(db_, PendingSql(study, "1"));
   select.Bind(1, after_index).Bind(2, max_cases).Bind(4, StatusText(CaseStatus::kPending));
   return ReadPending(select, study);
 }
@@ -215,7 +219,7 @@ std::vector<PendingCase> RunLease::ClaimPending(std::int64_t study_id, std::int6
   for (std::int64_t id : LiveWriters(study_id)) {
     if (id != writer_id) live.push_back(id);
   }
-  Statement select(db_, PendingSql(study.table,
+  Statement select(db_, PendingSql(study,
                                    "claim IS NULL OR claim NOT IN"
                                    " (SELECT value FROM json_each(?3))"));
   select.Bind(1, after_index).Bind(2, max_cases).Bind(3, live.dump());

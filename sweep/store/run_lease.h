@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,11 @@ struct PendingCase {
   CaseRole role = CaseRole::kNone;
   int role_variable = -1;
   std::string inputs;  ///< JSON delta from the base ("" when none)
+  /// One per study variable, in study order and its unit, as the study's
+  /// table stores them (bit for bit the placement's, also for cases an
+  /// --extend numbered after the first registration); nullopt where the
+  /// table holds NULL. Empty for a case that was not read from a table.
+  std::vector<std::optional<double>> values;
 };
 
 /// The leases and claims of a database's studies, on a connection it borrows.

@@ -5,6 +5,7 @@
 
 #include "sweep/store/results_store.h"
 #include "sweep/store/sqlite.h"
+#include "sweep/store/study_registry.h"
 #include "sweep/study/study.h"
 
 namespace sssp::sweep {
@@ -60,6 +61,94 @@ StudyHeader HeaderOf(const StudyInfo& info, ResultsStore& store) {
   return header;
 }
 
+// Whether the study has every variable and metric the selection names; else
+// *error says which it lacks.
+bool SelectionFits(const StudyHeader& header, const StudySelection& selection, std::string* error) {
+  for (const std::string& v : selection.variables) {
+    if (!header.HasVariable(v)) {
+      *error = "study '" + header.name + "' has no variable '" + v +
+               "' (variables: " + Names(header.variables) + ")";
+      return false;
+    }
+  }
+  for (const std::string& m : selection.metrics) {
+    if (!header.HasMetric(m)) {
+      *error = "study '" + header.name + "' has no metric '" + m + "'" +
+               (header.metrics.empty() ? std::string(" (no case has finished)")
+                                       : " (metrics: " + Names(header.metrics) + ")");
+      return false;
+    }
+  }
+  return true;
+}
+
+// The header's read_variables, read_metrics and read_metric_columns: the
+// selection's, in study and engine order.
+void SelectColumns(const StudyInfo& info, const StudySelection& selection, StudyHeader* header) {
+  auto wanted = [](const std::vector<std::string>& only, const std::string& n) {
+    return only.empty() || Contains(only, n);
+  };
+  for (const std::string& v : header->variables) {
+    if (wanted(selection.variables, v)) header->read_variables.push_back(v);
+  }
+  for (const auto& [metric, column] : info.metric_columns) {
+    if (!wanted(selection.metrics, metric)) continue;
+    header->read_metrics.push_back(metric);
+    header->read_metric_columns.push_back(column);
+  }
+}
+
+// The WHERE clause of the selection's roles and statuses ("" for none), its
+// words to bind in order into *words: role words, then status words.
+std::string FilterSql(const StudySelection& selection, std::vector<std::string>* words) {
+  std::vector<std::string> conditions;
+  if (!selection.roles.empty()) {
+    std::string in;
+    bool none = false;
+    for (CaseRole role : selection.roles) {
+      if (role == CaseRole::kNone) {
+        none = true;
+        continue;
+      }
+      in += in.empty() ? "?" : ", ?";
+      words->emplace_back(RoleText(role));
+    }
+    std::string condition;
+    if (!in.empty()) condition = "role IN (" + in + ")";
+    if (none) condition += (condition.empty() ? "" : " OR ") + std::string("role IS NULL");
+    conditions.push_back("(" + condition + ")");
+  }
+  if (!selection.statuses.empty()) {
+    std::string in;
+    for (CaseStatus status : selection.statuses) {
+      in += in.empty() ? "?" : ", ?";
+      words->emplace_back(StatusText(status));
+    }
+    conditions.push_back("status IN (" + in + ")");
+  }
+  std::string sql;
+  for (size_t k = 0; k < conditions.size(); ++k)
+    sql += (k == 0 ? " WHERE " : " AND ") + conditions[k];
+  return sql;
+}
+
+// The cursor's statement: the fixed columns Next reads first, the header's
+// read columns, the details when selected, in case_index order.
+std::string SelectSql(const StudyInfo& info, const StudyHeader& header,
+                      const StudySelection& selection, std::vector<std::string>* words) {
+  std::string sql =
+      "SELECT identity, case_index, COALESCE(role, ''), COALESCE(role_variable, ''), status,"
+      " COALESCE(failure_code, '')";
+  sql += ValueColumnsSql(info, header.read_variables, header.read_metrics);
+  if (selection.details) {
+    sql +=
+        ", role, role_variable, failure_code, failure_message, notes, iterations,"
+        " rhs_evaluations, integration_steps, wall_s";
+  }
+  return sql + " FROM " + QuotedIdentifier(info.table) + FilterSql(selection, words) +
+         " ORDER BY case_index";
+}
+
 }  // namespace
 
 bool StudyHeader::HasVariable(const std::string& name) const { return Contains(variables, name); }
@@ -87,88 +176,29 @@ std::optional<StudyReader> StudyReader::Open(ResultsStore& store, const std::str
     *error = "no study named '" + name + "'";
     return std::nullopt;
   }
-  std::optional<StudyHeader> header = HeaderOf(*info, store);
-  for (const std::string& v : selection.variables) {
-    if (!header->HasVariable(v)) {
-      *error = "study '" + header->name + "' has no variable '" + v +
-               "' (variables: " + Names(header->variables) + ")";
-      return std::nullopt;
-    }
-  }
-  for (const std::string& m : selection.metrics) {
-    if (!header->HasMetric(m)) {
-      *error = "study '" + header->name + "' has no metric '" + m + "'" +
-               (header->metrics.empty() ? std::string(" (no case has finished)")
-                                        : " (metrics: " + Names(header->metrics) + ")");
-      return std::nullopt;
-    }
-  }
-  auto wanted = [](const std::vector<std::string>& only, const std::string& n) {
-    return only.empty() || Contains(only, n);
-  };
-  std::vector<std::string> metric_columns;
-  for (const std::string& v : header->variables) {
-    if (wanted(selection.variables, v)) header->read_variables.push_back(v);
-  }
-  for (const auto& [metric, column] : info->metric_columns) {
-    if (!wanted(selection.metrics, metric)) continue;
-    header->read_metrics.push_back(metric);
-    header->read_metric_columns.push_back(column);
-    metric_columns.push_back(column);
-  }
-  std::string sql =
-      "SELECT identity, case_index, COALESCE(role, ''), COALESCE(role_variable, ''), status,"
-      " COALESCE(failure_code, '')";
-  for (const std::string& v : header->read_variables) sql += ", " + QuotedIdentifier(v);
-  for (const std::string& column : metric_columns) sql += ", " + QuotedIdentifier(column);
-  if (selection.details) {
-    sql +=
-        ", role, role_variable, failure_code, failure_message, notes, iterations,"
-        " rhs_evaluations, integration_steps, wall_s";
-  }
-  sql += " FROM " + QuotedIdentifier(info->table);
-  // The filters as bound parameters: role words, then status words.
+  StudyHeader header = HeaderOf(*info, store);
+  if (!SelectionFits(header, selection, error)) return std::nullopt;
+  SelectColumns(*info, selection, &header);
   std::vector<std::string> words;
-  std::vector<std::string> conditions;
-  if (!selection.roles.empty()) {
-    std::string in;
-    bool none = false;
-    for (CaseRole role : selection.roles) {
-      if (role == CaseRole::kNone) {
-        none = true;
-        continue;
-      }
-      in += in.empty() ? "?" : ", ?";
-      words.emplace_back(RoleText(role));
-    }
-    std::string condition;
-    if (!in.empty()) condition = "role IN (" + in + ")";
-    if (none) condition += (condition.empty() ? "" : " OR ") + std::string("role IS NULL");
-    conditions.push_back("(" + condition + ")");
-  }
-  if (!selection.statuses.empty()) {
-    std::string in;
-    for (CaseStatus status : selection.statuses) {
-      in += in.empty() ? "?" : ", ?";
-      words.emplace_back(StatusText(status));
-    }
-    conditions.push_back("status IN (" + in + ")");
-  }
-  for (size_t k = 0; k < conditions.size(); ++k)
-    sql += (k == 0 ? " WHERE " : " AND ") + conditions[k];
-  sql += " ORDER BY case_index";
+  const std::string sql = SelectSql(*info, header, selection, &words);
   StudyReader reader;
   reader.select_ = std::make_unique<Statement>(store.connection(), sql);
   for (size_t k = 0; k < words.size(); ++k)
     reader.select_->Bind(static_cast<int>(k + 1), std::string_view(words[k]));
-  reader.header_ = std::move(*header);
+  reader.header_ = std::move(header);
   reader.named_ = selection.named;
   reader.details_ = selection.details;
   return reader;
 }
 
 bool StudyReader::Next(StoredCase& out) {
-  if (!select_ || !select_->Step()) return false;
+  if (!select_) return false;
+  if (!select_->Step()) {
+    // SQLite starts a statement stepped past its end over: at the end, the
+    // reader lets go of it and stays there.
+    select_.reset();
+    return false;
+  }
   Statement& row = *select_;
   out.identity = row.Text(0);
   out.case_index = row.Int(1);

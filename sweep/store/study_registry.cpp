@@ -333,6 +333,19 @@ void StudyRegistry::AddMetricColumn(const std::string& table, std::int64_t posit
   insert.Run();
 }
 
+std::string ValueColumnsSql(const StudyInfo& info, const std::vector<std::string>& variables,
+                            const std::vector<std::string>& metrics) {
+  std::string sql;
+  for (const std::string& v : variables) sql += ", " + QuotedIdentifier(v);
+  for (const std::string& m : metrics) {
+    const auto stored = std::find_if(info.metric_columns.begin(), info.metric_columns.end(),
+                                     [&](const auto& entry) { return entry.first == m; });
+    sql += ", " + (stored == info.metric_columns.end() ? std::string("NULL")
+                                                       : QuotedIdentifier(stored->second));
+  }
+  return sql;
+}
+
 Study ReadStoredStudy(const std::string& name, const std::string& definition,
                       const std::string& base_input, const std::filesystem::path& db) {
   const std::string where = db.string() + ": study '" + name + "'";

@@ -114,6 +114,13 @@ class StudyRegistry {
   Connection& db_;
 };
 
+/// The value columns a statement on the study's table lists after its fixed
+/// ones: ", " and the quoted column of each of `variables` (a variable's
+/// column is its name), then of each of `metrics` in the order given, "NULL"
+/// for a metric the study has no column of (no case has stored it).
+std::string ValueColumnsSql(const StudyInfo& info, const std::vector<std::string>& variables,
+                            const std::vector<std::string>& metrics);
+
 /// The study as a database stored it: its definition (studies.definition)
 /// with the stored base case (studies.base_input) inline in place of its
 /// base file. Throws StoreError naming `db` and the study when either is not

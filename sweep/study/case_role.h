@@ -1,7 +1,11 @@
-// What a case is in its design, the one enum of it: the expansion gives each
-// case its role, the store writes the role's word (sweep/store/case_status.h)
-// and every reader reads it back as this enum.
+// What a case is in its design, the one enum of it and its words: the
+// expansion gives each case its role, the store writes the role's word
+// (`role` TEXT in a study's table), the MPI wire checks a sent role against
+// it, and every reader reads the word back as this enum.
 #pragma once
+
+#include <optional>
+#include <string_view>
 
 namespace sssp::sweep {
 
@@ -16,5 +20,11 @@ enum class CaseRole {
   kSampleAB,   ///< saltelli: a row of A_B^i (role_variable i)
   kOptimizer,  ///< an optimizer's evaluation
 };
+
+/// The stored word: "" for kNone, else "base", "minus", "plus", "sample_a", "sample_b",
+/// "sample_ab", "optimizer"; "" for a value that is none of the enum's.
+std::string_view RoleText(CaseRole role);
+/// The enum of a stored word ("" or NULL read as "" is kNone); nullopt for an unknown word.
+std::optional<CaseRole> ParseRole(std::string_view text);
 
 }  // namespace sssp::sweep

@@ -23,36 +23,6 @@ std::vector<bool> MovedFlags(size_t variables, CaseRole role, int role_variable)
 
 }  // namespace
 
-const char* CaseRoleName(CaseRole role) {
-  switch (role) {
-    case CaseRole::kBase:
-      return "base";
-    case CaseRole::kMinus:
-      return "minus";
-    case CaseRole::kPlus:
-      return "plus";
-    case CaseRole::kSampleA:
-      return "sample_a";
-    case CaseRole::kSampleB:
-      return "sample_b";
-    case CaseRole::kSampleAB:
-      return "sample_ab";
-    case CaseRole::kOptimizer:
-      return "optimizer";
-    case CaseRole::kNone:
-      break;
-  }
-  return "";
-}
-
-CaseRole CaseRoleFromName(std::string_view name) {
-  for (CaseRole role : {CaseRole::kBase, CaseRole::kMinus, CaseRole::kPlus, CaseRole::kSampleA,
-                        CaseRole::kSampleB, CaseRole::kSampleAB, CaseRole::kOptimizer}) {
-    if (name == CaseRoleName(role)) return role;
-  }
-  return CaseRole::kNone;
-}
-
 Expansion::Expansion(const Study& study) : study_(study), identify_(study.base) {
   const auto& vars = study.variables;
   switch (study.design.type) {

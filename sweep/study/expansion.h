@@ -22,10 +22,6 @@
 
 namespace sssp::sweep {
 
-/// "", "base", "minus", "plus", "sample_a", "sample_b", "sample_ab".
-const char* CaseRoleName(CaseRole role);
-CaseRole CaseRoleFromName(std::string_view name);  ///< kNone for anything else
-
 struct StudyCase {
   std::int64_t index = 0;  ///< position in the expansion (the design's order)
   std::string identity;    ///< CaseIdentity(input)

@@ -178,8 +178,9 @@ TEST(MpiStudy, AnOptimizeStudyIsRefusedWithWhatRunsIt) {
   const auto db = dir / "o.sqlite";
   const auto run = RunCommand(MpiRun(2, study + " --db " + db.string() + " --threads 1"));
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find(study + ": error: an optimize study runs with `sssp study run`"),
-            std::string::npos)
+  EXPECT_NE(
+      run.output.find(study + ": error: design.type: an optimize study runs with `sssp study run`"),
+      std::string::npos)
       << run.output;
   EXPECT_FALSE(std::filesystem::exists(db));
 }

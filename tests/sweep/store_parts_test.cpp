@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "sweep/store/case_sink.h"
 #include "sweep/store/case_writer.h"
 #include "sweep/store/results_store.h"
+#include "sweep/store/study_reader.h"
 #include "sweep/store/study_registration.h"
 #include "sweep/store/study_registry.h"
 #include "sweep/study/case_rows.h"
@@ -136,6 +138,19 @@ TEST(CaseSink, ASinkThatFailsStopsTheRunAndIsRolledBack) {
   EXPECT_EQ(summary.evaluated, 0);
   EXPECT_GE(sink.rollbacks, 1);
   EXPECT_TRUE(sink.committed.empty());
+}
+
+// The one evaluation both the threaded runner and sssp-mpi's workers use: a
+// case whose input cannot be built is a failed case, not a lost one.
+TEST(EvaluateContained, AnInputThatCannotBeBuiltIsAFailedCase) {
+  RunOptions options;
+  options.evaluator = Fake();
+  const CaseOutcome o = EvaluateContained(
+      7, []() -> model::CaseInput { throw std::runtime_error("no such input"); }, options);
+  EXPECT_EQ(o.case_index, 7);
+  EXPECT_TRUE(o.identity.empty());
+  EXPECT_EQ(o.result.failure_code, "internal_error");
+  EXPECT_EQ(o.result.message, "no such input");
 }
 
 // A registered study and its pending cases, for the writer's tests.
@@ -286,6 +301,41 @@ TEST(StudyChanges, OnlyTheLevelsMayChange) {
   Study budget = grid;
   budget.budget.max_integration_steps += 1;
   EXPECT_NE(ChangedBeyondLevels(grid, budget).find("the budget"), std::string::npos);
+}
+
+// What sssp-mpi sends a worker of a claimed case: its stored values, bit for
+// bit its placement's.
+TEST(RunLease, PendingCasesCarryTheirStoredValues) {
+  const Study study = GridStudy("[0.30, 0.1234567890123, 0.40]", "valued");
+  Registered r = Register("valued.sqlite", study);
+  ASSERT_EQ(r.cases.size(), 3u);
+  const Expansion expansion(study);
+  for (const PendingCase& c : r.cases) {
+    const CasePlacement placement = expansion.Place(c.case_index);
+    ASSERT_EQ(c.values.size(), 1u);
+    ASSERT_TRUE(c.values[0]);
+    EXPECT_EQ(*c.values[0], placement.values[0]);
+  }
+  const std::int64_t writer = r.store->StartRun(r.study_id, CurrentProvenance(1, 1));
+  const std::vector<PendingCase> claimed = r.store->lease().ClaimPending(r.study_id, writer, -1, 2);
+  ASSERT_EQ(claimed.size(), 2u);
+  EXPECT_EQ(claimed[1].values, r.cases[1].values);
+}
+
+// A reader at its end stays there: SQLite would start a finished statement
+// over, and a caller that asks once more must not read the study twice.
+TEST(StudyReader, AReaderAtItsEndStaysAtItsEnd) {
+  const Study study = GridStudy("[0.30, 0.40]", "ended");
+  Registered r = Register("ended.sqlite", study);
+  std::string error;
+  std::optional<StudyReader> reader = StudyReader::Open(*r.store, "ended", {}, &error);
+  ASSERT_TRUE(reader) << error;
+  StoredCase c;
+  int read = 0;
+  while (reader->Next(c)) ++read;
+  EXPECT_EQ(read, 2);
+  EXPECT_FALSE(reader->Next(c));
+  EXPECT_FALSE(reader->Next(c));
 }
 
 TEST(StudyRegistry, NamesAndTables) {
