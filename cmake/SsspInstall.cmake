@@ -30,6 +30,7 @@ set(SSSP_PUBLIC_HEADERS
   # sssp::engine_input: the case model and its input formats.
   engine/model/case_input.h
   engine/model/parameter_registry.h
+  engine/model/validation.h
   engine/input/diagnostics.h
   engine/input/deck.h
   engine/input/json_case.h
@@ -54,6 +55,7 @@ set(SSSP_PUBLIC_HEADERS
   engine/synthesis/case_evaluation.h
   engine/synthesis/flyback.h
   engine/synthesis/synthesis.h
+  engine/synthesis/summary_metrics.h
   engine/synthesis/warm_start.h
   engine/report/summary_sheet.h
   engine/version/build_info.h
@@ -78,7 +80,12 @@ set(SSSP_PUBLIC_HEADERS
   sweep/runner/study_runner.h
   sweep/analysis/results_reader.h
   sweep/analysis/constraint.h
-  sweep/analysis/pareto.h)
+  sweep/analysis/pareto.h
+  sweep/analysis/best.h
+  sweep/analysis/sensitivity.h
+  sweep/analysis/sampled_sensitivity.h
+  sweep/analysis/trade.h
+  sweep/report/name_units.h)
 # The list as the architecture test reads it, one header a line.
 list(JOIN SSSP_PUBLIC_HEADERS "\n" SSSP_PUBLIC_HEADER_LINES)
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/sssp_public_headers.txt

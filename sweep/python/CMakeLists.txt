@@ -46,7 +46,8 @@ set(SSSP_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "The interpreter
 set(SSSP_PYTHON_VERSION_MINOR ${Python3_VERSION_MINOR} CACHE INTERNAL "The module's Python 3.X")
 
 set(SSSP_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/sssp)
-pybind11_add_module(_sssp module.cpp engine_bindings.cpp study_bindings.cpp)
+pybind11_add_module(_sssp module.cpp engine_bindings.cpp study_bindings.cpp
+                    analysis_bindings.cpp)
 target_include_directories(_sssp PRIVATE ${PROJECT_SOURCE_DIR})
 # A shared module takes position-independent code only (-fPIC, not the
 # compiler's default -fPIE: a thread_local of a PIE object cannot be linked

@@ -19,6 +19,8 @@ namespace py = pybind11;
 void BindEngine(py::module_& module);
 /// Binds run_study, study_names and StudyCursor.
 void BindStudies(py::module_& module);
+/// Binds sensitivity_json and trade_json (`sssp sensitivity`, `sssp trade`).
+void BindAnalysis(py::module_& module);
 
 /// Each diagnostic as the tuple sssp._errors.Diagnostic takes: (severity,
 /// file, line, column, parameter, message, text), text being Format()'s line.

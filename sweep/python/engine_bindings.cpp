@@ -29,7 +29,7 @@
 #include "engine/trajectory/gis_flight.h"
 #include "engine/trajectory/output_parameters.h"
 #include "sweep/python/bindings.h"
-#include "sweep/report/charts.h"
+#include "sweep/report/name_units.h"
 #include "sweep/study/study.h"
 
 namespace sssp::python {
@@ -363,11 +363,7 @@ std::string UnitOf(const std::string& name) {
     const auto targets = sweep::ParseTargets(name, &error);
     return targets && !targets->empty() ? ManualUnit(targets->front()) : "";
   }
-  // The report's labels know the units names end in: "GLOW (lb)", "liftoff T/W (-)".
-  const std::string label = sweep::AxisLabel(name);
-  const std::size_t open = label.rfind(" (");
-  if (open == std::string::npos || label.back() != ')') return "";
-  return label.substr(open + 2, label.size() - open - 3);
+  return sweep::UnitOfName(name);
 }
 
 void BindEngine(py::module_& module) {

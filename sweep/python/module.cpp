@@ -63,4 +63,5 @@ PYBIND11_MODULE(_sssp, module) {
   module.attr("build_description") = sssp::DescribeBuild();
   sssp::python::BindEngine(module);
   sssp::python::BindStudies(module);
+  sssp::python::BindAnalysis(module);
 }

@@ -87,76 +87,97 @@ void Forward(LineQueue& lines, const py::object& progress) {
   }
 }
 
-// `sssp study run STUDY --db DB`: registration, then every pending case, on a
-// thread of its own while this (the Python) thread waits without the GIL,
-// taking it back every tenth of a second to hand on progress and to let
-// Python see a signal. A KeyboardInterrupt (Ctrl-C) stops the run as the
-// CLI's first SIGINT does; the run is then raised as sssp.Interrupted.
-py::dict RunStudy(const std::filesystem::path& file, const std::filesystem::path& db,
-                  const RunStudyOptions& run_options, const py::object& progress) {
+// The study file, with the warm start the caller asked for ("" keeps the file's).
+sweep::Study ReadStudyToRun(const std::filesystem::path& file, const RunStudyOptions& run_options) {
   sweep::Study study = sweep::ReadStudyFile(file);
-  if (!run_options.warm_start.empty()) {
-    const std::optional<sweep::WarmStartMode> mode =
-        sweep::ParseWarmStartMode(run_options.warm_start);
-    if (!mode) {
-      throw input::InputError(
-          {{input::Severity::kError,
-            {file.string(), 0, 0},
-            "warm_start",
-            "expected \"off\" or \"base\", not \"" + run_options.warm_start + "\""}});
-    }
-    sweep::SetWarmStart(&study, *mode);
+  if (run_options.warm_start.empty()) return study;
+  const std::optional<sweep::WarmStartMode> mode =
+      sweep::ParseWarmStartMode(run_options.warm_start);
+  if (!mode) {
+    throw input::InputError(
+        {{input::Severity::kError,
+          {file.string(), 0, 0},
+          "warm_start",
+          "expected \"off\" or \"base\", not \"" + run_options.warm_start + "\""}});
   }
-  LineQueue lines;
-  std::ostream progress_stream(&lines);
-  std::atomic<bool> stop{false};
+  sweep::SetWarmStart(&study, *mode);
+  return study;
+}
+
+// The runner's options: progress lines into `progress` (never a terminal's
+// rewritten line), stopped by `stop`.
+sweep::RunOptions RunnerOptions(const sweep::Study& study, const RunStudyOptions& run_options,
+                                std::ostream* progress, std::atomic<bool>* stop) {
   sweep::RunOptions options;
   options.threads = run_options.threads;
   options.mode = study.mode;
   options.budget = study.budget;
-  options.progress = &progress_stream;
+  options.progress = progress;
   options.progress_is_terminal = false;
   options.progress_seconds = run_options.progress_seconds;
-  options.stop = &stop;
+  options.stop = stop;
+  return options;
+}
+
+sweep::RegisterOptions RegistrationOptions(const RunStudyOptions& run_options) {
   sweep::RegisterOptions registration;
   registration.extend = run_options.extend;
   registration.rerun = run_options.rerun;
   registration.engine_version = std::string(GetBuildInfo().version);
+  return registration;
+}
 
+// What the runner's thread leaves for the Python thread, all of it set
+// before `finished` is.
+struct BackgroundRun {
   sweep::StudyRunOutcome run;
   std::optional<sweep::StudyReport> report;
   std::exception_ptr failure;
   std::mutex mutex;
   std::condition_variable finished_changed;
   bool finished = false;
-  std::thread runner([&] {
-    try {
-      sweep::ResultsStore store(db);
-      run = sweep::RunStudyInStore(
-          study, store, registration, options,
-          [&](const sweep::RegisterResult& registered, std::int64_t to_run) {
-            lines.Push("study " + study.name + ": " + Plural(registered.total_cases, "case") +
-                       ", " + std::to_string(registered.total_cases - to_run) +
-                       " already stored, " + std::to_string(to_run) + " to run");
-          });
-      if (run.registered.outcome != sweep::Registration::kRefused)
-        report = store.Report(study.name);
-    } catch (...) {
-      failure = std::current_exception();
-    }
-    std::lock_guard lock(mutex);
-    finished = true;
-    finished_changed.notify_all();
-  });
+
+  // Waits up to `period` for the end of the run, without the GIL; true once it ended.
+  bool WaitWithoutGil(std::chrono::milliseconds period) {
+    py::gil_scoped_release release;
+    std::unique_lock lock(mutex);
+    return finished_changed.wait_for(lock, period, [&] { return finished; });
+  }
+};
+
+// The body of the runner's thread: registration, then every pending case,
+// then the study's counts; any exception is kept for the Python thread.
+void RunInStore(const sweep::Study& study, const std::filesystem::path& db,
+                const sweep::RegisterOptions& registration, const sweep::RunOptions& options,
+                LineQueue& lines, BackgroundRun& out) {
+  try {
+    sweep::ResultsStore store(db);
+    out.run = sweep::RunStudyInStore(
+        study, store, registration, options,
+        [&](const sweep::RegisterResult& registered, std::int64_t to_run) {
+          lines.Push("study " + study.name + ": " + Plural(registered.total_cases, "case") + ", " +
+                     std::to_string(registered.total_cases - to_run) + " already stored, " +
+                     std::to_string(to_run) + " to run");
+        });
+    if (out.run.registered.outcome != sweep::Registration::kRefused)
+      out.report = store.Report(study.name);
+  } catch (...) {
+    out.failure = std::current_exception();
+  }
+  std::lock_guard lock(out.mutex);
+  out.finished = true;
+  out.finished_changed.notify_all();
+}
+
+// Waits for the run to end, taking the GIL back every tenth of a second to
+// hand on progress and to let Python see a signal. A KeyboardInterrupt
+// (Ctrl-C), or an exception the progress callback raised, sets `stop` as
+// the CLI's first SIGINT does, and is returned to be raised once the run ended.
+std::optional<py::error_already_set> AwaitRun(BackgroundRun& background, LineQueue& lines,
+                                              const py::object& progress, std::atomic<bool>& stop) {
   std::optional<py::error_already_set> interrupt;
   for (;;) {
-    bool done = false;
-    {
-      py::gil_scoped_release release;
-      std::unique_lock lock(mutex);
-      done =
-          finished_changed.wait_for(lock, std::chrono::milliseconds(100), [&] { return finished; });
-    }
+    const bool done = background.WaitWithoutGil(std::chrono::milliseconds(100));
     if (!interrupt && PyErr_CheckSignals() != 0) {
       interrupt.emplace();  // takes the KeyboardInterrupt Python raised
       stop = true;
@@ -169,11 +190,14 @@ py::dict RunStudy(const std::filesystem::path& file, const std::filesystem::path
         stop = true;
       }
     }
-    if (done) break;
+    if (done) return interrupt;
   }
-  runner.join();
-  if (failure) std::rethrow_exception(failure);
-  if (!interrupt) Forward(lines, progress);
+}
+
+// A refused registration is bad input (InputError naming the study file); a
+// database fault during the run a StoreError saying what was committed.
+void ThrowRunFailures(const std::filesystem::path& file, const std::filesystem::path& db,
+                      const sweep::StudyRunOutcome& run) {
   if (run.registered.outcome == sweep::Registration::kRefused) {
     throw input::InputError(
         {{input::Severity::kError, {file.string(), 0, 0}, "", run.registered.message}});
@@ -183,6 +207,12 @@ py::dict RunStudy(const std::filesystem::path& file, const std::filesystem::path
     throw sweep::StoreError(db.string() + ": " + summary.store_error + "; " +
                             std::to_string(summary.evaluated) + " cases of this run are committed");
   }
+}
+
+// run_study's summary (sssp.run_study documents the keys).
+py::dict RunSummaryDict(const sweep::Study& study, const BackgroundRun& background) {
+  const sweep::StudyRunOutcome& run = background.run;
+  const sweep::RunSummary& summary = run.summary;
   py::dict out;
   out["study"] = study.name;
   out["total_cases"] = run.registered.total_cases;
@@ -197,7 +227,30 @@ py::dict RunStudy(const std::filesystem::path& file, const std::filesystem::path
   out["wall_s"] = summary.wall_s;
   out["warm_start_note"] = run.warm_start_note;
   out["registration_note"] = run.registered.note;
-  out["pending"] = report ? report->pending : std::int64_t{-1};
+  out["pending"] = background.report ? background.report->pending : std::int64_t{-1};
+  return out;
+}
+
+// `sssp study run STUDY --db DB`: registration, then every pending case, on a
+// thread of its own while this (the Python) thread waits without the GIL
+// (AwaitRun). A KeyboardInterrupt (Ctrl-C) stops the run as the CLI's first
+// SIGINT does; the run is then raised as sssp.Interrupted.
+py::dict RunStudy(const std::filesystem::path& file, const std::filesystem::path& db,
+                  const RunStudyOptions& run_options, const py::object& progress) {
+  const sweep::Study study = ReadStudyToRun(file, run_options);
+  LineQueue lines;
+  std::ostream progress_stream(&lines);
+  std::atomic<bool> stop{false};
+  const sweep::RunOptions options = RunnerOptions(study, run_options, &progress_stream, &stop);
+  const sweep::RegisterOptions registration = RegistrationOptions(run_options);
+  BackgroundRun background;
+  std::thread runner([&] { RunInStore(study, db, registration, options, lines, background); });
+  std::optional<py::error_already_set> interrupt = AwaitRun(background, lines, progress, stop);
+  runner.join();
+  if (background.failure) std::rethrow_exception(background.failure);
+  if (!interrupt) Forward(lines, progress);
+  ThrowRunFailures(file, db, background.run);
+  py::dict out = RunSummaryDict(study, background);
   // A stop the callback or a signal asked for is the caller's error, raised
   // as sssp.Interrupted with what was stored; one a callback raised for its
   // own reasons passes through as it was.

@@ -9,6 +9,7 @@
     sssp.run_study("studies/payload-sweep.json", db="results.sqlite")
     study = sssp.open("results.sqlite").study("payload_sweep")
     study.frame()                           # pandas, one row per case
+    study.sensitivity(), study.trade("liftoff_tw", "orbiter_isp_vac_s", at={"payload_lb": 40000})
 
 The engine runs without the GIL, so Python threads evaluate cases in parallel.
 """

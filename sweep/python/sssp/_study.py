@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import json
+import numbers
 import os
-from typing import Dict, Iterator, List, Optional, Sequence
+from typing import Dict, Iterator, List, Mapping, Optional, Sequence, Union
 
 from . import _sssp
 from ._results import unit_of
@@ -106,9 +108,180 @@ class Study:
         frame.attrs["counts"] = table["counts"]
         return frame
 
+    def sensitivity(self, metrics: Optional[Sequence[str]] = None, *, tolerance: float = 0.05,
+                    bootstrap: int = 1000, confidence: float = 0.95, bootstrap_seed: int = 1):
+        """``sssp sensitivity`` (nothing is stored back, as with ``--no-store``):
+        one row per metric and variable, metric-major, for ``metrics`` (all
+        when None).
+
+        A one_at_a_time study gives its central differences: metric,
+        variable, base_value, step, base_metric, derivative, elasticity,
+        forward, backward, second_derivative and flag ("" when clean,
+        "nonlinear" beyond ``tolerance``, "minus_failed", ...). A sampled
+        design (latin_hypercube, sobol, saltelli) gives metric, variable, n
+        (the converged cases behind the measures), pearson, spearman, src,
+        prcc and r2; a saltelli study also groups and the Sobol first_order
+        and total indices with their bootstrap interval (``_low``, ``_high``).
+        NaN where the CLI prints nothing. ``frame.attrs``: study, design,
+        units ({name: unit} of the metrics and variables), and tolerance and
+        base_status (one_at_a_time) or bootstrap (saltelli)."""
+        import pandas as pd
+        doc = self._sensitivity_document(metrics, None, tolerance, bootstrap, confidence,
+                                         bootstrap_seed)
+        if "measures" in doc:
+            frame = pd.DataFrame([_measure_record(m) for m in doc["measures"]],
+                                 columns=_measure_columns(doc["design"]))
+            frame.attrs.update(study=doc["study"], design=doc["design"])
+            if "bootstrap" in doc:
+                frame.attrs["bootstrap"] = doc["bootstrap"]
+        else:
+            frame = pd.DataFrame(doc["sensitivities"], columns=SENSITIVITY_COLUMNS)
+            frame.attrs.update(study=doc["study"], design=self.design_type,
+                               tolerance=doc["tolerance"], base_status=doc["base_status"])
+        _as_numbers(frame, exclude=("metric", "variable", "flag"))
+        frame.attrs["units"] = self._units_of(frame["metric"], doc["variables"])
+        return frame
+
+    def exchange_ratios(self, constrain: Sequence[str] = ("glow_lb",), *,
+                        metrics: Optional[Sequence[str]] = None, tolerance: float = 0.05):
+        """The exchange ratios ``sssp sensitivity`` prints after the
+        derivatives of a one_at_a_time study: d(of)/d(per) at each fixed
+        metric of ``constrain`` (``["all"]``: every metric of ``metrics``),
+        as a DataFrame of metric, of, per, ratio (in the unit of ``of`` per
+        unit of ``per``; NaN where there is none) and flag.
+        ``frame.attrs["units"]`` gives the variables' and metrics' units."""
+        import pandas as pd
+        doc = self._sensitivity_document(metrics, constrain, tolerance, 1000, 0.95, 1)
+        if "exchange_ratios" not in doc:
+            raise ValueError(f"{self.db}: study '{self.name}' is a {doc['design']} design: "
+                             "exchange ratios need a one_at_a_time study")
+        frame = pd.DataFrame(doc["exchange_ratios"], columns=["metric", "of", "per", "ratio",
+                                                              "flag"])
+        _as_numbers(frame, exclude=("metric", "of", "per", "flag"))
+        frame.attrs.update(study=doc["study"], tolerance=doc["tolerance"],
+                           units=self._units_of(frame["metric"], doc["variables"]))
+        return frame
+
+    def trade(self, x: str, y: str, metric: str = "glow_lb",
+              at: Union[Mapping[str, float], Sequence[str], None] = None):
+        """``sssp trade --x X --y Y --metric M --at VAR=VALUE``: ``metric``
+        over two variables of a grid, as a DataFrame with the levels of ``y``
+        down the index and those of ``x`` across the columns (both ascending):
+        the carpet plot's data. A cell is NaN where its case failed, is
+        pending or is missing; ``frame.attrs["cells"]`` holds what the CLI
+        prints there instead, {(y, x): failure code, "pending" or "missing"}.
+        On a grid of more variables every other one is held at one level:
+        ``at`` ({variable: level} or "VAR=VALUE" texts), else the base case's
+        value where that is a level, else the middle level;
+        ``frame.attrs["at"]`` says which ({variable: level}) and
+        ``attrs["slice"]`` how each was found. ``attrs["units"]`` gives the
+        units of x, y and the metric; ``attrs["failed"]`` counts the failed
+        cells. A name the study lacks or a value that is no level is a
+        ValueError with the CLI's message."""
+        import pandas as pd
+        doc = json.loads(_sssp.trade_json(self.db, self.name, x, y, metric, _at_texts(at)))
+        x_values, y_values = doc["x"]["values"], doc["y"]["values"]
+        values, cells = [], {}
+        for y_value, row in zip(y_values, doc["cells"]):
+            values.append([_trade_value(cell, (y_value, x_value), cells)
+                           for x_value, cell in zip(x_values, row)])
+        frame = pd.DataFrame(values, index=pd.Index(y_values, name=y),
+                             columns=pd.Index(x_values, name=x), dtype=float)
+        slice_levels = doc.get("at", [])
+        frame.attrs.update(study=doc["study"], metric=metric, x=x, y=y,
+                           at={s["variable"]: s["value"] for s in slice_levels},
+                           slice=slice_levels, cells=cells,
+                           failed=sum(1 for row in doc["cells"] for cell in row
+                                      if isinstance(cell, dict) and cell["status"] == "failed"),
+                           units={name: self.units.get(name, unit_of(name))
+                                  for name in (x, y, metric)})
+        return frame
+
+    def _sensitivity_document(self, metrics, constrain, tolerance, bootstrap, confidence,
+                              bootstrap_seed) -> dict:
+        request = _sssp.SensitivityRequest()
+        request.metrics = list(metrics or [])
+        request.constrain = list(constrain or [])
+        request.tolerance = tolerance
+        request.bootstrap = bootstrap
+        request.confidence = confidence
+        request.bootstrap_seed = bootstrap_seed
+        return json.loads(_sssp.sensitivity_json(self.db, self.name, request))
+
+    def _units_of(self, metrics, variables) -> Dict[str, str]:
+        names = list(dict.fromkeys(list(metrics) + list(variables)))
+        return {name: self.units.get(name, unit_of(name)) for name in names}
+
     def __repr__(self) -> str:
         return (f"<sssp.Study '{self.name}' ({self.mode}, {self.design_type}, {self.status}): "
                 f"{len(self.variables)} variables, {len(self.metrics)} metrics>")
+
+
+# The columns of a one_at_a_time sensitivity, as ``sssp sensitivity --format json`` names them.
+SENSITIVITY_COLUMNS = ["metric", "variable", "base_value", "step", "base_metric", "derivative",
+                       "elasticity", "forward", "backward", "second_derivative", "flag"]
+
+
+def _measure_columns(design: str) -> List[str]:
+    columns = ["metric", "variable", "n", "pearson", "spearman", "src", "prcc", "r2"]
+    if design == "saltelli":
+        columns += ["groups"] + [f"{index}{part}" for index in ("first_order", "total")
+                                 for part in ("", "_low", "_high")]
+    return columns
+
+
+def _measure_record(measure: dict) -> dict:
+    """A row of a sampled design's measures: the JSON's samples as n, each
+    Sobol estimate as value, low and high columns."""
+    record = {k: v for k, v in measure.items() if k not in ("samples", "first_order", "total")}
+    record["n"] = measure["samples"]
+    for index in ("first_order", "total"):
+        if index in measure:
+            estimate = measure[index] or {}
+            record[index] = estimate.get("value")
+            record[f"{index}_low"] = estimate.get("low")
+            record[f"{index}_high"] = estimate.get("high")
+    return record
+
+
+def _as_numbers(frame, exclude: Sequence[str]) -> None:
+    """Every column but ``exclude`` as numbers: the JSON's null (nothing
+    printed) becomes NaN even where a whole column is null."""
+    import pandas as pd
+    for column in frame.columns:
+        if column not in exclude:
+            frame[column] = pd.to_numeric(frame[column], errors="raise")
+            if frame[column].dtype == object:
+                frame[column] = frame[column].astype(float)
+
+
+def _at_texts(at) -> List[str]:
+    """``--at`` texts: a mapping's items as "VAR=VALUE" (an integer as it
+    is, any other number as the repr of its float: the shortest text that
+    reads back to the same double, a NumPy number's too), or the texts given."""
+    if at is None:
+        return []
+    if isinstance(at, str):
+        return [at]
+    if isinstance(at, Mapping):
+        return [f"{name}={_number_text(value)}" for name, value in at.items()]
+    return list(at)
+
+
+def _number_text(value) -> str:
+    return repr(int(value)) if isinstance(value, numbers.Integral) else repr(float(value))
+
+
+def _trade_value(cell, key, texts: dict) -> float:
+    """A trade cell as a number (NaN where there is none), with what the
+    CLI prints in a cell without one put in ``texts[key]``."""
+    if isinstance(cell, (int, float)):
+        return float(cell)
+    if cell is not None:
+        status = cell["status"]
+        texts[key] = (cell["failure_code"] if status == "failed"
+                      else "missing" if status == "converged" else status)
+    return float("nan")
 
 
 def _empty(columns: int):
