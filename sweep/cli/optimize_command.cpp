@@ -63,8 +63,99 @@ void PrintResult(const json& r, const std::string& db, const std::string& study,
   }
   if (r.value("found", false)) {
     out << "the optimum as a JSON case: sssp study case --db " << db << " --study " << study
-        << " --case " << r["case_index"].get<std::int64_t>() << '\n';
+        << " --optimum\n";
   }
+}
+
+// The digest of a study without placed cases does not see its design:
+// compare the stored design, as a changed study is refused elsewhere. False
+// (after the error) when it changed without --extend; with it, the stored
+// definition becomes this one and the stored evaluations move up a block.
+bool AcceptDesign(ResultsStore& store, const Study& study, const std::string& file,
+                  const RegisterResult& registered, const RegisterOptions& registration) {
+  const std::optional<StudyInfo> info = store.Info(study.name);
+  if (!info) return true;
+  const json stored = json::parse(info->definition, nullptr, false);
+  const json& now = study.definition["design"];
+  if (!stored.is_object() || !stored.contains("design") || stored["design"] == now) return true;
+  if (!registration.extend) {
+    std::cerr << file << ": error: study '" << study.name
+              << "' is already stored with another optimize design (stored "
+              << stored["design"].dump() << ", this one " << now.dump()
+              << "): run it with --extend to optimize anew over the stored evaluations, "
+                 "or give it another name or database\n";
+    return false;
+  }
+  // The changed design's starts ask for other points at the same case
+  // indices: the stored evaluations move out of their way, with the new
+  // definition, in one transaction.
+  Transaction transaction(store.connection());
+  ShiftOptimizerCases(store.connection(), info->table);
+  Statement update(store.connection(),
+                   std::string("UPDATE studies SET definition = ?2, updated = ") + kSqlNow +
+                       " WHERE study_id = ?1");
+  update.Bind(1, registered.study_id).Bind(2, study.definition.dump()).Run();
+  transaction.Commit();
+  return true;
+}
+
+// The run's first line: the problem and what the store holds of it.
+void PrintProblem(const Study& study, const OptimizeDesign& design,
+                  const RegisterResult& registered) {
+  std::cout << "study " << study.name << " (" << synthesis::EvaluationModeName(study.mode)
+            << ", optimize): " << (design.sense == Sense::kMinimize ? "minimize " : "maximize ")
+            << design.objective << " over " << study.variables.size() << " variable"
+            << (study.variables.size() == 1 ? "" : "s") << ", " << design.constraints.size()
+            << " constraint" << (design.constraints.size() == 1 ? "" : "s") << ", "
+            << OptimizeAlgorithmName(design.algorithm) << ", " << design.starts << " start"
+            << (design.starts == 1 ? "" : "s") << " of at most " << design.max_evaluations
+            << " evaluations; " << registered.total_cases << " evaluations stored\n"
+            << std::flush;
+}
+
+// Runs the optimization; a store fault becomes the result's store_error.
+OptimizeResult Optimize(const Study& study, const OptimizeDesign& design, ResultsStore& store,
+                        const RegisterResult& registered, std::int64_t writer_id,
+                        const RunOptions& options) {
+  OptimizeOptions run;
+  run.threads = options.threads;
+  run.budget = options.budget;
+  run.evaluator = options.evaluator;
+  run.stop = options.stop;
+  run.progress = options.progress;
+  run.progress_seconds = options.progress_seconds;
+  OptimizeResult result;
+  try {
+    result = RunOptimization(study, design, store, registered.study_id, writer_id, run);
+  } catch (const StoreError& e) {
+    result.store_error = e.what();
+  }
+  return result;
+}
+
+// The errors, or the result; the exit code.
+int ReportResult(const Study& study, const OptimizeDesign& design, const std::string& file,
+                 const std::string& db, const OptimizeResult& result) {
+  if (!result.store_error.empty()) {
+    std::cerr << db << ": error: " << result.store_error << "; " << result.evaluated
+              << " evaluations of this run are committed\n";
+    return cli::kExitDatabase;
+  }
+  if (!result.input_error.empty()) {
+    std::cerr << file << ": error: " << result.input_error << '\n';
+    return cli::kExitBadInput;
+  }
+  if (result.interrupted) {
+    std::cerr << "interrupted: " << result.evaluated
+              << " evaluations committed; run again to resume from the store\n";
+    return cli::kExitInterrupted;
+  }
+  std::cout << "evaluated " << result.evaluated << " in "
+            << Number(std::round(result.wall_s * 100) / 100)
+            << " s: " << result.evaluated - result.failed << " converged, " << result.failed
+            << " failed (infeasible points)\n";
+  PrintResult(OptimizeResultJson(study, design, result), db, study.name, std::cout);
+  return result.found ? cli::kExitOk : cli::kExitNotConverged;
 }
 
 }  // namespace
@@ -86,79 +177,41 @@ int RunOptimizeStudy(const Study& study, const std::string& file, const std::str
     std::cerr << file << ": error: " << registered.message << '\n';
     return cli::kExitBadInput;
   }
-  // The digest of a study without placed cases does not see its design:
-  // compare the stored design, as a changed study is refused elsewhere.
-  if (const std::optional<StudyInfo> info = store.Info(study.name)) {
-    const json stored = json::parse(info->definition, nullptr, false);
-    const json& now = study.definition["design"];
-    if (stored.is_object() && stored.contains("design") && stored["design"] != now) {
-      if (!registration.extend) {
-        std::cerr << file << ": error: study '" << study.name
-                  << "' is already stored with another optimize design (stored "
-                  << stored["design"].dump() << ", this one " << now.dump()
-                  << "): run it with --extend to optimize anew over the stored evaluations, "
-                     "or give it another name or database\n";
-        return cli::kExitBadInput;
-      }
-      Statement update(store.connection(),
-                       std::string("UPDATE studies SET definition = ?2, updated = ") + kSqlNow +
-                           " WHERE study_id = ?1");
-      update.Bind(1, registered.study_id).Bind(2, study.definition.dump()).Run();
-    }
-  }
+  if (!AcceptDesign(store, study, file, registered, registration)) return cli::kExitBadInput;
   const int threads = options.threads > 0
                           ? options.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::int64_t writer_id = store.StartRun(registered.study_id, CurrentProvenance(threads, 1));
-  std::cout << "study " << study.name << " (" << synthesis::EvaluationModeName(study.mode)
-            << ", optimize): " << (design.sense == Sense::kMinimize ? "minimize " : "maximize ")
-            << design.objective << " over " << study.variables.size() << " variable"
-            << (study.variables.size() == 1 ? "" : "s") << ", " << design.constraints.size()
-            << " constraint" << (design.constraints.size() == 1 ? "" : "s") << ", "
-            << OptimizeAlgorithmName(design.algorithm) << ", " << design.starts << " start"
-            << (design.starts == 1 ? "" : "s") << " of at most " << design.max_evaluations
-            << " evaluations; " << registered.total_cases << " evaluations stored\n"
-            << std::flush;
-
-  OptimizeOptions run;
-  run.threads = options.threads;
-  run.budget = options.budget;
-  run.evaluator = options.evaluator;
-  run.stop = options.stop;
-  run.progress = options.progress;
-  run.progress_seconds = options.progress_seconds;
-  OptimizeResult result;
-  try {
-    result = RunOptimization(study, design, store, registered.study_id, writer_id, run);
-  } catch (const StoreError& e) {
-    result.store_error = e.what();
-  }
+  PrintProblem(study, design, registered);
+  OptimizeResult result = Optimize(study, design, store, registered, writer_id, options);
   const bool clean = !result.interrupted && result.store_error.empty();
   try {
     store.FinishRun(registered.study_id, writer_id, clean && result.input_error.empty());
   } catch (const StoreError& e) {
     if (result.store_error.empty()) result.store_error = e.what();
   }
-  if (!result.store_error.empty()) {
-    std::cerr << db << ": error: " << result.store_error << "; " << result.evaluated
-              << " evaluations of this run are committed\n";
-    return cli::kExitDatabase;
+  return ReportResult(study, design, file, db, result);
+}
+
+std::optional<std::int64_t> StoredOptimumCase(ResultsStore& store, const std::string& name,
+                                              std::string* error) {
+  const std::optional<StudyInfo> info = store.Info(name);
+  if (!info) {
+    *error = "no study named '" + name + "'";
+    return std::nullopt;
   }
-  if (!result.input_error.empty()) {
-    std::cerr << file << ": error: " << result.input_error << '\n';
-    return cli::kExitBadInput;
+  const std::optional<json> result = ReadOptimizeResult(store.connection(), info->study_id);
+  if (!result) {
+    *error = "study '" + name +
+             "' has no stored optimum: it is not an optimize study, or its run has not finished "
+             "(run it again to resume)";
+    return std::nullopt;
   }
-  if (result.interrupted) {
-    std::cerr << "interrupted: " << result.evaluated
-              << " evaluations committed; run again to resume from the store\n";
-    return cli::kExitInterrupted;
+  if (!result->value("found", false) || !(*result)["case_index"].is_number_integer()) {
+    *error = "study '" + name + "' has no optimum: no start found a feasible point";
+    return std::nullopt;
   }
-  std::cout << "evaluated " << result.evaluated << " in "
-            << Number(std::round(result.wall_s * 100) / 100)
-            << " s: " << result.evaluated - result.failed << " converged, " << result.failed
-            << " failed (infeasible points)\n";
-  PrintResult(OptimizeResultJson(study, design, result), db, study.name, std::cout);
-  return result.found ? cli::kExitOk : cli::kExitNotConverged;
+  return (*result)["case_index"].get<std::int64_t>();
 }
 
 void PrintOptimizeStatus(ResultsStore& store, const std::string& name, std::ostream& out) {

@@ -8,6 +8,8 @@
 // interrupted (rerun to resume); 5 the database.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -21,6 +23,12 @@ namespace sssp::sweep {
 /// and `registration` as `sssp study run` builds them for any study.
 int RunOptimizeStudy(const Study& study, const std::string& file, const std::string& db,
                      const RunOptions& options, const RegisterOptions& registration);
+
+/// The case_index of the stored optimum of study `name`; nullopt, with the
+/// reason in *error, when the study has no stored optimum (not an optimize
+/// study, not finished, or no feasible point).
+std::optional<std::int64_t> StoredOptimumCase(ResultsStore& store, const std::string& name,
+                                              std::string* error);
 
 /// Prints the stored optimization result of study `name`, when it has one.
 void PrintOptimizeStatus(ResultsStore& store, const std::string& name, std::ostream& out);

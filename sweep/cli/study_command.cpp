@@ -127,11 +127,16 @@ StudyCommand::StudyCommand(CLI::App& app) {
   case_ = study_->add_subcommand("case", "Print a stored case's full input as a JSON case");
   case_->add_option("--db", db_, "SQLite results database")->required()->check(cli::NonEmptyPath());
   case_->add_option("--study", name_, "The study")->required();
-  case_->add_option("--case", case_index_, "The case_index")
-      ->required()
-      ->check(cli::IntegerRange(0, std::numeric_limits<long long>::max()));
+  CLI::Option* case_index =
+      case_->add_option("--case", case_index_, "The case_index")
+          ->check(cli::IntegerRange(0, std::numeric_limits<long long>::max()));
+  CLI::Option* optimum = case_->add_flag(
+      "--optimum", optimum_, "The stored optimum of an optimize study (docs/optimize.md)");
+  case_index->excludes(optimum);
   case_->footer(cli::HelpFooter(
-      "sssp study case --db results.sqlite --study payload_sweep --case 3 > case3.json",
+      "sssp study case --db results.sqlite --study payload_sweep --case 3 > case3.json\n"
+      "  sssp study case --db min-glow.sqlite --study convair_1970_min_glow --optimum > "
+      "optimum.json",
       {kExitBadInput, kExitDatabase}));
 }
 
@@ -195,30 +200,35 @@ int StudyCommand::ShowStatus() const {
 }
 
 int StudyCommand::ShowCase() const {
+  if (!optimum_ && case_index_ < 0) {
+    std::cerr << "study case: give --case N or --optimum\n";
+    return kExitUsage;
+  }
   auto store = ResultsStore::OpenReadOnly(db_);
   if (!store->Info(name_)) {
     std::cerr << db_ << ": error: no study named '" << name_ << "'\n";
     return kExitBadInput;
   }
-  const std::optional<model::CaseInput> input = store->StoredCaseInput(name_, case_index_);
+  std::int64_t case_index = case_index_;
+  if (optimum_) {
+    std::string error;
+    const std::optional<std::int64_t> stored = StoredOptimumCase(*store, name_, &error);
+    if (!stored) {
+      std::cerr << db_ << ": error: " << error << '\n';
+      return kExitBadInput;
+    }
+    case_index = *stored;
+  }
+  const std::optional<model::CaseInput> input = store->StoredCaseInput(name_, case_index);
   if (!input) {
-    std::cerr << db_ << ": error: study '" << name_ << "' has no case " << case_index_ << '\n';
+    std::cerr << db_ << ": error: study '" << name_ << "' has no case " << case_index << '\n';
     return kExitBadInput;
   }
   std::cout << input::CaseToJson(*input).dump(2) << '\n';
   return 0;
 }
 
-int StudyCommand::RunStudy() const {
-  // From here a signal stops the run cleanly: before registration nothing
-  // is written; after it, the study is marked interrupted, never left running.
-  cli::EnableGracefulStop();
-  Study study = ReadStudyFile(file_, limits_.study());
-  if (!warm_start_.empty()) SetWarmStart(&study, *ParseWarmStartMode(warm_start_));
-  if (cli::StopRequested()) {
-    std::cerr << "interrupted before any case ran; run again to start\n";
-    return kExitInterrupted;
-  }
+RunOptions StudyCommand::StudyRunOptions(const Study& study) const {
   RunOptions options;
   options.threads = cli::CheckedThreads(threads_);
   options.mode = study.mode;
@@ -232,6 +242,10 @@ int StudyCommand::RunStudy() const {
   options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
   options.progress_seconds = progress_seconds_;
   options.stop = &cli::StopRequested();
+  return options;
+}
+
+RegisterOptions StudyCommand::StudyRegistration() const {
   RegisterOptions registration;
   registration.extend = extend_;
   registration.rerun = rerun_;
@@ -240,41 +254,35 @@ int StudyCommand::RunStudy() const {
     std::string error;
     registration.shard = *ParseShard(shard_, &error);  // checked by the option
   }
+  return registration;
+}
 
-  if (study.design.type == DesignType::kOptimize)
-    return RunOptimizeStudy(study, file_, db_, options, registration);
-  ResultsStore store(db_);
-  StudyRunOutcome run;
-  {
-    run = RunStudyInStore(
-        study, store, registration, options,
-        [&](const RegisterResult& registered, std::int64_t to_run) {
-          if (!registered.note.empty()) std::cerr << file_ << ": note: " << registered.note << '\n';
-          std::cout << "study " << study.name << " ("
-                    << synthesis::EvaluationModeName(study.mode) << ", "
-                    << DesignTypeName(study.design.type)
-                    << "): " << Plural(registered.total_cases, "case")
-                    << (registration.shard.count > 1 ? " (shard " + registration.shard.Name() + ")"
-                                                     : std::string())
-                    << ", "
-                    << registered.total_cases - to_run << " already stored, " << to_run
-                    << " to run";
-          if (registered.outcome == Registration::kExtended)
-            std::cout << " (extended: " << registered.added_cases << " new)";
-          if (registered.outcome == Registration::kRerun)
-            std::cout << " (rerun: every case again under sssp " << registration.engine_version
-                      << ")";
-          if (study.warm_start == WarmStartMode::kBase && to_run > 0)
-            std::cout << " (warm start: the base case first, then every case from it)";
-          std::cout << '\n' << std::flush;
-        });
-  }
-  if (run.registered.outcome == Registration::kRefused) {
-    std::cerr << file_ << ": error: " << run.registered.message << '\n';
-    return kExitBadInput;
-  }
+namespace {
+
+// The run's first line: the study, its cases and what the store holds of them.
+void PrintRunStart(const Study& study, const std::string& file, const RegisterOptions& registration,
+                   const RegisterResult& registered, std::int64_t to_run) {
+  if (!registered.note.empty()) std::cerr << file << ": note: " << registered.note << '\n';
+  std::cout << "study " << study.name << " (" << synthesis::EvaluationModeName(study.mode) << ", "
+            << DesignTypeName(study.design.type) << "): " << Plural(registered.total_cases, "case")
+            << (registration.shard.count > 1 ? " (shard " + registration.shard.Name() + ")"
+                                             : std::string())
+            << ", " << registered.total_cases - to_run << " already stored, " << to_run
+            << " to run";
+  if (registered.outcome == Registration::kExtended)
+    std::cout << " (extended: " << registered.added_cases << " new)";
+  if (registered.outcome == Registration::kRerun)
+    std::cout << " (rerun: every case again under sssp " << registration.engine_version << ")";
+  if (study.warm_start == WarmStartMode::kBase && to_run > 0)
+    std::cout << " (warm start: the base case first, then every case from it)";
+  std::cout << '\n' << std::flush;
+}
+
+// What the run did, the study's counts, and the exit code.
+int ReportRun(const Study& study, const std::string& file, const std::string& db,
+              ResultsStore& store, const StudyRunOutcome& run) {
   if (!run.warm_start_note.empty())
-    std::cerr << file_ << ": warning: " << run.warm_start_note << '\n';
+    std::cerr << file << ": warning: " << run.warm_start_note << '\n';
   const RunSummary& summary = run.summary;
   char rate[64];
   std::snprintf(rate, sizeof rate, "%.1f",
@@ -285,7 +293,8 @@ int StudyCommand::RunStudy() const {
   for (const auto& [code, n] : summary.failures)
     std::cout << "  failed " << code << ": " << n << '\n';
   if (summary.already_stored > 0)
-    std::cout << "  " << summary.already_stored << " evaluated here were stored first by another run\n";
+    std::cout << "  " << summary.already_stored
+              << " evaluated here were stored first by another run\n";
   std::optional<StudyReport> report;
   try {
     report = store.Report(study.name);
@@ -294,13 +303,12 @@ int StudyCommand::RunStudy() const {
   }
   if (report) PrintReport(*report, false);
   if (!summary.store_error.empty()) {
-    std::cerr << db_ << ": error: " << summary.store_error << "; " << summary.evaluated
+    std::cerr << db << ": error: " << summary.store_error << "; " << summary.evaluated
               << " cases of this run are committed\n";
     return kExitDatabase;
   }
   if (summary.interrupted) {
-    std::cerr << "interrupted: " << summary.evaluated
-              << " cases committed; run again to resume\n";
+    std::cerr << "interrupted: " << summary.evaluated << " cases committed; run again to resume\n";
     return kExitInterrupted;
   }
   if (!run.complete && report && report->pending > 0) {
@@ -308,6 +316,35 @@ int StudyCommand::RunStudy() const {
               << " cases are held by another run of this study, which stores them\n";
   }
   return report && report->failed > 0 ? kExitNotConverged : 0;
+}
+
+}  // namespace
+
+int StudyCommand::RunStudy() const {
+  // From here a signal stops the run cleanly: before registration nothing
+  // is written; after it, the study is marked interrupted, never left running.
+  cli::EnableGracefulStop();
+  Study study = ReadStudyFile(file_, limits_.study());
+  if (!warm_start_.empty()) SetWarmStart(&study, *ParseWarmStartMode(warm_start_));
+  if (cli::StopRequested()) {
+    std::cerr << "interrupted before any case ran; run again to start\n";
+    return kExitInterrupted;
+  }
+  const RunOptions options = StudyRunOptions(study);
+  const RegisterOptions registration = StudyRegistration();
+  if (study.design.type == DesignType::kOptimize)
+    return RunOptimizeStudy(study, file_, db_, options, registration);
+  ResultsStore store(db_);
+  const StudyRunOutcome run =
+      RunStudyInStore(study, store, registration, options,
+                      [&](const RegisterResult& registered, std::int64_t to_run) {
+                        PrintRunStart(study, file_, registration, registered, to_run);
+                      });
+  if (run.registered.outcome == Registration::kRefused) {
+    std::cerr << file_ << ": error: " << run.registered.message << '\n';
+    return kExitBadInput;
+  }
+  return ReportRun(study, file_, db_, store, run);
 }
 
 }  // namespace sssp::sweep

@@ -9,6 +9,8 @@
 #include <string>
 
 #include "sweep/cli/input_limits.h"
+#include "sweep/runner/study_runner.h"
+#include "sweep/study/study.h"
 
 namespace sssp::sweep {
 
@@ -22,6 +24,9 @@ class StudyCommand {
 
  private:
   int RunStudy() const;
+  /// The runner's options and the registration, from the study and the command line.
+  RunOptions StudyRunOptions(const Study& study) const;
+  RegisterOptions StudyRegistration() const;
   int ShowStatus() const;
   int ShowCase() const;
   int Expand() const;
@@ -33,9 +38,10 @@ class StudyCommand {
   CLI::App* case_ = nullptr;
   std::string file_, db_, name_;
   long long case_index_ = -1;
+  bool optimum_ = false;  ///< study case --optimum: the stored optimum of an optimize study
   int threads_ = 0;
   bool extend_ = false;
-  std::string shard_;  ///< --shard I/N; empty: the whole study
+  std::string shard_;       ///< --shard I/N; empty: the whole study
   std::string warm_start_;  ///< --warm-start off|base; empty: the study's own "warm_start"
   bool rerun_ = false;
   int commit_every_ = 64;

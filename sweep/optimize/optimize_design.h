@@ -52,6 +52,10 @@ struct OptimizeDesign {
 /// evaluations are stored at case_index start * kOptimizerCaseStride + iteration.
 inline constexpr int kMaxOptimizeStarts = 1000;
 inline constexpr std::int64_t kOptimizerCaseStride = 1'000'000;
+/// A changed design run with --extend finds the stored evaluations moved up
+/// by whole blocks of this many case indices (ShiftOptimizerCases): above any
+/// design's starts, post-optimal pseudo-starts included.
+inline constexpr std::int64_t kOptimizerGenerationStride = 1'000'000'000'000;
 inline constexpr int kMaxOptimizeEvaluations = 999'999;
 
 /// Lower and upper bound of each variable, in its unit: the ends of its range

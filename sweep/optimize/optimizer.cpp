@@ -127,8 +127,11 @@ class Evaluations {
     std::promise<Point> promise;
     std::shared_future<Point> future;
     bool owner = false;
+    const std::int64_t asker = static_cast<std::int64_t>(start) * kOptimizerCaseStride + iteration;
     {
       std::lock_guard<std::mutex> lock(memo_mutex_);
+      const auto [lowest, added] = lowest_asker_.try_emplace(identity, asker);
+      if (!added) lowest->second = std::min(lowest->second, asker);
       auto it = memo_.find(identity);
       if (it == memo_.end()) {
         future = promise.get_future().share();
@@ -144,7 +147,7 @@ class Evaluations {
       return p;
     }
     CaseOutcome outcome;
-    outcome.case_index = static_cast<std::int64_t>(start) * kOptimizerCaseStride + iteration;
+    outcome.case_index = asker;
     outcome.identity = identity;
     const Clock::time_point begin = Clock::now();
     try {
@@ -163,6 +166,41 @@ class Evaluations {
     Store(outcome, InputDelta(input, study_.base), values, start, iteration, p);
     promise.set_value(p);
     return p;
+  }
+
+  // Gives every row this run asked for the lowest (start, iteration) that
+  // asked for it, as its case_index and columns: the owner is whichever start
+  // asked first in time, which the thread timing (or an earlier, stopped run)
+  // decides; the lowest asker is the same on any number of threads. A row
+  // only moves down: one stored under a lower index (by an earlier design,
+  // with --extend) keeps it. Called when no start runs. Returns the moved
+  // rows' case indices, old -> new.
+  std::unordered_map<std::int64_t, std::int64_t> Reattribute() {
+    std::vector<std::pair<std::int64_t, std::string>> moves;  // (new index, identity)
+    for (const auto& [identity, lowest] : lowest_asker_) {
+      if (lowest < memo_.at(identity).get().case_index) moves.emplace_back(lowest, identity);
+    }
+    std::sort(moves.begin(), moves.end());
+    std::unordered_map<std::int64_t, std::int64_t> moved;
+    std::lock_guard<std::mutex> lock(store_mutex_);
+    if (moves.empty() || !store_error_.empty()) return moved;
+    try {
+      if (!sink_) sink_ = std::make_unique<CaseWriter>(store_.connection(), study_id_, writer_id_);
+      sink_->Begin();
+      for (const auto& [lowest, identity] : moves) {
+        const std::int64_t from = memo_.at(identity).get().case_index;
+        if (ReattributeOptimizerCase(store_.connection(), info_.table, from, identity, lowest,
+                                     static_cast<int>(lowest / kOptimizerCaseStride),
+                                     static_cast<int>(lowest % kOptimizerCaseStride)))
+          moved.emplace(from, lowest);
+      }
+      sink_->Commit();
+    } catch (const std::exception& e) {
+      if (sink_) sink_->Rollback();
+      store_error_ = e.what();
+      moved.clear();
+    }
+    return moved;
   }
 
   void StartDone() {
@@ -291,6 +329,8 @@ class Evaluations {
 
   std::mutex memo_mutex_;
   std::unordered_map<std::string, std::shared_future<Point>> memo_;
+  /// identity -> the lowest start * kOptimizerCaseStride + iteration that asked for it
+  std::unordered_map<std::string, std::int64_t> lowest_asker_;
 
   std::mutex store_mutex_;  ///< the store, the counters below and the progress line
   std::int64_t evaluated_ = 0, failed_ = 0;
@@ -530,6 +570,133 @@ void PostOptimal(const Study& study, const OptimizeDesign& design, Evaluations& 
   }
 }
 
+// Each start's point of a Latin hypercube of the unit cube.
+std::vector<std::vector<double>> InitialPoints(const OptimizeDesign& design, int n) {
+  const LatinHypercubeDesign hypercube(design.starts, n, design.seed);
+  std::vector<std::vector<double>> initial(static_cast<size_t>(design.starts));
+  for (int s = 0; s < design.starts; ++s) {
+    for (int k = 0; k < n; ++k) initial[static_cast<size_t>(s)].push_back(hypercube.Unit(s, k));
+  }
+  return initial;
+}
+
+// The penalty's reference: the worst (minimized) objective of the starts'
+// converged first points. A local method's first point is its start:
+// evaluate them all first, so that a start whose first point fails has a
+// penalty above converged values. False when none is usable (or global).
+bool FirstPointReference(const Study& study, const OptimizeDesign& design, Evaluations& evaluations,
+                         const std::vector<std::vector<double>>& initial, tbb::task_arena& arena,
+                         double* reference) {
+  if (IsGlobal(design.algorithm)) return false;
+  const int n = static_cast<int>(study.variables.size());
+  std::vector<Point> first(static_cast<size_t>(design.starts));
+  arena.execute([&] {
+    tbb::parallel_for(0, design.starts, 1, [&](int s) {
+      if (evaluations.Stopping()) return;
+      const CaseIdentifier identify(study.base);
+      std::vector<double> values;
+      for (int k = 0; k < n; ++k)
+        values.push_back(study.variables[static_cast<size_t>(k)].AtUnit(
+            initial[static_cast<size_t>(s)][static_cast<size_t>(k)]));
+      first[static_cast<size_t>(s)] = evaluations.Get(s, 0, values, identify);
+    });
+  });
+  bool has_reference = false;
+  for (const Point& p : first) {
+    if (!Usable(p)) continue;
+    const double f = evaluations.Minimized(p.objective);
+    *reference = has_reference ? std::max(*reference, f) : f;
+    has_reference = true;
+  }
+  return has_reference;
+}
+
+// Every start, concurrently; each start's end into out->starts and its best
+// (minimized objective, unit point) into best_f and best_unit.
+void RunStarts(const Study& study, const OptimizeDesign& design, Evaluations& evaluations,
+               const std::vector<std::vector<double>>& initial, double reference,
+               bool has_reference, tbb::task_arena& arena, OptimizeResult* out,
+               std::vector<double>* best_f, std::vector<std::vector<double>>* best_unit) {
+  out->starts.resize(static_cast<size_t>(design.starts));
+  best_f->assign(static_cast<size_t>(design.starts), 0.0);
+  best_unit->assign(static_cast<size_t>(design.starts), {});
+  arena.execute([&] {
+    tbb::parallel_for(0, design.starts, 1, [&](int s) {
+      StartRun run(study, design, evaluations, s, reference, has_reference);
+      out->starts[static_cast<size_t>(s)] =
+          run.Run(initial[static_cast<size_t>(s)], StartSeed(design.seed, s));
+      (*best_f)[static_cast<size_t>(s)] = run.best_f();
+      (*best_unit)[static_cast<size_t>(s)] = run.best_unit();
+      evaluations.StartDone();
+    });
+  });
+  evaluations.FinalProgress();
+}
+
+// The optimum: the best of the starts' best feasible points (the lowest
+// start on a tie), and the points asked for and whether any start stopped.
+void PickOptimum(const std::vector<double>& best_f, const Evaluations& evaluations,
+                 OptimizeResult* out) {
+  for (const OptimizeStart& s : out->starts) {
+    out->calls += s.calls;
+    if (s.reason == "interrupted") out->interrupted = true;
+    if (s.best_case < 0) continue;
+    const double f = best_f[static_cast<size_t>(s.start)];
+    if (!out->found || f < evaluations.Minimized(out->objective)) {
+      out->found = true;
+      out->best_start = s.start;
+      out->case_index = s.best_case;
+      out->objective = s.best_objective;
+      out->values = s.best_values;
+    }
+  }
+}
+
+// Moves the rows to their lowest askers (Evaluations::Reattribute) and the
+// result's case indices with them; then the run's counters and errors.
+void SettleEvaluations(Evaluations& evaluations, OptimizeResult* out) {
+  const std::unordered_map<std::int64_t, std::int64_t> moved = evaluations.Reattribute();
+  auto reattributed = [&](std::int64_t case_index) {
+    const auto it = moved.find(case_index);
+    return it == moved.end() ? case_index : it->second;
+  };
+  for (OptimizeStart& s : out->starts) {
+    if (s.best_case >= 0) s.best_case = reattributed(s.best_case);
+  }
+  if (out->found) out->case_index = reattributed(out->case_index);
+  out->evaluated = evaluations.evaluated();
+  out->failed = evaluations.failed();
+  out->replayed = evaluations.replayed();
+  out->store_error = evaluations.store_error();
+  out->input_error = evaluations.input_error();
+  if (!out->store_error.empty() || !out->input_error.empty()) out->interrupted = false;
+}
+
+// The stored evaluations' count and, from the optimum's row, its identity and
+// each constraint's value, margin and whether it is active.
+void ReadOptimumRow(ResultsStore& store, const Study& study, const OptimizeDesign& design,
+                    const StudyInfo& info, const std::vector<std::string>& metrics,
+                    OptimizeResult* out) {
+  // Read anew: the run added the metric columns.
+  const std::optional<StudyInfo> now = store.Info(study.name);
+  const std::vector<StoredEvaluation> stored =
+      ReadOptimizerEvaluations(store.connection(), now ? *now : info, metrics);
+  out->stored_cases = static_cast<std::int64_t>(stored.size());
+  for (const StoredEvaluation& e : stored) {
+    if (!out->found || e.case_index != out->case_index) continue;
+    out->identity = e.identity;
+    for (size_t i = 0; i < design.constraints.size(); ++i) {
+      ConstraintAtOptimum c;
+      c.constraint = design.constraints[i];
+      c.value = e.metrics[i + 1];
+      c.margin = ConstraintMargin(c.constraint, c.value);
+      c.active = std::abs(c.margin) <=
+                 design.active_tolerance * std::max(std::abs(c.constraint.limit), 1.0);
+      out->constraints.push_back(c);
+    }
+  }
+}
+
 }  // namespace
 
 OptimizeResult RunOptimization(const Study& study, const OptimizeDesign& design,
@@ -546,102 +713,26 @@ OptimizeResult RunOptimization(const Study& study, const OptimizeDesign& design,
   Evaluations evaluations(study, design, store, *info, study_id, writer_id, options);
   evaluations.Preload(ReadOptimizerEvaluations(store.connection(), *info, metrics));
 
-  const int n = static_cast<int>(study.variables.size());
-  const LatinHypercubeDesign hypercube(design.starts, n, design.seed);
-  std::vector<std::vector<double>> initial(static_cast<size_t>(design.starts));
-  for (int s = 0; s < design.starts; ++s) {
-    for (int k = 0; k < n; ++k) initial[static_cast<size_t>(s)].push_back(hypercube.Unit(s, k));
-  }
+  const std::vector<std::vector<double>> initial =
+      InitialPoints(design, static_cast<int>(study.variables.size()));
   const int threads =
       options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(threads);
-
-  // A local method's first point is its start: evaluate them all first, so
-  // that a start whose first point fails has a penalty above converged values.
   double reference = 0.0;
-  bool has_reference = false;
-  if (!IsGlobal(design.algorithm)) {
-    std::vector<Point> first(static_cast<size_t>(design.starts));
-    arena.execute([&] {
-      tbb::parallel_for(0, design.starts, 1, [&](int s) {
-        if (evaluations.Stopping()) return;
-        const CaseIdentifier identify(study.base);
-        std::vector<double> values;
-        for (int k = 0; k < n; ++k)
-          values.push_back(study.variables[static_cast<size_t>(k)].AtUnit(
-              initial[static_cast<size_t>(s)][static_cast<size_t>(k)]));
-        first[static_cast<size_t>(s)] = evaluations.Get(s, 0, values, identify);
-      });
-    });
-    for (const Point& p : first) {
-      if (!Usable(p)) continue;
-      const double f = evaluations.Minimized(p.objective);
-      reference = has_reference ? std::max(reference, f) : f;
-      has_reference = true;
-    }
-  }
+  const bool has_reference =
+      FirstPointReference(study, design, evaluations, initial, arena, &reference);
 
-  out.starts.resize(static_cast<size_t>(design.starts));
-  std::vector<double> best_f(static_cast<size_t>(design.starts), 0.0);
-  std::vector<std::vector<double>> best_unit(static_cast<size_t>(design.starts));
-  arena.execute([&] {
-    tbb::parallel_for(0, design.starts, 1, [&](int s) {
-      StartRun run(study, design, evaluations, s, reference, has_reference);
-      out.starts[static_cast<size_t>(s)] =
-          run.Run(initial[static_cast<size_t>(s)], StartSeed(design.seed, s));
-      best_f[static_cast<size_t>(s)] = run.best_f();
-      best_unit[static_cast<size_t>(s)] = run.best_unit();
-      evaluations.StartDone();
-    });
-  });
-  evaluations.FinalProgress();
-
-  for (const OptimizeStart& s : out.starts) {
-    out.calls += s.calls;
-    if (s.reason == "interrupted") out.interrupted = true;
-    if (s.best_case < 0) continue;
-    const double f = best_f[static_cast<size_t>(s.start)];
-    if (!out.found || f < evaluations.Minimized(out.objective)) {
-      out.found = true;
-      out.best_start = s.start;
-      out.case_index = s.best_case;
-      out.objective = s.best_objective;
-      out.values = s.best_values;
-    }
-  }
+  std::vector<double> best_f;
+  std::vector<std::vector<double>> best_unit;
+  RunStarts(study, design, evaluations, initial, reference, has_reference, arena, &out, &best_f,
+            &best_unit);
+  PickOptimum(best_f, evaluations, &out);
   if (out.found && !evaluations.Stopping()) {
     PostOptimal(study, design, evaluations, best_unit[static_cast<size_t>(out.best_start)],
                 reference, has_reference, &out);
   }
-  out.evaluated = evaluations.evaluated();
-  out.failed = evaluations.failed();
-  out.replayed = evaluations.replayed();
-  out.store_error = evaluations.store_error();
-  out.input_error = evaluations.input_error();
-  if (!out.store_error.empty() || !out.input_error.empty()) out.interrupted = false;
-
-  // Per start, its own evaluations; the optimum's constraints from its row.
-  {
-    // Read anew: the run added the metric columns.
-    const std::optional<StudyInfo> now = store.Info(study.name);
-    const std::vector<StoredEvaluation> stored =
-        ReadOptimizerEvaluations(store.connection(), now ? *now : *info, metrics);
-    out.stored_cases = static_cast<std::int64_t>(stored.size());
-    for (const StoredEvaluation& e : stored) {
-      if (out.found && e.case_index == out.case_index) {
-        out.identity = e.identity;
-        for (size_t i = 0; i < design.constraints.size(); ++i) {
-          ConstraintAtOptimum c;
-          c.constraint = design.constraints[i];
-          c.value = e.metrics[i + 1];
-          c.margin = ConstraintMargin(c.constraint, c.value);
-          c.active = std::abs(c.margin) <=
-                     design.active_tolerance * std::max(std::abs(c.constraint.limit), 1.0);
-          out.constraints.push_back(c);
-        }
-      }
-    }
-  }
+  SettleEvaluations(evaluations, &out);
+  ReadOptimumRow(store, study, design, *info, metrics, &out);
   out.wall_s = Seconds(Clock::now() - begin);
   if (!out.interrupted && out.store_error.empty() && out.input_error.empty()) {
     try {

@@ -3,6 +3,7 @@
 #include <limits>
 #include <map>
 
+#include "sweep/optimize/optimize_design.h"
 #include "sweep/store/case_status.h"
 #include "sweep/store/schema_migration.h"
 
@@ -73,6 +74,28 @@ bool InsertOptimizerCase(Connection& db, const std::string& table,
   for (size_t k = 0; k < values.size(); ++k) insert.Bind(static_cast<int>(7 + k), values[k]);
   insert.Run();
   return db.Changes() > 0;
+}
+
+bool ReattributeOptimizerCase(Connection& db, const std::string& table, std::int64_t case_index,
+                              const std::string& identity, std::int64_t new_case_index, int start,
+                              int iteration) {
+  Statement move(db, "UPDATE OR IGNORE " + QuotedIdentifier(table) +
+                         " SET case_index = ?3, optimizer_start = ?4, optimizer_iteration = ?5"
+                         " WHERE case_index = ?1 AND identity = ?2");
+  move.Bind(1, case_index).Bind(2, identity).Bind(3, new_case_index).Bind(4, start);
+  move.Bind(5, iteration).Run();
+  return db.Changes() > 0;
+}
+
+void ShiftOptimizerCases(Connection& db, const std::string& table) {
+  Statement largest(db, "SELECT MAX(case_index) FROM " + QuotedIdentifier(table));
+  if (!largest.Step() || largest.IsNull(0)) return;
+  const std::int64_t shift =
+      (largest.Int(0) / kOptimizerGenerationStride + 1) * kOptimizerGenerationStride;
+  // Every new index is above every old one: no row collides while the update runs.
+  Statement move(db, "UPDATE " + QuotedIdentifier(table) +
+                         " SET case_index = case_index + ?1 WHERE role = ?2");
+  move.Bind(1, shift).Bind(2, std::string(RoleText(CaseRole::kOptimizer))).Run();
 }
 
 void StoreOptimizeResult(Connection& db, std::int64_t study_id,

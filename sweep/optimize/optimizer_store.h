@@ -43,6 +43,19 @@ bool InsertOptimizerCase(Connection& db, const std::string& table,
                          const std::string& identity, const std::string& inputs,
                          const std::vector<double>& values, int start, int iteration);
 
+/// Moves the evaluation at `case_index` with `identity` to `new_case_index`
+/// with its `start` and `iteration` (the lowest that asked for it); true when
+/// moved (false when no such row, or another row holds the new index).
+bool ReattributeOptimizerCase(Connection& db, const std::string& table, std::int64_t case_index,
+                              const std::string& identity, std::int64_t new_case_index, int start,
+                              int iteration);
+
+/// Moves every stored evaluation of `table` past the largest case_index, by
+/// whole blocks of kOptimizerGenerationStride, so that a changed design's
+/// evaluations (run with --extend) find their own case indices free; the
+/// stored ones are still answered by identity.
+void ShiftOptimizerCases(Connection& db, const std::string& table);
+
 /// Replaces the study's stored result.
 void StoreOptimizeResult(Connection& db, std::int64_t study_id,
                          const nlohmann::ordered_json& result);

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -29,7 +30,13 @@ TEST(OptimizeCli, ShippedMinimumGlowStudyRunsShowsItsStatusAndPrintsItsOptimum) 
   EXPECT_NE(run.output.find("constraint max_q_psf<=800"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("(active)"), std::string::npos) << run.output;
   std::smatch match;
-  ASSERT_TRUE(std::regex_search(run.output, match, std::regex("--case ([0-9]+)"))) << run.output;
+  ASSERT_TRUE(
+      std::regex_search(run.output, match, std::regex("optimum \\(start [0-9]+, case ([0-9]+)\\)")))
+      << run.output;
+  EXPECT_NE(run.output.find("the optimum as a JSON case: sssp study case --db " + db.string() +
+                            " --study convair_1970_min_glow --optimum\n"),
+            std::string::npos)
+      << run.output;
   const std::string optimum = match[1];
   double glow = 0.0;
   {
@@ -45,10 +52,14 @@ TEST(OptimizeCli, ShippedMinimumGlowStudyRunsShowsItsStatusAndPrintsItsOptimum) 
   EXPECT_NE(status.output.find("optimizer result (cobyla)"), std::string::npos) << status.output;
   EXPECT_NE(status.output.find("case " + optimum), std::string::npos) << status.output;
 
-  // The optimum as a JSON case, which `sssp run` evaluates to the stored GLOW.
+  // The optimum as a JSON case (--optimum: the same as --case of its index),
+  // which `sssp run` evaluates to the stored GLOW and prints on its sheet.
   const CommandResult json_case =
-      Sssp("study case --db " + Quoted(db) + " --study convair_1970_min_glow --case " + optimum);
+      Sssp("study case --db " + Quoted(db) + " --study convair_1970_min_glow --optimum");
   ASSERT_EQ(json_case.exit_code, 0) << json_case.output;
+  EXPECT_EQ(json_case.output, Sssp("study case --db " + Quoted(db) +
+                                   " --study convair_1970_min_glow --case " + optimum)
+                                  .output);
   std::ofstream(dir / "optimum.json") << json_case.output;
   const CommandResult sheet =
       Sssp("run " + Quoted(dir / "optimum.json") + " --json " + Quoted(dir / "optimum-out.json"));
@@ -56,6 +67,16 @@ TEST(OptimizeCli, ShippedMinimumGlowStudyRunsShowsItsStatusAndPrintsItsOptimum) 
   const nlohmann::json out = nlohmann::json::parse(FileText(dir / "optimum-out.json"));
   const nlohmann::json& metrics = out.is_array() ? out[0]["metrics"] : out["metrics"];
   EXPECT_EQ(metrics["glow_lb"].get<double>(), glow) << "bit for bit";
+  // The sheet's vehicle total weight, in whole pounds, is that GLOW.
+  ASSERT_NE(sheet.output.find("SPACE SHUTTLE SYNTHESIS SUMMARY"), std::string::npos)
+      << sheet.output;
+  std::smatch total;
+  ASSERT_TRUE(std::regex_search(sheet.output, total,
+                                std::regex("\n +TOTAL +[0-9]+\\. +[0-9]+\\. +([0-9]+)\\.\n")))
+      << sheet.output;
+  char pounds[32];
+  std::snprintf(pounds, sizeof pounds, "%.0f", glow);
+  EXPECT_EQ(total[1].str(), pounds) << sheet.output;
 
   // The report's optimizer section: the optimum, its constraint and both figures.
   const CommandResult report =
@@ -85,6 +106,14 @@ std::string Optimum(const std::filesystem::path& db) {
                     "SELECT json_extract(result, '$.case_index') || ' ' ||"
                     " printf('%.17g', json_extract(result, '$.objective_value'))"
                     " FROM optimizer_results");
+}
+
+// Every stored evaluation: case_index, start/iteration and identity, in order.
+std::string Rows(const std::filesystem::path& db) {
+  return QueryValue(db,
+                    "SELECT group_concat(row, ';') FROM (SELECT case_index || ' ' ||"
+                    " optimizer_start || '/' || optimizer_iteration || ' ' || identity AS row"
+                    " FROM study_resume ORDER BY case_index)");
 }
 
 TEST(OptimizeCli, KilledRunResumesFromTheStoreToTheSameOptimumEvaluatingNoCaseTwice) {
@@ -123,6 +152,8 @@ TEST(OptimizeCli, KilledRunResumesFromTheStoreToTheSameOptimumEvaluatingNoCaseTw
   EXPECT_EQ(QueryValue(db, "SELECT COUNT(*) FROM study_resume WHERE status = 'pending'"), "0");
   EXPECT_EQ(Optimum(db), Optimum(dir / "whole.sqlite"));
   EXPECT_FALSE(Optimum(db).empty());
+  // Every row where the uninterrupted one-thread run has it, with its start and iteration.
+  EXPECT_EQ(Rows(db), Rows(dir / "whole.sqlite"));
 
   // A run of a finished study evaluates nothing and gives the same optimum.
   const CommandResult again =
@@ -151,6 +182,60 @@ TEST(OptimizeCli, AChangedDesignIsRefusedWithoutExtend) {
       Sssp("study run " + Quoted(study) + " --db " + Quoted(dir / "o.sqlite") + " --extend");
   EXPECT_EQ(extended.exit_code, 0) << extended.output;
   EXPECT_NE(extended.output.find("from the store"), std::string::npos) << extended.output;
+}
+
+// Another seed puts other points at the stored case indices: extended over
+// the store, every evaluation of the new design is stored, and the optimum
+// named is the row that holds it.
+TEST(OptimizeCli, AnExtendedDesignStoresEveryEvaluationAndNamesItsOptimumsRow) {
+  const auto dir = ScratchDir();
+  auto write = [&](int seed) {
+    return WriteOptimizeStudy(
+        dir, "reseeded", "baseline-25klb.deck",
+        R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
+            {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v",
+        R"({"type": "optimize", "minimize": "glow_lb", "starts": 3, "seed": )" +
+            std::to_string(seed) + "}");
+  };
+  const auto db = dir / "o.sqlite";
+  ASSERT_EQ(Sssp("study run " + Quoted(write(5)) + " --db " + Quoted(db)).exit_code, 0);
+  const int before = std::stoi(QueryValue(db, "SELECT COUNT(*) FROM study_reseeded"));
+  const CommandResult extended =
+      Sssp("study run " + Quoted(write(6)) + " --db " + Quoted(db) + " --extend");
+  ASSERT_EQ(extended.exit_code, 0) << extended.output;
+  std::smatch match;
+  ASSERT_TRUE(
+      std::regex_search(extended.output, match, std::regex("([0-9]+) evaluated by this run")))
+      << extended.output;
+  EXPECT_EQ(std::stoi(QueryValue(db, "SELECT COUNT(*) FROM study_reseeded")),
+            before + std::stoi(match[1]));
+  EXPECT_EQ(QueryValue(db,
+                       "SELECT COUNT(*) FROM study_reseeded, optimizer_results WHERE case_index ="
+                       " json_extract(result, '$.case_index') AND glow_lb ="
+                       " json_extract(result, '$.objective_value')"),
+            "1");
+}
+
+TEST(OptimizeCli, StudyCaseOptimumNeedsAStoredOptimum) {
+  const auto dir = ScratchDir();
+  const auto grid = dir / "grid.json";
+  std::ofstream(grid) << "{\"name\": \"grid\", \"base\": \""
+                      << (SourceDir() / "studies/decks/baseline-25klb.deck").string()
+                      << "\", \"variables\": [{\"name\": \"liftoff_tw\", \"parameter\":"
+                         " \"booster.CTHRST\", \"range\": {\"from\": 1.3, \"to\": 1.31,"
+                         " \"count\": 2}}], \"design\": {\"type\": \"grid\"}}";
+  ASSERT_EQ(Sssp("study run " + Quoted(grid) + " --db " + Quoted(dir / "g.sqlite")).exit_code, 0);
+  const CommandResult none =
+      Sssp("study case --db " + Quoted(dir / "g.sqlite") + " --study grid --optimum");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("no stored optimum"), std::string::npos) << none.output;
+  const CommandResult neither =
+      Sssp("study case --db " + Quoted(dir / "g.sqlite") + " --study grid");
+  EXPECT_EQ(neither.exit_code, 1) << neither.output;
+  EXPECT_NE(neither.output.find("--case N or --optimum"), std::string::npos) << neither.output;
+  const CommandResult both =
+      Sssp("study case --db " + Quoted(dir / "g.sqlite") + " --study grid --case 0 --optimum");
+  EXPECT_EQ(both.exit_code, 1) << both.output;
 }
 
 TEST(OptimizeCli, AnUnknownObjectiveMetricIsBadInput) {

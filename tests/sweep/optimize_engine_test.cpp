@@ -90,32 +90,35 @@ TEST(OptimizeEngine, MaximumPayloadAtAGlowCapIsTheEnginesOwnFixedGlowSolve) {
       << "optimizer " << result.objective << " lb, GWREQ solve " << engine_payload << " lb";
 }
 
-// Liftoff T/W and the booster's mass ratio MR(3) both have an interior
-// optimum of GLOW; at it max q is about 845 psf, so a cap of 820 is active.
-const char* kTwMrVariables =
+// Liftoff T/W and the orbiter's thrust factor in its first section after
+// staging (TFCTRO(5)) both have an interior optimum of GLOW (T/W 1.309,
+// factor 1.041); there max q is about 885 psf, so a cap of 870 is active.
+const char* kTwOrbiterThrustVariables =
     R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
-        {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v";
+        {"name": "orbiter_thrust_factor", "parameter": "synthesis.TFCTRO(5)",
+         "range": {"from": 0.8, "to": 1.2}}])v";
+const double kMaxQCapPsf = 870;
 const char* kMaxQDesign =
     R"({"type": "optimize", "minimize": "glow_lb", "starts": 3, "seed": 5,
-        "constraints": [{"metric": "max_q_psf", "max": 820}]})";
+        "constraints": [{"metric": "max_q_psf", "max": 870}]})";
 
 TEST(OptimizeEngine, ActiveMaxQCapHoldsAtTheOptimumWithItsKktCondition) {
   const auto dir = ScratchDir();
-  const auto file =
-      WriteOptimizeStudy(dir, "q_cap", "baseline-25klb.deck", kTwMrVariables, kMaxQDesign);
+  const auto file = WriteOptimizeStudy(dir, "q_cap", "baseline-25klb.deck",
+                                       kTwOrbiterThrustVariables, kMaxQDesign);
   const OptimizeResult result = RunOptimizeFile(file, dir / "o.sqlite");
   ASSERT_TRUE(result.found);
   ASSERT_EQ(result.constraints.size(), 1u);
   const ConstraintAtOptimum& q = result.constraints[0];
   EXPECT_TRUE(q.active) << "max q " << q.value;
   EXPECT_GE(q.margin, 0.0);
-  EXPECT_LE(q.margin, 1e-3 * 820);
+  EXPECT_LE(q.margin, 1e-3 * kMaxQCapPsf);
 
   // Central differences of GLOW and max q at the optimum: on the cap the
   // objective's gradient is anti-parallel to the constraint's (grad F +
   // lambda grad g = 0, lambda >= 0).
   const Study study = ReadStudyFile(file);
-  const double steps[2] = {0.004, 0.01};  // T/W and MR: well above the GIS noise
+  const double steps[2] = {0.004, 0.01};  // T/W and the factor: well above the GIS noise
   double grad_f[2], grad_g[2];
   for (int k = 0; k < 2; ++k) {
     std::vector<double> minus = result.values, plus = result.values;
@@ -156,8 +159,8 @@ std::vector<std::string> StoredEvaluations(const std::filesystem::path& db) {
 
 TEST(OptimizeEngine, OneThreadAndTwoStoreTheSameEvaluationsAndOptimum) {
   const auto dir = ScratchDir();
-  const auto file =
-      WriteOptimizeStudy(dir, "q_cap", "baseline-25klb.deck", kTwMrVariables, kMaxQDesign);
+  const auto file = WriteOptimizeStudy(dir, "q_cap", "baseline-25klb.deck",
+                                       kTwOrbiterThrustVariables, kMaxQDesign);
   OptimizeOptions one, two;
   one.threads = 1;
   two.threads = 2;
