@@ -76,13 +76,26 @@ std::vector<std::string> Outcomes(const std::vector<PlotPoint>& points) {
 
 // Designs shaded by the constraints: feasible green, infeasible grey-blue,
 // failed red; "converged" (no constraints given) blue.
-Json FeasibilityColour(const std::string& title = "design") {
+const std::vector<std::pair<std::string, std::string>> kFeasibilityColours = {
+    {"feasible", "#2ca02c"},
+    {"infeasible", "#9fb3c8"},
+    {"converged", "#1f4e9c"},
+    {"failed", "#d62728"}};
+
+// The colour by design group. With `drawn` given, the scale (and so the
+// legend) holds only those groups, in the order above.
+Json FeasibilityColour(const std::string& title = "design",
+                       const std::optional<std::set<std::string>>& drawn = std::nullopt) {
+  Json domain = Json::array(), range = Json::array();
+  for (const auto& [group, colour] : kFeasibilityColours) {
+    if (drawn && !drawn->count(group)) continue;
+    domain.push_back(group);
+    range.push_back(colour);
+  }
   return {{"field", "group"},
           {"type", "nominal"},
           {"title", title},
-          {"scale",
-           {{"domain", Json::array({"feasible", "infeasible", "converged", "failed"})},
-            {"range", Json::array({"#2ca02c", "#9fb3c8", "#1f4e9c", "#d62728"})}}}};
+          {"scale", {{"domain", domain}, {"range", range}}}};
 }
 
 Json Base(const std::string& title) {
@@ -333,79 +346,82 @@ Json LinePlotSpec(const std::string& title, const std::string& x_label, const st
   return spec;
 }
 
-Json CarpetSpec(const std::string& title, const GridData& g, const CarpetConstraints& constraints) {
-  const size_t na = g.a.size(), nb = g.b.size();
-  // The cheater abscissa: a moves a node right by up to 1, b by up to K; K
-  // below 1 keeps the two families at distinct slants.
-  constexpr double kShear = 0.6;
-  auto abscissa = [&](size_t i, size_t j) {
+namespace {
+
+// The cheater abscissa: a moves a node right by up to 1, b by up to K; K
+// below 1 keeps the two families at distinct slants.
+constexpr double kCarpetShear = 0.6;
+struct CarpetAbscissa {
+  size_t na = 0, nb = 0;
+  double operator()(size_t i, size_t j) const {
     return (na > 1 ? static_cast<double>(i) / (na - 1) : 0.0) +
-           kShear * (nb > 1 ? static_cast<double>(j) / (nb - 1) : 0.0);
-  };
-  // Lines of constant a are labelled at their last node (the right-hand
-  // edge), lines of constant b at their first (the left-hand edge), so that
-  // no two labels share a node.
+           kCarpetShear * (nb > 1 ? static_cast<double>(j) / (nb - 1) : 0.0);
+  }
+};
+
+// The carpet's data: the line vertices of both families, their labels and
+// the nodes. Lines of constant a are labelled at their last node (the
+// right-hand edge), lines of constant b at their first (the left-hand edge),
+// so that no two labels share a node.
+struct CarpetMarks {
   Json lines = Json::array(), end_labels = Json::array(), start_labels = Json::array();
   Json nodes = Json::array();
-  // A line of one family is split where a node failed, so no line crosses a gap.
-  auto add_line = [&](const std::string& family, size_t fixed, bool along_b) {
-    const size_t n = along_b ? nb : na;
-    int segment = 0;
-    bool open = false;
-    std::optional<Json> first, last;
-    for (size_t k = 0; k < n; ++k) {
-      const size_t i = along_b ? fixed : k, j = along_b ? k : fixed;
-      if (!g.m[i][j]) {
-        if (open) ++segment;
-        open = false;
-        continue;
-      }
-      open = true;
-      const std::string id = family + std::to_string(fixed) + "-" + std::to_string(segment);
-      Json p = {{"x", abscissa(i, j)}, {"y", *g.m[i][j]}, {"line", id}, {"family", family}};
-      lines.push_back(p);
-      if (!first) first = p;
-      last = p;
+};
+
+// One line of a family (a fixed, along b; or b fixed, along a), split where
+// a node failed, so no line crosses a gap.
+void AddCarpetLine(const GridData& g, const CarpetAbscissa& abscissa, const std::string& family,
+                   size_t fixed, bool along_b, CarpetMarks& marks) {
+  const size_t n = along_b ? abscissa.nb : abscissa.na;
+  int segment = 0;
+  bool open = false;
+  std::optional<Json> first, last;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = along_b ? fixed : k, j = along_b ? k : fixed;
+    if (!g.m[i][j]) {
+      if (open) ++segment;
+      open = false;
+      continue;
     }
-    // Lines of constant a are labelled right of their last node; lines of
-    // constant b below their first, the first of them with its variable's
-    // name and the others with their value alone (they sit close together).
-    const std::optional<Json>& at = along_b ? last : first;
-    if (at) {
-      Json label = *at;
-      label["text"] = along_b || fixed == 0 ? LevelLabel(along_b ? g.a_label : g.b_label,
-                                                         along_b ? g.a[fixed] : g.b[fixed])
-                                            : Number(g.b[fixed]);
-      (along_b ? end_labels : start_labels).push_back(label);
-    }
-  };
-  for (size_t i = 0; i < na; ++i) add_line("a", i, true);
-  for (size_t j = 0; j < nb; ++j) add_line("b", j, false);
-  for (size_t i = 0; i < na; ++i) {
-    for (size_t j = 0; j < nb; ++j) {
+    open = true;
+    const std::string id = family + std::to_string(fixed) + "-" + std::to_string(segment);
+    Json p = {{"x", abscissa(i, j)}, {"y", *g.m[i][j]}, {"line", id}, {"family", family}};
+    marks.lines.push_back(p);
+    if (!first) first = p;
+    last = p;
+  }
+  // Lines of constant a are labelled right of their last node; lines of
+  // constant b below their first, the first of them with its variable's
+  // name and the others with their value alone (they sit close together).
+  const std::optional<Json>& at = along_b ? last : first;
+  if (at) {
+    Json label = *at;
+    label["text"] = along_b || fixed == 0 ? LevelLabel(along_b ? g.a_label : g.b_label,
+                                                       along_b ? g.a[fixed] : g.b[fixed])
+                                          : Number(g.b[fixed]);
+    (along_b ? marks.end_labels : marks.start_labels).push_back(label);
+  }
+}
+
+CarpetMarks MakeCarpetMarks(const GridData& g, const CarpetAbscissa& abscissa) {
+  CarpetMarks marks;
+  for (size_t i = 0; i < abscissa.na; ++i) AddCarpetLine(g, abscissa, "a", i, true, marks);
+  for (size_t j = 0; j < abscissa.nb; ++j) AddCarpetLine(g, abscissa, "b", j, false, marks);
+  for (size_t i = 0; i < abscissa.na; ++i) {
+    for (size_t j = 0; j < abscissa.nb; ++j) {
       if (!g.m[i][j]) continue;
-      nodes.push_back({{"x", abscissa(i, j)},
-                       {"y", *g.m[i][j]},
-                       {"a", g.a[i]},
-                       {"b", g.b[j]},
-                       {"value", CellLabel(*g.m[i][j])}});
+      marks.nodes.push_back({{"x", abscissa(i, j)},
+                             {"y", *g.m[i][j]},
+                             {"a", g.a[i]},
+                             {"b", g.b[j]},
+                             {"value", CellLabel(*g.m[i][j])}});
     }
   }
-  Json spec = Base(title);
-  spec["width"] = 640;
-  spec["height"] = 380;
-  const Json x = {
-      {"field", "x"},
-      {"type", "quantitative"},
-      {"title", "carpet abscissa, no scale: read values along the labelled lines"},
-      {"axis", {{"labels", false}, {"ticks", false}, {"grid", false}, {"domain", true}}},
-      // Room for the labels: the constant-b ones above-left of their top
-      // node, the constant-a ones right of their last.
-      {"scale", {{"domain", Json::array({-0.3, 1.0 + kShear + 0.55})}}}};
-  const Json y = {{"field", "y"},
-                  {"type", "quantitative"},
-                  {"title", g.metric_label},
-                  {"scale", {{"zero", false}, {"nice", true}}}};
+  return marks;
+}
+
+// The two families' lines, the nodes and the lines' labels.
+Json CarpetLineLayers(const GridData& g, const CarpetMarks& marks, const Json& x, const Json& y) {
   const Json family_colour = {
       {"field", "family"},
       {"type", "nominal"},
@@ -414,12 +430,12 @@ Json CarpetSpec(const std::string& title, const GridData& g, const CarpetConstra
        {{"domain", Json::array({"a", "b"})}, {"range", Json::array({kConstantA, kConstantB})}}}};
   Json layers = Json::array();
   layers.push_back(
-      {{"data", {{"values", lines}}},
+      {{"data", {{"values", marks.lines}}},
        {"mark", {{"type", "line"}, {"strokeWidth", 2}}},
        {"encoding",
         {{"x", x}, {"y", y}, {"detail", {{"field", "line"}}}, {"color", family_colour}}}});
   layers.push_back(
-      {{"data", {{"values", nodes}}},
+      {{"data", {{"values", marks.nodes}}},
        {"mark", {{"type", "point"}, {"filled", true}, {"size", 30}, {"color", "#222"}}},
        {"encoding",
         {{"x", x},
@@ -428,8 +444,8 @@ Json CarpetSpec(const std::string& title, const GridData& g, const CarpetConstra
                                   {{"field", "b"}, {"title", g.b_label}},
                                   {{"field", "value"}, {"title", g.metric_label}}})}}}});
   for (const auto& [labels, align, dx, dy] :
-       {std::tuple<const Json&, const char*, int, int>{end_labels, "left", 7, 0},
-        std::tuple<const Json&, const char*, int, int>{start_labels, "center", 0, 16}}) {
+       {std::tuple<const Json&, const char*, int, int>{marks.end_labels, "left", 7, 0},
+        std::tuple<const Json&, const char*, int, int>{marks.start_labels, "center", 0, 16}}) {
     layers.push_back(
         {{"data", {{"values", labels}}},
          {"mark",
@@ -442,58 +458,88 @@ Json CarpetSpec(const std::string& title, const GridData& g, const CarpetConstra
          {"encoding",
           {{"x", x}, {"y", y}, {"text", {{"field", "text"}}}, {"color", family_colour}}}});
   }
-  if (!constraints.texts.empty()) {
-    const auto [shade, contours] = CarpetFeasibility(g, constraints, abscissa);
-    // The shading goes under the lines, the contours over them.
-    Json shading = {{"data", {{"values", shade}}},
-                    {"mark", {{"type", "area"}, {"color", "#2ca02c"}, {"opacity", 0.22}}},
+  return layers;
+}
+
+// Each constraint's contour named at its highest point.
+Json ContourNames(const Json& contours) {
+  std::map<std::string, Json> tops;
+  for (const Json& c : contours) {
+    const std::string name = c["constraint"].get<std::string>();
+    const bool second = c["y2"].get<double>() > c["y"].get<double>();
+    Json top = {{"x", second ? c["x2"] : c["x"]},
+                {"y", second ? c["y2"] : c["y"]},
+                {"text", name + " (met where shaded)"}};
+    if (!tops.count(name) || top["y"].get<double>() > tops[name]["y"].get<double>())
+      tops[name] = top;
+  }
+  Json names = Json::array();
+  for (auto& [name, top] : tops) names.push_back(top);
+  return names;
+}
+
+// The constraints' layers added to `layers`: the feasible shading under the
+// lines, the contours and their names over them.
+void AddCarpetConstraintLayers(const GridData& g, const CarpetConstraints& constraints,
+                               const CarpetAbscissa& abscissa, const Json& x, Json& layers) {
+  const auto [shade, contours] = CarpetFeasibility(g, constraints, abscissa);
+  Json shading = {{"data", {{"values", shade}}},
+                  {"mark", {{"type", "area"}, {"color", "#2ca02c"}, {"opacity", 0.22}}},
+                  {"encoding",
+                   {{"x", x},
+                    {"y", {{"field", "lo"}, {"type", "quantitative"}, {"title", g.metric_label}}},
+                    {"y2", {{"field", "hi"}}},
+                    {"detail", {{"field", "cell"}}}}}};
+  if (!shade.empty()) layers.insert(layers.begin(), shading);
+  if (contours.empty()) return;
+  layers.push_back({{"data", {{"values", contours}}},
+                    {"mark",
+                     {{"type", "rule"},
+                      {"strokeDash", Json::array({6, 3})},
+                      {"strokeWidth", 2.5},
+                      {"color", "#111"}}},
                     {"encoding",
                      {{"x", x},
-                      {"y", {{"field", "lo"}, {"type", "quantitative"}, {"title", g.metric_label}}},
-                      {"y2", {{"field", "hi"}}},
-                      {"detail", {{"field", "cell"}}}}}};
-    if (!shade.empty()) layers.insert(layers.begin(), shading);
-    if (!contours.empty()) {
-      layers.push_back(
-          {{"data", {{"values", contours}}},
-           {"mark",
-            {{"type", "rule"},
-             {"strokeDash", Json::array({6, 3})},
-             {"strokeWidth", 2.5},
-             {"color", "#111"}}},
-           {"encoding",
-            {{"x", x},
-             {"y", {{"field", "y"}, {"type", "quantitative"}, {"title", g.metric_label}}},
-             {"x2", {{"field", "x2"}}},
-             {"y2", {{"field", "y2"}}},
-             {"tooltip", {{"field", "constraint"}}}}}});
-      // Each contour named at its highest point.
-      std::map<std::string, Json> tops;
-      for (const Json& c : contours) {
-        const std::string name = c["constraint"].get<std::string>();
-        const bool second = c["y2"].get<double>() > c["y"].get<double>();
-        Json top = {{"x", second ? c["x2"] : c["x"]},
-                    {"y", second ? c["y2"] : c["y"]},
-                    {"text", name + " (met where shaded)"}};
-        if (!tops.count(name) || top["y"].get<double>() > tops[name]["y"].get<double>())
-          tops[name] = top;
-      }
-      Json names = Json::array();
-      for (auto& [name, top] : tops) names.push_back(top);
-      layers.push_back({{"data", {{"values", names}}},
-                        {"mark",
-                         {{"type", "text"},
-                          {"align", "left"},
-                          {"dx", 6},
-                          {"dy", -4},
-                          {"fontSize", 11},
-                          {"color", "#111"}}},
-                        {"encoding",
-                         {{"x", x},
-                          {"y", {{"field", "y"}, {"type", "quantitative"}}},
-                          {"text", {{"field", "text"}}}}}});
-    }
-  }
+                      {"y", {{"field", "y"}, {"type", "quantitative"}, {"title", g.metric_label}}},
+                      {"x2", {{"field", "x2"}}},
+                      {"y2", {{"field", "y2"}}},
+                      {"tooltip", {{"field", "constraint"}}}}}});
+  layers.push_back({{"data", {{"values", ContourNames(contours)}}},
+                    {"mark",
+                     {{"type", "text"},
+                      {"align", "left"},
+                      {"dx", 6},
+                      {"dy", -4},
+                      {"fontSize", 11},
+                      {"color", "#111"}}},
+                    {"encoding",
+                     {{"x", x},
+                      {"y", {{"field", "y"}, {"type", "quantitative"}}},
+                      {"text", {{"field", "text"}}}}}});
+}
+
+}  // namespace
+
+Json CarpetSpec(const std::string& title, const GridData& g, const CarpetConstraints& constraints) {
+  const CarpetAbscissa abscissa{g.a.size(), g.b.size()};
+  const CarpetMarks marks = MakeCarpetMarks(g, abscissa);
+  Json spec = Base(title);
+  spec["width"] = 640;
+  spec["height"] = 380;
+  const Json x = {
+      {"field", "x"},
+      {"type", "quantitative"},
+      {"title", "carpet abscissa, no scale: read values along the labelled lines"},
+      {"axis", {{"labels", false}, {"ticks", false}, {"grid", false}, {"domain", true}}},
+      // Room for the labels: the constant-b ones above-left of their top
+      // node, the constant-a ones right of their last.
+      {"scale", {{"domain", Json::array({-0.3, 1.0 + kCarpetShear + 0.55})}}}};
+  const Json y = {{"field", "y"},
+                  {"type", "quantitative"},
+                  {"title", g.metric_label},
+                  {"scale", {{"zero", false}, {"nice", true}}}};
+  Json layers = CarpetLineLayers(g, marks, x, y);
+  if (!constraints.texts.empty()) AddCarpetConstraintLayers(g, constraints, abscissa, x, layers);
   spec["layer"] = layers;
   return spec;
 }
@@ -872,15 +918,18 @@ Json FacetFailureMapSpec(const std::string& title, const FacetLabels& labels,
   return spec;
 }
 
-Json ParallelCoordinatesSpec(const std::string& title, const std::vector<ParallelAxis>& axes,
-                             const std::vector<ParallelLine>& lines) {
-  // Folded here: one row per (design, axis), y in [0, 1] on the axis, a
-  // failed value on the band at -0.1.
-  constexpr double kFailedBand = -0.1;
+namespace {
+
+// A failed case's value sits on a band below the axes' [0, 1].
+constexpr double kFailedBand = -0.1;
+
+// The lines folded: one row per (design, axis), y in [0, 1] on the axis, a
+// failed value on the failed band; `groups` collects the colour groups met.
+Json FoldParallelLines(const std::vector<ParallelAxis>& axes,
+                       const std::vector<ParallelLine>& lines, std::set<std::string>* groups) {
   Json values = Json::array();
-  std::set<std::string> groups;
   for (const ParallelLine& line : lines) {
-    groups.insert(line.group);
+    groups->insert(line.group);
     for (size_t k = 0; k < axes.size() && k < line.values.size(); ++k) {
       const double v = line.values[k];
       const double span = axes[k].max - axes[k].min;
@@ -890,13 +939,12 @@ Json ParallelCoordinatesSpec(const std::string& title, const std::vector<Paralle
       values.push_back(row);
     }
   }
-  Json labels = Json::array(), ends = Json::array(), ticks = Json::array();
-  for (size_t k = 0; k < axes.size(); ++k) {
-    labels.push_back(axes[k].label);
-    ticks.push_back(k);
-    ends.push_back({{"k", k}, {"y", 1.0}, {"t", CellLabel(axes[k].max)}, {"dy", -7}});
-    ends.push_back({{"k", k}, {"y", 0.0}, {"t", CellLabel(axes[k].min)}, {"dy", 9}});
-  }
+  return values;
+}
+
+// The colour of each group (the known ones fixed, failure codes from the
+// categorical scheme), then "not selected" in light grey.
+Json ParallelColourScale(const std::set<std::string>& groups) {
   Json domain = Json::array(), range = Json::array();
   const std::map<std::string, std::string> known = {
       {"feasible", "#2ca02c"}, {"infeasible", "#6b8fb5"}, {"converged", "#1f4e9c"}};
@@ -909,73 +957,110 @@ Json ParallelCoordinatesSpec(const std::string& title, const std::vector<Paralle
   }
   domain.push_back("not selected");
   range.push_back("#e3e3e3");
-  // The brush's extent on the axis index (k) and the height (y); a row is
-  // covered when its axis lies inside the extent, and a design is selected
-  // when every covered row of it lies inside the brush.
-  const std::string brushed = "isValid(brush) && isValid(brush.k) && isValid(brush.y)";
-  const std::string covered =
-      brushed +
-      " && datum.k >= min(brush.k[0], brush.k[1]) && datum.k <= max(brush.k[0], brush.k[1])";
-  const std::string inside =
-      "datum.y >= min(brush.y[0], brush.y[1]) && datum.y <= max(brush.y[0], brush.y[1])";
-  const Json x = {{"field", "k"},
-                  {"type", "quantitative"},
-                  {"title", nullptr},
-                  {"scale",
-                   {{"domain", Json::array({-0.15, static_cast<double>(axes.size()) - 0.85})},
-                    {"nice", false},
-                    {"zero", false}}},
-                  {"axis",
-                   {{"values", ticks},
-                    {"labelExpr", "(" + labels.dump() + ")[datum.value]"},
-                    {"labelAngle", 0},
-                    {"labelLimit", 120},
-                    {"grid", true},
-                    {"gridColor", "#555"},
-                    {"orient", "top"},
-                    {"domain", false},
-                    {"labelFontSize", 10},
-                    {"labelBaseline", "bottom"}}}};
-  const Json y = {{"field", "y"},
-                  {"type", "quantitative"},
-                  {"axis", nullptr},
-                  {"scale", {{"domain", Json::array({-0.16, 1.05})}, {"nice", false}}}};
-  Json layers = Json::array();
-  layers.push_back(
-      {{"transform",
-        Json::array(
-            {{{"calculate", "(" + covered + ") ? 1 : 0"}, {"as", "covered"}},
-             {{"calculate", "datum.covered && !(" + inside + ") ? 1 : 0"}, {"as", "outside"}},
-             {{"joinaggregate",
-               Json::array({{{"op", "sum"}, {"field", "covered"}, {"as", "n_covered"}},
-                            {{"op", "sum"}, {"field", "outside"}, {"as", "n_outside"}}})},
-              {"groupby", Json::array({"c"})}},
-             {{"calculate", "!(" + brushed +
-                                ") || (datum.n_covered > 0 && datum.n_outside == 0)"
-                                " ? datum.s : 'not selected'"},
-              {"as", "shown"}},
-             {{"calculate", "datum.shown == 'not selected' ? 0 : 1"}, {"as", "front"}}})},
-       {"mark", {{"type", "line"}, {"strokeWidth", 1}, {"opacity", 0.55}}},
-       {"encoding",
-        {{"x", x},
-         {"y", y},
-         {"detail", {{"field", "c"}}},
-         {"order", {{"field", "k"}}},
-         {"color",
-          {{"field", "shown"},
-           {"type", "nominal"},
-           {"title", "design"},
-           {"scale", {{"domain", domain}, {"range", range}}}}},
-         {"tooltip", Json::array({{{"field", "c"}, {"title", "case"}},
-                                  {{"field", "s"}, {"title", "design"}}})}}}});
-  layers.push_back(
-      {{"params", Json::array({{{"name", "brush"},
-                                {"select",
-                                 {{"type", "interval"},
-                                  {"encodings", Json::array({"x", "y"})},
-                                  {"clear", "dblclick"}}}}})},
-       {"mark", {{"type", "tick"}, {"orient", "horizontal"}, {"size", 8}, {"opacity", 0.0}}},
-       {"encoding", {{"x", x}, {"y", y}}}});
+  return {{"domain", domain}, {"range", range}};
+}
+
+// The axis index (k) as x, each axis labelled at the top and gridded.
+Json ParallelX(const std::vector<ParallelAxis>& axes) {
+  Json labels = Json::array(), ticks = Json::array();
+  for (size_t k = 0; k < axes.size(); ++k) {
+    labels.push_back(axes[k].label);
+    ticks.push_back(k);
+  }
+  return {{"field", "k"},
+          {"type", "quantitative"},
+          {"title", nullptr},
+          {"scale",
+           {{"domain", Json::array({-0.15, static_cast<double>(axes.size()) - 0.85})},
+            {"nice", false},
+            {"zero", false}}},
+          {"axis",
+           {{"values", ticks},
+            {"labelExpr", "(" + labels.dump() + ")[datum.value]"},
+            {"labelAngle", 0},
+            {"labelLimit", 120},
+            {"grid", true},
+            {"gridColor", "#555"},
+            {"orient", "top"},
+            {"domain", false},
+            {"labelFontSize", 10},
+            {"labelBaseline", "bottom"}}}};
+}
+
+// The brush of axis k, a selection parameter of its own.
+std::string AxisBrush(size_t k) { return "brush" + std::to_string(k); }
+
+// True for a folded row on axis k that lies outside axis k's active brush
+// (its interval on y; a brush's extent along x only shows where it was drawn).
+std::string OutsideAxisBrush(size_t k) {
+  const std::string b = AxisBrush(k);
+  return "(datum.k == " + std::to_string(k) + " && isValid(" + b + ") && isValid(" + b +
+         ".y) && !(datum.y >= min(" + b + ".y[0], " + b + ".y[1]) && datum.y <= max(" + b +
+         ".y[0], " + b + ".y[1])))";
+}
+
+// The design lines, each coloured by its group or grey when a brush leaves
+// it out: a design is selected when each of its rows lies inside its axis's
+// brush, wherever that axis has one (no brush: every design).
+Json ParallelLinesLayer(size_t axes, const Json& x, const Json& y, const Json& colours) {
+  std::string outside;
+  for (size_t k = 0; k < axes; ++k) outside += (k == 0 ? "" : " || ") + OutsideAxisBrush(k);
+  if (outside.empty()) outside = "false";
+  return {{"transform",
+           Json::array(
+               {{{"calculate", "(" + outside + ") ? 1 : 0"}, {"as", "outside"}},
+                {{"joinaggregate",
+                  Json::array({{{"op", "sum"}, {"field", "outside"}, {"as", "n_outside"}}})},
+                 {"groupby", Json::array({"c"})}},
+                {{"calculate", "datum.n_outside == 0 ? datum.s : 'not selected'"}, {"as", "shown"}},
+                {{"calculate", "datum.shown == 'not selected' ? 0 : 1"}, {"as", "front"}}})},
+          {"mark", {{"type", "line"}, {"strokeWidth", 1}, {"opacity", 0.55}}},
+          {"encoding",
+           {{"x", x},
+            {"y", y},
+            {"detail", {{"field", "c"}}},
+            {"order", {{"field", "k"}}},
+            {"color",
+             {{"field", "shown"},
+              {"type", "nominal"},
+              {"title", "design"},
+              {"scale", {{"domain", colours["domain"]}, {"range", colours["range"]}}}}},
+            {"tooltip", Json::array({{{"field", "c"}, {"title", "case"}},
+                                     {{"field", "s"}, {"title", "design"}}})}}}};
+}
+
+// One interval brush per axis. A drag that starts within 0.4 of an axis's
+// spacing from axis k (the x scale's own units, so the page's pixel layout
+// does not matter) draws or redraws axis k's brush; a brush is moved by
+// dragging it, and a double click clears them all.
+Json ParallelBrushLayer(size_t axes, const Json& x, const Json& y) {
+  Json params = Json::array();
+  for (size_t k = 0; k < axes; ++k) {
+    const std::string near = "abs(invert('x', x()) - " + std::to_string(k) + ") < 0.4";
+    params.push_back(
+        {{"name", AxisBrush(k)},
+         {"select",
+          {{"type", "interval"},
+           {"encodings", Json::array({"x", "y"})},
+           {"on", "[pointerdown[" + near + "], window:pointerup] > window:pointermove!"},
+           {"zoom", false},
+           {"clear", "dblclick"},
+           {"mark", {{"fill", "#333"}, {"fillOpacity", 0.12}, {"stroke", "#333"}}}}}});
+  }
+  return {{"params", params},
+          {"mark", {{"type", "tick"}, {"orient", "horizontal"}, {"size", 8}, {"opacity", 0.0}}},
+          {"encoding", {{"x", x}, {"y", y}}}};
+}
+
+// Each axis's printed max at its top and min at its foot, and the failed
+// band's name left of the first axis.
+void AddParallelEndLayers(const std::vector<ParallelAxis>& axes, const Json& x, const Json& y,
+                          Json& layers) {
+  Json ends = Json::array();
+  for (size_t k = 0; k < axes.size(); ++k) {
+    ends.push_back({{"k", k}, {"y", 1.0}, {"t", CellLabel(axes[k].max)}, {"dy", -7}});
+    ends.push_back({{"k", k}, {"y", 0.0}, {"t", CellLabel(axes[k].min)}, {"dy", 9}});
+  }
   layers.push_back(
       {{"data", {{"values", ends}}},
        {"mark", {{"type", "text"}, {"fontSize", 9}, {"color", "#333"}}},
@@ -993,6 +1078,23 @@ Json ParallelCoordinatesSpec(const std::string& title, const std::vector<Paralle
                       {"color", "#d62728"},
                       {"text", "failed"}}},
                     {"encoding", {{"x", x}, {"y", y}}}});
+}
+
+}  // namespace
+
+Json ParallelCoordinatesSpec(const std::string& title, const std::vector<ParallelAxis>& axes,
+                             const std::vector<ParallelLine>& lines) {
+  std::set<std::string> groups;
+  Json values = FoldParallelLines(axes, lines, &groups);
+  const Json x = ParallelX(axes);
+  const Json y = {{"field", "y"},
+                  {"type", "quantitative"},
+                  {"axis", nullptr},
+                  {"scale", {{"domain", Json::array({-0.16, 1.05})}, {"nice", false}}}};
+  Json layers = Json::array();
+  layers.push_back(ParallelLinesLayer(axes.size(), x, y, ParallelColourScale(groups)));
+  layers.push_back(ParallelBrushLayer(axes.size(), x, y));
+  AddParallelEndLayers(axes, x, y, layers);
   Json spec = Base(title);
   spec["width"] = std::max<int>(520, 110 * static_cast<int>(axes.size()));
   spec["height"] = 300;
@@ -1004,8 +1106,11 @@ Json ParallelCoordinatesSpec(const std::string& title, const std::vector<Paralle
 Json ParetoSpec(const std::string& title, const std::string& x_label, const std::string& y_label,
                 const std::vector<ParetoPoint>& points, const std::vector<ParetoPoint>& front) {
   Json all = Json::array(), best = Json::array();
-  for (const ParetoPoint& p : points)
+  std::set<std::string> groups;
+  for (const ParetoPoint& p : points) {
     all.push_back({{"x", p.x}, {"y", p.y}, {"case", p.case_index}, {"group", p.group}});
+    groups.insert(p.group);
+  }
   for (size_t k = 0; k < front.size(); ++k)
     best.push_back(
         {{"x", front[k].x}, {"y", front[k].y}, {"case", front[k].case_index}, {"rank", k}});
@@ -1028,7 +1133,7 @@ Json ParetoSpec(const std::string& title, const std::string& x_label, const std:
         {"encoding",
          {{"x", x},
           {"y", y},
-          {"color", FeasibilityColour()},
+          {"color", FeasibilityColour("design", groups)},
           {"tooltip", Json::array({{{"field", "case"}},
                                    {{"field", "x"}, {"title", x_label}},
                                    {{"field", "y"}, {"title", y_label}}})}}}},

@@ -128,9 +128,10 @@ Json FacetFailureMapSpec(const std::string& title, const FacetLabels& labels,
 
 /// Parallel coordinates: one line per design through every axis, axes scaled
 /// to [0, 1] each between its printed min and max; a failed case's metrics
-/// sit on a "failed" band below the axes. An interval brush (drag a
-/// rectangle over one axis or several) selects the designs whose values lie
-/// inside it on every axis it covers; the others turn grey.
+/// sit on a "failed" band below the axes. Each axis has its own interval
+/// brush (a drag that starts near the axis); a design stays coloured when
+/// its value lies inside the brush of every axis that has one, and the
+/// others turn grey.
 struct ParallelAxis {
   std::string label;
   double min = 0.0, max = 0.0;

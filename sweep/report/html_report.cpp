@@ -10,6 +10,7 @@
 #include "engine/input/diagnostics.h"
 #include "engine/input/json_case.h"
 #include "sweep/analysis/grid_effects.h"
+#include "sweep/analysis/printed_table.h"
 #include "sweep/analysis/results_reader.h"
 #include "sweep/analysis/sampled_sensitivity.h"
 #include "sweep/analysis/sensitivity.h"
@@ -167,6 +168,16 @@ class PageBuilder {
     return !t_->Converged(row) ? "failed" : Feasible(row) ? "feasible" : "infeasible";
   }
 
+  // AddStudy's steps: the metrics to plot, the table read (with a grid's
+  // effects summed in the same pass), the plotted rows and levels, and the
+  // figures of the study's design.
+  void ChooseMetrics(const StudyInfo& info);
+  std::optional<StudyTable> ReadTable(const std::string& name,
+                                      std::optional<GridEffectsAccumulator>* effects,
+                                      std::string* error) const;
+  void IndexRows();
+  bool AddDesignFigures(const std::string& name, std::optional<GridEffectsAccumulator>& effects,
+                        std::string* error);
   void AddOverview();
   void AddFailureMap();
   void AddConvergence();
@@ -184,6 +195,10 @@ class PageBuilder {
   void AddPareto();
   void AddOneAtATime(const StoredStudy& study);
   void AddSampled(const std::string& name);
+  // The correlation measures of an LHS or Sobol-sequence study over every
+  // case of the table, equal to ComputeSampledSensitivities' without
+  // holding the study's cases.
+  SampledSensitivityTable SampledCorrelations() const;
   void AddSampledMeasures(const SampledSensitivityTable& table);
   bool AddHistory(std::string* error);
 
@@ -206,8 +221,40 @@ bool PageBuilder::AddStudy(const std::string& name, std::string* error) {
     *error = "no study '" + name + "' in the database";
     return false;
   }
+  ChooseMetrics(*info);
+  std::optional<GridEffectsAccumulator> effects;
+  std::optional<StudyTable> table = ReadTable(name, &effects, error);
+  if (!table) return false;
+  t_ = &*table;
+  prefix_ = IdOf(name);
+  units_ = VariableUnits(Json::parse(table->definition, nullptr, false));
+  IndexRows();
+  html_ << "<section class=\"study\" id=\"study-" << prefix_ << "\">\n<h2>Study " << Escape(name)
+        << "</h2>\n";
+  AddOverview();
+  const size_t missing = table->size() - rows_.size();
+  if (missing > 0) {
+    // A case with no stored value of a variable (NULL: a row edited by hand
+    // or written by another tool) has no place on that axis.
+    Note(std::to_string(missing) + (missing == 1 ? " case has" : " cases have") +
+         " no stored value of a variable (NULL) and " + (missing == 1 ? "is" : "are") +
+         " left out of the plots below.");
+  }
+  AddFailureMap();
+  AddConvergence();
+  if (!AddDesignFigures(name, effects, error)) return false;
+  AddParallelCoordinates();
+  AddPareto();
+  if (table->design_type == "optimize") AddOptimizeSection(store_, name, prefix_, html_, figures_);
+  if (!AddHistory(error)) return false;
+  html_ << "</section>\n";
+  t_ = nullptr;
+  return true;
+}
+
+void PageBuilder::ChooseMetrics(const StudyInfo& info) {
   std::vector<std::string> stored;
-  for (const auto& [metric, column] : info->metric_columns) stored.push_back(metric);
+  for (const auto& [metric, column] : info.metric_columns) stored.push_back(metric);
   auto is_stored = [&](const std::string& m) {
     return std::find(stored.begin(), stored.end(), m) != stored.end();
   };
@@ -223,6 +270,11 @@ bool PageBuilder::AddStudy(const std::string& name, std::string* error) {
         metrics_.push_back(stored[k]);
     }
   }
+}
+
+std::optional<StudyTable> PageBuilder::ReadTable(const std::string& name,
+                                                 std::optional<GridEffectsAccumulator>* effects,
+                                                 std::string* error) const {
   std::vector<std::string> columns = metrics_;
   for (const MetricConstraint& c : options_.constraints) columns.push_back(c.metric);
   if (options_.pareto) {
@@ -232,70 +284,53 @@ bool PageBuilder::AddStudy(const std::string& name, std::string* error) {
   columns.push_back("trajectories_flown");
   // The grid's main effects and interactions are summed in the same pass
   // that fills the table (sweep/analysis/grid_effects.h).
-  std::optional<GridEffectsAccumulator> effects;
-  std::optional<StudyTable> table = ReadStudyTable(
+  return ReadStudyTable(
       store_, name, columns, error,
       [&](const StudyHeader& header) {
         if (header.design_type == "grid" && header.variables.size() > 2 &&
             header.levels.size() == header.variables.size() && !metrics_.empty()) {
-          effects.emplace(header, metrics_);
-          if (!effects->valid()) effects.reset();
+          effects->emplace(header, metrics_);
+          if (!(*effects)->valid()) effects->reset();
         }
       },
       [&](const StoredCase& c) {
-        if (effects) effects->Add(c);
+        if (*effects) (*effects)->Add(c);
       });
-  if (!table) return false;
-  t_ = &*table;
-  prefix_ = IdOf(name);
-  units_ = VariableUnits(Json::parse(table->definition, nullptr, false));
+}
+
+void PageBuilder::IndexRows() {
   rows_.clear();
-  for (size_t r = 0; r < table->size(); ++r) {
-    if (table->Complete(r)) rows_.push_back(r);
+  for (size_t r = 0; r < t_->size(); ++r) {
+    if (t_->Complete(r)) rows_.push_back(r);
   }
   levels_.clear();
   level_of_.clear();
-  if (IsGrid()) {
-    for (size_t v = 0; v < table->variables.size(); ++v) {
-      levels_.push_back(table->levels.at(table->variables[v]));
-      std::vector<int> of(table->size(), -1);
-      for (size_t r : rows_) of[r] = LevelIndex(levels_[v], table->Variable(r, v));
-      level_of_.push_back(std::move(of));
-    }
+  if (!IsGrid()) return;
+  for (size_t v = 0; v < t_->variables.size(); ++v) {
+    levels_.push_back(t_->levels.at(t_->variables[v]));
+    std::vector<int> of(t_->size(), -1);
+    for (size_t r : rows_) of[r] = LevelIndex(levels_[v], t_->Variable(r, v));
+    level_of_.push_back(std::move(of));
   }
-  html_ << "<section class=\"study\" id=\"study-" << prefix_ << "\">\n<h2>Study " << Escape(name)
-        << "</h2>\n";
-  AddOverview();
-  const size_t missing = table->size() - rows_.size();
-  if (missing > 0) {
-    // A case with no stored value of a variable (NULL: a row edited by hand
-    // or written by another tool) has no place on that axis.
-    Note(std::to_string(missing) + (missing == 1 ? " case has" : " cases have") +
-         " no stored value of a variable (NULL) and " + (missing == 1 ? "is" : "are") +
-         " left out of the plots below.");
-  }
-  AddFailureMap();
-  AddConvergence();
-  const std::string& design = table->design_type;
+}
+
+bool PageBuilder::AddDesignFigures(const std::string& name,
+                                   std::optional<GridEffectsAccumulator>& effects,
+                                   std::string* error) {
+  const std::string& design = t_->design_type;
   if (design == "one_at_a_time") {
     const std::optional<StoredStudy> study = LoadStudy(store_, name, error);
     if (!study) return false;
     AddOneAtATime(*study);
   } else if (IsSampledDesign(design)) {
     AddSampled(name);
-  } else if (IsGrid() && table->variables.size() == 2) {
+  } else if (IsGrid() && t_->variables.size() == 2) {
     AddGrid();
-  } else if (IsGrid() && table->variables.size() > 2 && effects) {
+  } else if (IsGrid() && t_->variables.size() > 2 && effects) {
     AddWholeGrid(effects->Finish());
   } else {
     AddLinePlots();
   }
-  AddParallelCoordinates();
-  AddPareto();
-  if (design == "optimize") AddOptimizeSection(store_, name, prefix_, html_, figures_);
-  if (!AddHistory(error)) return false;
-  html_ << "</section>\n";
-  t_ = nullptr;
   return true;
 }
 
@@ -909,8 +944,14 @@ void PageBuilder::AddSampled(const std::string& name) {
   if (stride > 1)
     Note("Every " + Ordinal(stride) + " converged sample is plotted (" +
          std::to_string(rows.size()) + " of " + std::to_string(used.size()) + ").");
-  // The measures read the study again with the shown metrics only (ranks
-  // and regressions need every sample at once).
+  // A Latin hypercube's or Sobol sequence's measures come from the table
+  // read above. A saltelli study's indices need its A/B/A_B^i groups, which
+  // only the stored roles give: it reads the study again with the shown
+  // metrics only (ranks and regressions need every sample at once).
+  if (t_->design_type != "saltelli") {
+    AddSampledMeasures(SampledCorrelations());
+    return;
+  }
   std::string error;
   StudySelection selection;
   selection.metrics = metrics_;
@@ -922,6 +963,43 @@ void PageBuilder::AddSampled(const std::string& name) {
     return;
   }
   AddSampledMeasures(*table);
+}
+
+SampledSensitivityTable PageBuilder::SampledCorrelations() const {
+  SampledSensitivityTable table;
+  table.study = t_->name;
+  table.design = t_->design_type;
+  table.variables = t_->variables;
+  table.metrics = metrics_;
+  const auto d = static_cast<Eigen::Index>(t_->variables.size());
+  for (const std::string& metric : metrics_) {
+    // Every case with the metric (converged, finite), as ComputeSampledSensitivities counts them.
+    std::vector<size_t> used;
+    for (size_t r = 0; r < t_->size(); ++r) {
+      if (std::isfinite(Value(r, metric))) used.push_back(r);
+    }
+    Eigen::MatrixXd x(static_cast<Eigen::Index>(used.size()), d);
+    Eigen::VectorXd y(x.rows());
+    for (Eigen::Index r = 0; r < x.rows(); ++r) {
+      for (Eigen::Index i = 0; i < d; ++i) x(r, i) = t_->Variable(used[r], static_cast<size_t>(i));
+      y[r] = Value(used[r], metric);
+    }
+    const CorrelationMeasures c = ComputeCorrelations(x, y);
+    table.samples.push_back(static_cast<int>(used.size()));
+    table.groups.push_back(0);
+    for (Eigen::Index i = 0; i < d; ++i) {
+      SampledSensitivity s;
+      s.metric = metric;
+      s.variable = t_->variables[static_cast<size_t>(i)];
+      s.pearson = FiniteMeasure(c.pearson[i]);
+      s.spearman = FiniteMeasure(c.spearman[i]);
+      s.src = FiniteMeasure(c.src[i]);
+      s.prcc = FiniteMeasure(c.prcc[i]);
+      s.r2 = FiniteMeasure(c.r2);
+      table.rows.push_back(std::move(s));
+    }
+  }
+  return table;
 }
 
 void PageBuilder::AddSampledMeasures(const SampledSensitivityTable& table) {

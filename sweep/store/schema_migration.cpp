@@ -34,56 +34,76 @@ model::CaseInput ReadOne(const std::string& text, const std::string& where) {
   return std::move(read.cases.front());
 }
 
-// One schema-1 study into its schema-2 table.
-void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& canonical_taken) {
+// A schema-1 study's row, as the conversion reads it.
+struct SchemaOneStudy {
   std::string name, definition, digest, mode, variables_text, created, updated, status;
-  {
-    Statement s(db, "SELECT name, definition, definition_hash, mode, variables, created, updated,"
-                    " status FROM schema1_studies WHERE study_id = ?1");
-    s.Bind(1, old_id);
-    s.Step();
-    name = s.Text(0);
-    definition = s.Text(1);
-    digest = s.Text(2);
-    mode = s.Text(3);
-    variables_text = s.Text(4);
-    created = s.Text(5);
-    updated = s.Text(6);
-    status = s.Text(7);
-  }
   std::vector<std::string> variables;
-  for (const json& v : json::parse(variables_text, nullptr, false)) {
-    if (v.is_string()) variables.push_back(v.get<std::string>());
+};
+
+SchemaOneStudy ReadSchemaOneStudy(Connection& db, std::int64_t old_id) {
+  SchemaOneStudy study;
+  Statement s(db,
+              "SELECT name, definition, definition_hash, mode, variables, created, updated,"
+              " status FROM schema1_studies WHERE study_id = ?1");
+  s.Bind(1, old_id);
+  s.Step();
+  study.name = s.Text(0);
+  study.definition = s.Text(1);
+  study.digest = s.Text(2);
+  study.mode = s.Text(3);
+  study.variables_text = s.Text(4);
+  study.created = s.Text(5);
+  study.updated = s.Text(6);
+  study.status = s.Text(7);
+  for (const json& v : json::parse(study.variables_text, nullptr, false)) {
+    if (v.is_string()) study.variables.push_back(v.get<std::string>());
   }
+  return study;
+}
+
+// The study's canonical name, numbered past the names other studies took.
+std::string UniqueCanonicalName(const std::string& name, std::set<std::string>& canonical_taken) {
   std::string canonical = CanonicalStudyName(name);
   for (int n = 2; canonical_taken.count(canonical); ++n)
     canonical = CanonicalStudyName(name) + "_" + std::to_string(n);
   canonical_taken.insert(canonical);
-  const std::string table = "study_" + canonical;
-  const std::string where = db.path().string() + ": schema-1 study '" + name + "'";
+  return canonical;
+}
 
-  // The base: the one-at-a-time base case, else the first case.
+// The base's JSON: the one-at-a-time base case, else the first case.
+std::string SchemaOneBaseText(Connection& db, std::int64_t old_id) {
   std::string base_text;
-  {
-    Statement s(db, "SELECT inputs FROM cases WHERE study_id = ?1"
-                    " ORDER BY role = 'base' DESC, case_index LIMIT 1");
-    s.Bind(1, old_id);
-    if (s.Step()) base_text = s.Text(0);
-  }
+  Statement s(db,
+              "SELECT inputs FROM cases WHERE study_id = ?1"
+              " ORDER BY role = 'base' DESC, case_index LIMIT 1");
+  s.Bind(1, old_id);
+  if (s.Step()) base_text = s.Text(0);
   if (base_text.empty()) base_text = input::CaseToJson(model::CaseInput{}).dump();
-  const model::CaseInput base = ReadOne(base_text, where + " base");
+  return base_text;
+}
 
-  Statement insert_study(db, "INSERT INTO studies (name, canonical_name, table_name, definition,"
-                             " definition_hash, mode, variables, base_input, base_identity,"
-                             " engine_version, created, updated, status)"
-                             " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, '', '0.1.0', ?9, ?10, ?11)");
-  insert_study.Bind(1, name).Bind(2, canonical).Bind(3, table).Bind(4, definition).Bind(5, digest);
-  insert_study.Bind(6, mode).Bind(7, variables_text).Bind(8, base_text).Bind(9, created);
-  insert_study.Bind(10, updated).Bind(11, status == "running" ? "interrupted" : status);
+// The study's row in `studies`; returns its study_id.
+std::int64_t InsertConvertedStudy(Connection& db, const SchemaOneStudy& study,
+                                  const std::string& canonical, const std::string& table,
+                                  const std::string& base_text) {
+  Statement insert_study(db,
+                         "INSERT INTO studies (name, canonical_name, table_name, definition,"
+                         " definition_hash, mode, variables, base_input, base_identity,"
+                         " engine_version, created, updated, status)"
+                         " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, '', '0.1.0', ?9, ?10, ?11)");
+  insert_study.Bind(1, study.name).Bind(2, canonical).Bind(3, table).Bind(4, study.definition);
+  insert_study.Bind(5, study.digest).Bind(6, study.mode).Bind(7, study.variables_text);
+  insert_study.Bind(8, base_text).Bind(9, study.created).Bind(10, study.updated);
+  insert_study.Bind(11, study.status == "running" ? "interrupted" : study.status);
   insert_study.Run();
-  const std::int64_t study_id = db.LastInsertRowId();
-  CreateStudyTable(db, table, variables);
+  return db.LastInsertRowId();
+}
 
+// Every case of the study into its table, its inputs as a delta from `base`
+// and its variables' values out of the case's stored JSON.
+void CopySchemaOneCases(Connection& db, std::int64_t old_id, const std::string& table,
+                        const std::vector<std::string>& variables, const model::CaseInput& base,
+                        const std::string& where) {
   std::string sql = "INSERT INTO " + QuotedIdentifier(table) +
                     " (case_index, identity, role, role_variable, status, failure_code,"
                     " failure_message, iterations, rhs_evaluations, integration_steps, wall_s,"
@@ -94,9 +114,10 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
     values += ", ?" + std::to_string(13 + k);
   }
   Statement insert(db, sql + ") VALUES (" + values + ")");
-  Statement cases(db, "SELECT case_index, identity, role, role_variable, status, failure_code,"
-                      " failure_message, iterations, rhs_evaluations, integration_steps, wall_s,"
-                      " inputs, variables FROM cases WHERE study_id = ?1 ORDER BY case_index");
+  Statement cases(db,
+                  "SELECT case_index, identity, role, role_variable, status, failure_code,"
+                  " failure_message, iterations, rhs_evaluations, integration_steps, wall_s,"
+                  " inputs, variables FROM cases WHERE study_id = ?1 ORDER BY case_index");
   cases.Bind(1, old_id);
   while (cases.Step()) {
     insert.Bind(1, cases.Int(0)).Bind(2, cases.Text(1));
@@ -128,12 +149,18 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
     }
     insert.Run();
   }
+}
 
+// Each metric of the study as a column of its table, recorded in
+// metric_columns in the order schema 1 first stored them, and filled.
+void CopySchemaOneMetrics(Connection& db, std::int64_t old_id, std::int64_t study_id,
+                          const std::string& table, const std::vector<std::string>& variables) {
   std::set<std::string> taken;
   for (const std::string& c : StudyTableFixedColumns()) taken.insert(c);
   for (const std::string& v : variables) taken.insert(LowerAscii(v));
-  Statement metrics(db, "SELECT name FROM metrics WHERE study_id = ?1 GROUP BY name"
-                        " ORDER BY MIN(ordinal), name");
+  Statement metrics(db,
+                    "SELECT name FROM metrics WHERE study_id = ?1 GROUP BY name"
+                    " ORDER BY MIN(ordinal), name");
   metrics.Bind(1, old_id);
   std::int64_t position = 0;
   while (metrics.Step()) {
@@ -142,8 +169,9 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
     taken.insert(LowerAscii(column));
     db.Exec("ALTER TABLE " + QuotedIdentifier(table) + " ADD COLUMN " + QuotedIdentifier(column) +
             " REAL");
-    Statement record(db, "INSERT INTO metric_columns (study_id, position, metric, column_name)"
-                         " VALUES (?1, ?2, ?3, ?4)");
+    Statement record(db,
+                     "INSERT INTO metric_columns (study_id, position, metric, column_name)"
+                     " VALUES (?1, ?2, ?3, ?4)");
     record.Bind(1, study_id).Bind(2, position++).Bind(3, metric).Bind(4, column).Run();
     Statement fill(db, "UPDATE " + QuotedIdentifier(table) + " SET " + QuotedIdentifier(column) +
                            " = (SELECT m.value FROM metrics m WHERE m.study_id = ?1"
@@ -151,6 +179,20 @@ void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& ca
                            QuotedIdentifier(table) + ".identity AND m.name = ?2)");
     fill.Bind(1, old_id).Bind(2, metric).Run();
   }
+}
+
+// One schema-1 study into its schema-2 table.
+void ConvertStudy(Connection& db, std::int64_t old_id, std::set<std::string>& canonical_taken) {
+  const SchemaOneStudy study = ReadSchemaOneStudy(db, old_id);
+  const std::string canonical = UniqueCanonicalName(study.name, canonical_taken);
+  const std::string table = "study_" + canonical;
+  const std::string where = db.path().string() + ": schema-1 study '" + study.name + "'";
+  const std::string base_text = SchemaOneBaseText(db, old_id);
+  const model::CaseInput base = ReadOne(base_text, where + " base");
+  const std::int64_t study_id = InsertConvertedStudy(db, study, canonical, table, base_text);
+  CreateStudyTable(db, table, study.variables);
+  CopySchemaOneCases(db, old_id, table, study.variables, base, where);
+  CopySchemaOneMetrics(db, old_id, study_id, table, study.variables);
 }
 
 }  // namespace
@@ -167,10 +209,12 @@ std::string CanonicalStudyName(const std::string& study_name) {
 }
 
 const std::vector<std::string>& StudyTableFixedColumns() {
+  // The last two the optimizer adds to its studies' tables (optimizer_store.h).
   static const std::vector<std::string> columns = {
-      "case_index",      "identity",        "role",       "role_variable",   "status",
-      "failure_code",    "failure_message", "notes",      "iterations",      "rhs_evaluations",
-      "integration_steps", "wall_s",        "inputs",     "claim"};
+      "case_index",         "identity",        "role",   "role_variable", "status",
+      "failure_code",       "failure_message", "notes",  "iterations",    "rhs_evaluations",
+      "integration_steps",  "wall_s",          "inputs", "claim",         "optimizer_start",
+      "optimizer_iteration"};
   return columns;
 }
 

@@ -5,8 +5,10 @@
 // holding marks. In every histogram (an id with "-hist-") each bar must stand
 // on the x axis with a positive height; in every parallel-coordinates figure
 // (an id ending "-parallel") dragging a brush over the first axis must turn
-// some designs, not all, to "not selected". Writes a screenshot of every
-// figure into SHOTS_DIR (the parallel coordinates also brushed).
+// some designs, not all, to "not selected", and a second brush on another
+// axis must narrow the selection further (each axis has its own brush).
+// Writes a screenshot of every figure into SHOTS_DIR (the parallel
+// coordinates also brushed once and twice).
 //
 //   node check_report.mjs REPORT.html SHOTS_DIR FIGURE_ID...
 //
@@ -49,43 +51,91 @@ async function greyLines(page, id) {
   }, id);
 }
 
+// The page position of each design line's vertex on axis `axis` (the
+// axis-th point of its path, which Vega draws in axis order), with whether
+// the line is grey ("not selected").
+async function vertices(page, id, axis) {
+  return page.evaluate((figure, k) => {
+    const out = [];
+    for (const p of document.getElementById(figure)
+        .querySelectorAll('g.mark-line.role-mark path')) {
+      const numbers = (p.getAttribute('d') || '').match(/-?[\d.]+(e-?\d+)?/g) || [];
+      if (numbers.length < 2 * (k + 1)) continue;
+      const svg = p.ownerSVGElement;
+      const point = svg.createSVGPoint();
+      point.x = Number(numbers[2 * k]);
+      point.y = Number(numbers[2 * k + 1]);
+      const page = point.matrixTransform(p.getScreenCTM());
+      out.push({x: page.x, y: page.y,
+                grey: (p.getAttribute('stroke') || '').toLowerCase() === '#e3e3e3'});
+    }
+    return out;
+  }, id, axis);
+}
+
+async function drag(page, x, top, bottom) {
+  await page.mouse.move(x - 12, top);
+  await page.mouse.down();
+  await page.mouse.move(x + 12, bottom, {steps: 8});
+  await page.mouse.up();
+  await new Promise((resolve) => setTimeout(resolve, 300));
+}
+
 // Drags a brush over the middle of the first axis and checks that it
 // changes the selection: before it no line is grey, after it some are and
-// some are not.
+// some are not. Then brushes a second axis over the upper half of the lines
+// still selected there, and checks that the two brushes together select
+// fewer designs than the first alone, and still some.
 async function brushFailures(page, handle, id, shots) {
   const out = [];
   const before = await greyLines(page, id);
   if (before.total === 0) return ['no design lines'];
   if (before.grey !== 0) out.push(`${before.grey} lines grey before any brush`);
-  const frame = await page.evaluate((figure) => {
-    const bg = document.getElementById(figure).querySelector('svg g.mark-group.role-frame path');
-    const r = bg.getBoundingClientRect();
-    return {left: r.left + window.scrollX, top: r.top + window.scrollY, width: r.width,
-            height: r.height};
-  }, id);
-  const axes = await page.evaluate((figure) =>
-    document.getElementById(figure).querySelectorAll('g.role-axis-label text').length, id);
-  // The first axis sits at 0.15 of a step from the left edge (the x domain
-  // is [-0.15, n - 0.85]).
-  const n = Math.max(2, axes);
-  const x0 = frame.left + frame.width * 0.15 / (n - 0.7);
   await handle.scrollIntoView();
+  const first = await vertices(page, id, 0);
+  if (first.length === 0) return ['no line reaches the first axis'];
   const box = await page.evaluate((figure) => {
     const bg = document.getElementById(figure).querySelector('svg g.mark-group.role-frame path');
     const r = bg.getBoundingClientRect();
     return {left: r.left, top: r.top, width: r.width, height: r.height};
   }, id);
-  const x = box.left + (x0 - frame.left);
-  await page.mouse.move(x - 12, box.top + box.height * 0.35);
-  await page.mouse.down();
-  await page.mouse.move(x + 12, box.top + box.height * 0.7, {steps: 8});
-  await page.mouse.up();
-  await new Promise((resolve) => setTimeout(resolve, 300));
+  await drag(page, first[0].x, box.top + box.height * 0.35, box.top + box.height * 0.7);
   const after = await greyLines(page, id);
   if (after.grey === 0) out.push('brushing the first axis left every line selected');
   if (after.grey >= after.total) out.push('brushing the first axis left no line selected');
-  console.log(`figure ${id}: brushing turned ${after.grey} of ${after.total} lines grey`);
+  console.log(`figure ${id}: brushing one axis turned ${after.grey} of ${after.total} lines grey`);
   await handle.screenshot({path: path.join(shots, id + '-brushed.png')});
+  if (out.length > 0) return out;
+  // The first further axis on which the selected lines lie apart (a gap of
+  // more than 4 px between neighbours); the second brush runs from the top
+  // line to the middle of the widest gap.
+  const axes = await page.evaluate((figure) =>
+    document.getElementById(figure).querySelectorAll('g.role-axis-label text').length, id);
+  let second = null;
+  for (let k = 1; k < axes && !second; ++k) {
+    const ys = (await vertices(page, id, k)).filter((v) => !v.grey);
+    if (ys.length === 0) continue;
+    const sorted = ys.map((v) => v.y).sort((a, b) => a - b);
+    let gap = 0, widest = 0;
+    for (let g = 1; g < sorted.length; ++g) {
+      if (sorted[g] - sorted[g - 1] > widest) {
+        widest = sorted[g] - sorted[g - 1];
+        gap = g;
+      }
+    }
+    if (widest > 4)
+      second = {k, x: ys[0].x, top: sorted[0] - 3, bottom: (sorted[gap] + sorted[gap - 1]) / 2};
+  }
+  if (!second) return ['no second axis on which the selected lines spread'];
+  await drag(page, second.x, second.top, second.bottom);
+  const both = await greyLines(page, id);
+  console.log(`figure ${id}: brushing axes 1 and ${second.k + 1} turned ${both.grey} of ` +
+              `${both.total} lines grey`);
+  if (both.grey <= after.grey)
+    out.push(`brushing a second axis left ${both.total - both.grey} lines selected, ` +
+             `no fewer than the first brush's ${after.total - after.grey}`);
+  if (both.grey >= both.total) out.push('brushing two axes left no line selected');
+  await handle.screenshot({path: path.join(shots, id + '-brushed-twice.png')});
   return out;
 }
 

@@ -55,6 +55,26 @@ TEST(ReportHistogram, BarsStandOnZero) {
   EXPECT_EQ(spec["encoding"]["y"]["scale"]["zero"], true);
 }
 
+// The legend of a Pareto plot listed "converged" and "failed" beside
+// "feasible" and "infeasible" although no such point was drawn.
+TEST(ReportPareto, TheLegendListsOnlyTheGroupsDrawn) {
+  auto legend = [](const std::vector<std::string>& groups) {
+    std::vector<sweep::ParetoPoint> points;
+    for (size_t k = 0; k < groups.size(); ++k)
+      points.push_back({1.0 + k, 2.0 - k, static_cast<std::int64_t>(k), groups[k]});
+    const sweep::Json spec = sweep::ParetoSpec("t", "x (lb)", "y (lb)", points, {points[0]});
+    const sweep::Json& scale = spec["layer"][0]["encoding"]["color"]["scale"];
+    EXPECT_EQ(scale["domain"].size(), scale["range"].size());
+    return scale;
+  };
+  const sweep::Json shaded = legend({"infeasible", "feasible", "infeasible"});
+  EXPECT_EQ(shaded["domain"], sweep::Json::array({"feasible", "infeasible"}));
+  EXPECT_EQ(shaded["range"], sweep::Json::array({"#2ca02c", "#9fb3c8"}));
+  const sweep::Json plain = legend({"converged", "converged"});
+  EXPECT_EQ(plain["domain"], sweep::Json::array({"converged"}));
+  EXPECT_EQ(plain["range"], sweep::Json::array({"#1f4e9c"}));
+}
+
 struct GridRow {
   std::int64_t case_index;
   bool converged;
