@@ -14,6 +14,7 @@ add_library(sssp_sweep
   identity/case_identity.cpp
   study/study.cpp
   study/sampling.cpp
+  study/case_role.cpp
   study/expansion.cpp
   study/case_rows.cpp
   study/study_changes.cpp
@@ -44,6 +45,7 @@ add_library(sssp_sweep
   optimize/optimizer.cpp
   optimize/optimizer_store.cpp
   report/charts.cpp
+  report/name_units.cpp
   report/case_history.cpp
   report/html_report.cpp
   report/html_text.cpp

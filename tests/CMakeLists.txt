@@ -45,6 +45,7 @@ sssp_test(store_hardening_test
 sssp_test(analysis_test
   SOURCES sweep/analysis_sensitivity_test.cpp sweep/analysis_trade_test.cpp
           sweep/analysis_sampled_test.cpp
+          sweep/analysis_export_test.cpp
   LIBS sssp_sweep LABELS unit)
 # Stored status words, metric constraints and the Pareto front (sssp best,
 # the report's shading and the optimizer share them).
@@ -57,6 +58,12 @@ sssp_test(optimize_test
   SOURCES sweep/optimize_design_test.cpp sweep/optimize_engine_test.cpp
           sweep/optimize_failures_test.cpp sweep/optimize_cli_test.cpp
   LIBS sssp_sweep TBB::tbb LABELS cli)
+# The four-variable verification: the shipped Convair study against a
+# 10,000-point Latin hypercube of the same bounds (docs/optimize.md). One
+# label: gtest_discover_tests flattens a list of them.
+sssp_test(optimize_lhs_test
+  SOURCES sweep/optimize_lhs_test.cpp
+  LIBS sssp_sweep LABELS slow)
 sssp_test(analysis_cli_test
   SOURCES sweep/analysis_check_test.cpp sweep/analysis_schema_test.cpp
   LIBS sssp_sweep LABELS cli)
@@ -94,6 +101,7 @@ sssp_test(cli_outputs_test
 # keeps, and the public headers that stand on their own (docs/architecture.md).
 sssp_test(architecture_test
   SOURCES architecture/layers_test.cpp architecture/public_headers_test.cpp
+    architecture/function_length_test.cpp
   LABELS unit)
 target_compile_definitions(architecture_test PRIVATE
   SSSP_PUBLIC_HEADER_LIST="${PROJECT_BINARY_DIR}/sssp_public_headers.txt")
@@ -122,6 +130,7 @@ add_subdirectory(package)
 # Pareto front against SQL over a real grid (issue 28).
 sssp_test(html_report_test
   SOURCES sweep/html_report_test.cpp
+          sweep/report_study_table_test.cpp
   LIBS sssp_sweep LABELS cli)
 # `sssp report` rendered in headless Chromium (tests/browser; scripts/setup
 # installs chromium and puppeteer-core). Screenshots of every figure land in
@@ -136,7 +145,7 @@ set_tests_properties(report_browser_test PROPERTIES LABELS "cli;browser" TIMEOUT
 if(SSSP_BUILD_PYTHON)
   set(sssp_python_env "PYTHONPATH=${SSSP_PYTHON_BUILD_PATH}" "SSSP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
       "SSSP_CLI=$<TARGET_FILE:sssp>" "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
-  foreach(suite engine errors study)
+  foreach(suite engine errors study analysis)
     add_test(NAME python.${suite}
       COMMAND ${SSSP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --strict-markers
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py
