@@ -26,56 +26,58 @@ sssp_test(input_test
           engine/input/input_hardening_test.cpp
   LIBS sssp_engine LABELS unit)
 sssp_test(sweep_test
-  SOURCES sweep/case_identity_test.cpp sweep/study_test.cpp sweep/store_test.cpp
-          sweep/outcome_wire_test.cpp
-          sweep/store_schema_test.cpp sweep/thread_sanitizer_scope.cpp
-          sweep/store_migration_test.cpp
-          sweep/study_limits_test.cpp
-          sweep/store_sqlite_test.cpp
-          sweep/store_parts_test.cpp
+  SOURCES sweep/identity/case_identity_test.cpp sweep/study/study_test.cpp
+          sweep/runner/study_runner_test.cpp
+          sweep/distributed/outcome_wire_test.cpp
+          sweep/store/schema_test.cpp support/thread_sanitizer_scope.cpp
+          sweep/store/migration_test.cpp
+          sweep/study/study_limits_test.cpp
+          sweep/store/sqlite_test.cpp
+          sweep/store/parts_test.cpp
   LIBS sssp_sweep LABELS unit)
 sssp_test(sweep_cli_test
-  SOURCES sweep/study_cli_test.cpp sweep/study_schema_test.cpp sweep/shard_test.cpp
-          sweep/study_hardening_test.cpp
+  SOURCES sweep/cli/study_cli_test.cpp sweep/study/study_schema_test.cpp
+          sweep/study/shard_test.cpp
+          sweep/study/study_hardening_test.cpp
   LIBS sssp_sweep LABELS cli)
 # The store against foreign files, reused pids and mixed results (issue 26).
 sssp_test(store_hardening_test
-  SOURCES sweep/store_hardening_test.cpp
+  SOURCES sweep/store/hardening_test.cpp
   LIBS sssp_sweep LABELS cli)
 sssp_test(analysis_test
-  SOURCES sweep/analysis_sensitivity_test.cpp sweep/analysis_trade_test.cpp
-          sweep/analysis_sampled_test.cpp
-          sweep/analysis_export_test.cpp
+  SOURCES sweep/analysis/sensitivity_test.cpp sweep/analysis/trade_test.cpp
+          sweep/analysis/sampled_test.cpp
+          sweep/analysis/export_test.cpp
   LIBS sssp_sweep LABELS unit)
 # Stored status words, metric constraints and the Pareto front (sssp best,
 # the report's shading and the optimizer share them).
 sssp_test(decision_primitives_test
-  SOURCES sweep/decision_primitives_test.cpp
+  SOURCES sweep/analysis/decision_primitives_test.cpp
   LIBS sssp_sweep LABELS unit)
 # Optimize studies (issue 29, docs/optimize.md): the design, the verification
 # problems on the exact synthesis, the CLI, a kill -9 and resume.
 sssp_test(optimize_test
-  SOURCES sweep/optimize_design_test.cpp sweep/optimize_engine_test.cpp
-          sweep/optimize_failures_test.cpp sweep/optimize_cli_test.cpp
+  SOURCES sweep/optimize/design_test.cpp sweep/optimize/engine_test.cpp
+          sweep/optimize/failures_test.cpp sweep/optimize/cli_test.cpp
   LIBS sssp_sweep TBB::tbb LABELS cli)
 # The four-variable verification: the shipped Convair study against a
-# 10,000-point Latin hypercube of the same bounds (docs/optimize.md). One
-# label: gtest_discover_tests flattens a list of them.
+# 10,000-point Latin hypercube of the same bounds (docs/optimize.md).
+# Labels: cli, and slow (about 30 s on two cores).
 sssp_test(optimize_lhs_test
-  SOURCES sweep/optimize_lhs_test.cpp
-  LIBS sssp_sweep LABELS slow)
+  SOURCES sweep/optimize/lhs_test.cpp
+  LIBS sssp_sweep LABELS cli slow)
 sssp_test(analysis_cli_test
-  SOURCES sweep/analysis_check_test.cpp sweep/analysis_schema_test.cpp
+  SOURCES sweep/analysis/check_test.cpp sweep/analysis/schema_test.cpp
   LIBS sssp_sweep LABELS cli)
 # The study reader and the decision commands (sensitivity of a sampled study,
 # trade --at, best, pareto, grid effects) end to end on real studies, against
 # SQL on their databases (issue 28).
 sssp_test(analysis_decision_test
-  SOURCES sweep/analysis_decision_test.cpp
+  SOURCES sweep/analysis/decision_test.cpp
   LIBS sssp_sweep LABELS cli)
 # Main effects and interaction shares of a grid against their formulas.
 sssp_test(grid_effects_test
-  SOURCES sweep/analysis_grid_effects_test.cpp
+  SOURCES sweep/analysis/grid_effects_test.cpp
   LIBS sssp_sweep LABELS unit)
 # A real 2,000-case synthesis study killed with SIGKILL and resumed; its export
 # against sqlite3 (scripts/bench runs the same on 100,000 cases).
@@ -86,13 +88,14 @@ set_tests_properties(StoreSoak.TwoThousandCasesKilledResumedAndExported PROPERTI
   LABELS cli TIMEOUT 600)
 
 sssp_test(cli_test
-  SOURCES cli/cli_test.cpp cli/schema_agreement_test.cpp cli/hostile_input_test.cpp
-          cli/input_hardening_test.cpp
+  SOURCES sweep/cli/cli_test.cpp sweep/cli/schema_agreement_test.cpp
+          sweep/cli/hostile_input_test.cpp
+          sweep/cli/input_hardening_test.cpp
   LIBS sssp_engine LABELS cli)
 # What commands write and how they stop: outputs never over an input, whole or
 # not at all; signals, the report's browser and check's scratch database.
 sssp_test(cli_outputs_test
-  SOURCES cli/outputs_test.cpp cli/signals_test.cpp cli/output_file_test.cpp
+  SOURCES sweep/cli/outputs_test.cpp sweep/cli/signals_test.cpp sweep/cli/output_file_test.cpp
           ${PROJECT_SOURCE_DIR}/sweep/cli/output_file.cpp
   LIBS sssp_sweep LABELS cli)
 
@@ -101,7 +104,7 @@ sssp_test(cli_outputs_test
 # keeps, and the public headers that stand on their own (docs/architecture.md).
 sssp_test(architecture_test
   SOURCES architecture/layers_test.cpp architecture/public_headers_test.cpp
-    architecture/function_length_test.cpp
+    architecture/function_length_test.cpp architecture/test_layout_test.cpp
   LABELS unit)
 target_compile_definitions(architecture_test PRIVATE
   SSSP_PUBLIC_HEADER_LIST="${PROJECT_BINARY_DIR}/sssp_public_headers.txt")
@@ -116,7 +119,7 @@ endforeach()
 if(SSSP_HAVE_MPI)
   find_program(SSSP_MPIRUN NAMES mpirun mpiexec)
   if(SSSP_MPIRUN)
-    sssp_test(mpi_study_test SOURCES sweep/mpi_study_test.cpp LIBS SQLite::SQLite3 LABELS cli)
+    sssp_test(mpi_study_test SOURCES sweep/distributed/mpi_study_test.cpp LIBS SQLite::SQLite3 LABELS cli)
     target_compile_definitions(mpi_study_test PRIVATE SSSP_MPIRUN="${SSSP_MPIRUN}"
                                SSSP_MPI_CLI="$<TARGET_FILE:sssp-mpi>")
     add_dependencies(mpi_study_test sssp-mpi)
@@ -129,8 +132,8 @@ add_subdirectory(package)
 # The report's histograms and whole-grid figures, its constraint count and
 # Pareto front against SQL over a real grid (issue 28).
 sssp_test(html_report_test
-  SOURCES sweep/html_report_test.cpp
-          sweep/report_study_table_test.cpp
+  SOURCES sweep/report/html_report_test.cpp
+          sweep/report/study_table_test.cpp
   LIBS sssp_sweep LABELS cli)
 # `sssp report` rendered in headless Chromium (tests/browser; scripts/setup
 # installs chromium and puppeteer-core). Screenshots of every figure land in
@@ -148,14 +151,14 @@ if(SSSP_BUILD_PYTHON)
   foreach(suite engine errors study analysis)
     add_test(NAME python.${suite}
       COMMAND ${SSSP_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --strict-markers
-              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py
+              ${CMAKE_CURRENT_SOURCE_DIR}/sweep/python/test_${suite}.py
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(python.${suite} PROPERTIES LABELS "python;unit" TIMEOUT 600
                          ENVIRONMENT "${sssp_python_env}")
   endforeach()
   foreach(example payload_sweep glow_vs_thrust study_response_surface)
     add_test(NAME python.example.${example}
-      COMMAND ${SSSP_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/run_example.py
+      COMMAND ${SSSP_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/python/run_example.py
               ${PROJECT_SOURCE_DIR}/sweep/python/examples/${example}.py
               ${CMAKE_CURRENT_BINARY_DIR}/python-examples/python-${example}.png
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -167,6 +170,6 @@ if(SSSP_BUILD_PYTHON)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/python-install-test
             -DPYTHON=${SSSP_PYTHON_EXECUTABLE} -DSITE_DIR=${SSSP_PYTHON_INSTALL_DIR}
             -DDEB_SITE_DIR=${SSSP_PYTHON_DEB_INSTALL_DIR} -DCPACK=${CMAKE_CPACK_COMMAND}
-            -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/python/install_test.cmake)
+            -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep/python/install_test.cmake)
   set_tests_properties(python.install PROPERTIES LABELS "python;package" TIMEOUT 600)
 endif()

@@ -33,7 +33,7 @@ std::string CaseIdentity(const model::CaseInput& input);
 /// one piece per parameter, and a parameter whose values are bit for bit the
 /// base's gives the base's piece, kept from construction. Only the changed
 /// parameters are written again; the digest is of the same text, so the
-/// identity is CaseIdentity's exactly (tests/sweep/case_identity_test.cpp).
+/// identity is CaseIdentity's exactly (tests/sweep/identity/case_identity_test.cpp).
 class CaseIdentifier {
  public:
   explicit CaseIdentifier(const model::CaseInput& base);

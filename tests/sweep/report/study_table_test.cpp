@@ -13,7 +13,7 @@
 #include "sweep/store/study_registry.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_paths.h"
-#include "tests/sweep/synthetic_study.h"
+#include "tests/support/synthetic_study.h"
 
 namespace sssp::sweep {
 namespace {

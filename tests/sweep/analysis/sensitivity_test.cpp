@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep/analysis/results_reader.h"
-#include "tests/sweep/synthetic_study.h"
+#include "tests/support/synthetic_study.h"
 #include "sweep/analysis/sensitivity.h"
 #include "sweep/store/results_store.h"
 #include "tests/support/expect_close.h"

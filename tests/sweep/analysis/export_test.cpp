@@ -14,7 +14,7 @@
 #include "sweep/analysis/printed_table.h"
 #include "sweep/store/results_store.h"
 #include "tests/support/test_paths.h"
-#include "tests/sweep/synthetic_study.h"
+#include "tests/support/synthetic_study.h"
 
 namespace sssp::sweep {
 namespace {

@@ -359,7 +359,7 @@ TEST(StoreSchema, ASchema2DatabaseWithoutWarmStartReadsAsCold) {
     ASSERT_NE(store.RegisterStudy(study, Expansion(study), Engine("test")).outcome,
               Registration::kRefused);
     // As sssp 0.2.0 wrote it: schema 2, before warm_start (the migration to
-    // schema 3 adds it back; tests/sweep/store_migration_test.cpp).
+    // schema 3 adds it back; tests/sweep/store/migration_test.cpp).
     store.connection().Exec("ALTER TABLE studies DROP COLUMN warm_start");
     store.connection().Exec("PRAGMA user_version = 2");
   }

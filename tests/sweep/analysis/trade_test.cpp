@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep/analysis/results_reader.h"
-#include "tests/sweep/synthetic_study.h"
+#include "tests/support/synthetic_study.h"
 #include "sweep/analysis/trade.h"
 #include "sweep/store/results_store.h"
 #include "tests/support/test_paths.h"

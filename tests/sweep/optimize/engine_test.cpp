@@ -14,7 +14,7 @@
 #include "engine/synthesis/case_evaluation.h"
 #include "sweep/store/sqlite.h"
 #include "tests/support/test_paths.h"
-#include "tests/sweep/optimize_test_support.h"
+#include "tests/sweep/optimize/optimize_test_support.h"
 
 namespace sssp::sweep {
 namespace {

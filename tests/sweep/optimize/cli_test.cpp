@@ -13,7 +13,7 @@
 #include "sweep/store/sqlite.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_paths.h"
-#include "tests/sweep/optimize_test_support.h"
+#include "tests/sweep/optimize/optimize_test_support.h"
 
 namespace sssp::testing {
 namespace {
