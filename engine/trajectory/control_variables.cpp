@@ -195,30 +195,32 @@ void WriteControl(model::ParameterSet* data1, const ControlVariable& control,
   data1->Set(spec, control.primary_flat_index(), new_primary_value);
 }
 
-std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1, int block,
-                                               std::string* error) {
+namespace {
+
+// GisBlockFrom into `def`, a default definition (its vectors' storage kept).
+bool FillGisBlock(const model::ParameterSet& data1, int block, GisBlockDefinition& def,
+                  std::string* error) {
   if (block < 1 || block > kGisBlockCount) {
     Fail(error, "GIS block " + std::to_string(block) + " is outside 1..4");
-    return std::nullopt;
+    return false;
   }
   const std::string m = "(" + std::to_string(block) + ")";
-  GisBlockDefinition def;
   def.block = block;
 
   const auto gis = BlockWhole(data1, "GIS", block, error);
-  if (!gis) return std::nullopt;
+  if (!gis) return false;
   const auto crgf = BlockWhole(data1, "CRGF", block, error);
-  if (!crgf) return std::nullopt;
+  if (!crgf) return false;
   if (*crgf != 0 && *crgf != 1 && *crgf != 2 && *crgf != 4) {
     Fail(error, "CRGF" + m + " = " + std::to_string(*crgf) + " is not 0, 1, 2 or 4");
-    return std::nullopt;
+    return false;
   }
   def.gis = *gis;
   def.crossrange_flag = *crgf;
-  if (def.gis == 0) return def;
+  if (def.gis == 0) return true;
   if (def.gis < 0 || def.gis > 8) {
     Fail(error, "GIS" + m + " = " + std::to_string(def.gis) + " is not 0 to 8");
-    return std::nullopt;
+    return false;
   }
   // The manual lists 1 (one variable) and 4 (two); the original flies 2-3 with its
   // 1x1 solver and 5-8 with its 2x2 one (GTSM 1879-1890), and so do we.
@@ -226,13 +228,13 @@ std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1,
   if (def.crossrange_flag == 2 && groups < 2) {
     Fail(error,
          "CRGF" + m + " = 2 sets EC2" + m + ", but GIS" + m + " = 1 iterates on one end condition");
-    return std::nullopt;
+    return false;
   }
   const auto itt = BlockWhole(data1, "ITT1", block, error);
-  if (!itt) return std::nullopt;
+  if (!itt) return false;
   if (*itt < 1) {
     Fail(error, "ITT1" + m + " = " + std::to_string(*itt) + " allows no iteration");
-    return std::nullopt;
+    return false;
   }
   def.iteration_limit = *itt;
 
@@ -244,7 +246,7 @@ std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1,
     if (!control) {
       Fail(error,
            "GIS block " + std::to_string(block) + ", CVC" + n + m + "/CVN" + n + m + ": " + why);
-      return std::nullopt;
+      return false;
     }
     ControlGroup group;
     group.variable = *control;
@@ -254,39 +256,39 @@ std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1,
     if (!std::isfinite(group.increment) || !std::isfinite(group.minimum) ||
         !std::isfinite(group.maximum)) {
       Fail(error, "DCV" + n + m + ", CVL" + n + m + " or CVM" + n + m + " is not finite");
-      return std::nullopt;
+      return false;
     }
     if (group.minimum > group.maximum) {
       Fail(error, "CVL" + n + m + " = " + model::FormatNumber(group.minimum) + " exceeds CVM" + n +
                       m + " = " + model::FormatNumber(group.maximum));
-      return std::nullopt;
+      return false;
     }
     if (groups == 2 && group.increment == 0.0) {
       Fail(error, "DCV" + n + m + " = 0: the 2x2 iteration needs a nonzero difference step");
-      return std::nullopt;
+      return false;
     }
     def.controls.push_back(group);
 
     EndCondition end;
     const auto ecc = BlockWhole(data1, "ECC" + n, block, error);
-    if (!ecc) return std::nullopt;
+    if (!ecc) return false;
     const auto ecn = BlockWhole(data1, "ECN" + n, block, error);
-    if (!ecn) return std::nullopt;
+    if (!ecn) return false;
     end.code = *ecc;
     end.section = *ecn;
     end.required = BlockValue(data1, "EC" + n, block);
     end.tolerance = BlockValue(data1, "ECT" + n, block);
     if (!IsValidEndCode(end.code)) {
       Fail(error, "ECC" + n + m + " = " + std::to_string(end.code) + " names no output parameter");
-      return std::nullopt;
+      return false;
     }
     if (end.section < 1 || end.section > kMaxSection) {
       Fail(error, "ECN" + n + m + " = " + std::to_string(end.section) + " is outside 1..15");
-      return std::nullopt;
+      return false;
     }
     if (!std::isfinite(end.required) || !std::isfinite(end.tolerance) || end.tolerance < 0.0) {
       Fail(error, "EC" + n + m + " must be finite and ECT" + n + m + " finite and >= 0");
-      return std::nullopt;
+      return false;
     }
     def.end_conditions.push_back(end);
   }
@@ -309,15 +311,36 @@ std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1,
     Fail(error, "GIS block " + std::to_string(block) +
                     ": a primary control variable is in section " + std::to_string(last_control) +
                     ", after the last end-condition section " + std::to_string(last));
-    return std::nullopt;
+    return false;
   }
   if (first_end < std::max(first, 1)) {
     Fail(error, "GIS block " + std::to_string(block) + ": an end condition is in section " +
                     std::to_string(first_end) + ", before the first control section " +
                     std::to_string(first));
-    return std::nullopt;
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1, int block,
+                                               std::string* error) {
+  GisBlockDefinition def;
+  if (!FillGisBlock(data1, block, def, error)) return std::nullopt;
   return def;
+}
+
+bool GisBlockFrom(const model::ParameterSet& data1, int block, GisBlockDefinition* def,
+                  std::string* error) {
+  std::vector<ControlGroup> controls = std::move(def->controls);
+  std::vector<EndCondition> end_conditions = std::move(def->end_conditions);
+  controls.clear();
+  end_conditions.clear();
+  *def = GisBlockDefinition{};
+  def->controls = std::move(controls);
+  def->end_conditions = std::move(end_conditions);
+  return FillGisBlock(data1, block, *def, error);
 }
 
 bool ValidateBlocks(std::span<const GisBlockDefinition> blocks, std::string* error) {
@@ -329,11 +352,14 @@ bool ValidateBlocks(std::span<const GisBlockDefinition> blocks, std::string* err
     for (size_t i = 0; i < blocks.size(); ++i) {
       const GisBlockDefinition& earlier = blocks[i];
       if (!earlier.active() || earlier.block >= later.block) continue;
-      const std::string pair = "GIS block " + std::to_string(later.block) + " and block " +
-                               std::to_string(earlier.block);
+      // Made only for a message: every pass validates its blocks.
+      auto pair = [&] {
+        return "GIS block " + std::to_string(later.block) + " and block " +
+               std::to_string(earlier.block);
+      };
       if (later.first_section == 0) {
         if (flight(earlier.block) == flight(later.block)) {
-          return Fail(error, pair + ": block " + std::to_string(later.block) +
+          return Fail(error, pair() + ": block " + std::to_string(later.block) +
                                  " restarts from the initial conditions (a non-section control)"
                                  " but block " +
                                  std::to_string(earlier.block) + " is flown before it");
@@ -341,7 +367,7 @@ bool ValidateBlocks(std::span<const GisBlockDefinition> blocks, std::string* err
         continue;
       }
       if (later.first_section <= earlier.last_section) {
-        return Fail(error, pair + " overlap: block " + std::to_string(later.block) +
+        return Fail(error, pair() + " overlap: block " + std::to_string(later.block) +
                                " starts at section " + std::to_string(later.first_section) +
                                ", block " + std::to_string(earlier.block) + " ends at section " +
                                std::to_string(earlier.last_section));

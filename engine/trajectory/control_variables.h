@@ -113,6 +113,10 @@ struct GisBlockDefinition {
 /// one-variable block).
 std::optional<GisBlockDefinition> GisBlockFrom(const model::ParameterSet& data1, int block,
                                                std::string* error);
+/// The same into *def, reusing the storage of its vectors; false (and *error)
+/// where the overload above gives nullopt.
+bool GisBlockFrom(const model::ParameterSet& data1, int block, GisBlockDefinition* def,
+                  std::string* error);
 
 /// True when the active blocks can be flown in order without overlapping:
 /// each block must start after the last section of every earlier active block,

@@ -502,27 +502,29 @@ TrajectoryResult FlySections(const TrajectoryInputs& inputs, const FlightPlan& p
   return result;
 }
 
+void ClearKeepingStorage(TrajectoryResult* result) {
+  // Everything afresh but the storage of the vectors and strings.
+  std::vector<SectionResult> sections = std::move(result->sections);
+  std::vector<AttitudeAngles> attitudes = std::move(result->section_end_attitudes);
+  std::string input_error = std::move(result->input_error), message = std::move(result->message);
+  sections.clear();
+  attitudes.clear();
+  input_error.clear();
+  message.clear();
+  *result = TrajectoryResult{};
+  result->sections = std::move(sections);
+  result->section_end_attitudes = std::move(attitudes);
+  result->input_error = std::move(input_error);
+  result->message = std::move(message);
+}
+
 void FlySections(const TrajectoryInputs& inputs, const FlightPlan& plan, const FlightBudget& budget,
                  FlightRecorder* recorder, FlightCheckpoint* end_state,
                  TrajectoryResult* result_out) {
   TrajectoryResult& result = *result_out;
-  {
-    // Everything afresh but the storage of the vectors and strings.
-    std::vector<SectionResult> sections = std::move(result.sections);
-    std::vector<AttitudeAngles> attitudes = std::move(result.section_end_attitudes);
-    std::string input_error = std::move(result.input_error), message = std::move(result.message);
-    sections.clear();
-    attitudes.clear();
-    input_error.clear();
-    message.clear();
-    result = TrajectoryResult{};
-    result.sections = std::move(sections);
-    result.section_end_attitudes = std::move(attitudes);
-    result.input_error = std::move(input_error);
-    result.message = std::move(message);
-    result.sections.reserve(kMaxSections);
-    result.section_end_attitudes.reserve(kMaxSections);
-  }
+  ClearKeepingStorage(&result);
+  result.sections.reserve(kMaxSections);
+  result.section_end_attitudes.reserve(kMaxSections);
   const int first = plan.first_section, last = plan.last_section;
   if (first < 1 || last > inputs.section_count || last < first ||
       (plan.start == nullptr && first != 1) ||

@@ -238,6 +238,10 @@ struct FlightPlan {
   std::vector<LcsBlockContext> lcs_blocks;  ///< the iterated blocks among the sections
 };
 
+/// `*result` as a default TrajectoryResult, keeping the storage of its vectors
+/// and strings for the next flight.
+void ClearKeepingStorage(TrajectoryResult* result);
+
 /// Flies `plan` with built inputs; *end_state (may be null) receives the state
 /// at the start of the section after the last one flown (after its jettison
 /// and ideal-velocity reset), when the flight succeeded.

@@ -1,6 +1,7 @@
 #include "engine/trajectory/gis_flight.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "engine/math/flags.h"
@@ -12,13 +13,17 @@ namespace {
 // (ENDCN: the last value of the parameter in section ECN).
 class EndConditionRecorder final : public FlightRecorder {
  public:
-  explicit EndConditionRecorder(const std::vector<EndCondition>& conditions)
-      : conditions_(conditions), values_(conditions.size(), 0.0), seen_(conditions.size(), false) {}
+  /// Keeps its values in *values and *seen (the caller's storage, reused).
+  EndConditionRecorder(const std::vector<EndCondition>& conditions, std::vector<double>* values,
+                       std::vector<char>* seen)
+      : conditions_(conditions), values_(*values), seen_(*seen) {
+    Reset();
+  }
 
   /// As constructed, for the next trajectory (the storage stays).
   void Reset() {
-    std::fill(values_.begin(), values_.end(), 0.0);
-    std::fill(seen_.begin(), seen_.end(), false);
+    values_.assign(conditions_.size(), 0.0);
+    seen_.assign(conditions_.size(), 0);
     section_start_s_ = 0.0;
   }
 
@@ -30,18 +35,18 @@ class EndConditionRecorder final : public FlightRecorder {
       if (conditions_[i].section != section) continue;
       const int code = conditions_[i].code;
       values_[i] = code < 0 ? t_s : code == 0 ? t_s - section_start_s_ : model.Output(code);
-      seen_[i] = true;
+      seen_[i] = 1;
     }
   }
   bool complete() const {
-    return std::all_of(seen_.begin(), seen_.end(), [](bool s) { return s; });
+    return std::all_of(seen_.begin(), seen_.end(), [](char s) { return s != 0; });
   }
   const std::vector<double>& values() const { return values_; }
 
  private:
   const std::vector<EndCondition>& conditions_;
-  std::vector<double> values_;
-  std::vector<bool> seen_;
+  std::vector<double>& values_;
+  std::vector<char>& seen_;
   double section_start_s_ = 0.0;
 };
 
@@ -80,11 +85,11 @@ std::string FlightProblem(const TrajectoryResult& flown) {
 // for the final flight.
 GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet* d,
                              TrajectoryInputsCache* inputs,
-                             const std::optional<FlightCheckpoint>& phase,
-                             int phase_section, const FlightBudget& budget,
-                             const IterationOptions& options,
-                             std::optional<FlightCheckpoint>* block_end, LcsBlockContext* context) {
-  GisBlockOutcome outcome;
+                             const std::optional<FlightCheckpoint>& phase, int phase_section,
+                             const FlightBudget& budget, const IterationOptions& options,
+                             GisScratch& scratch, std::optional<FlightCheckpoint>* block_end,
+                             LcsBlockContext* context) {
+  GisBlockOutcome outcome = scratch.TakeOutcome();
   outcome.block = def.block;
   auto fail = [&](const std::string& message) {
     outcome.result = GisStepType::kInvalidInput;
@@ -112,7 +117,8 @@ GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet*
     prefix.last_section = def.first_section - 1;
     prefix.start = phase ? &*phase : nullptr;
     FlightCheckpoint saved;
-    const TrajectoryResult flown = FlySections(*in, prefix, budget, nullptr, &saved);
+    TrajectoryResult& flown = scratch.prefix;
+    FlySections(*in, prefix, budget, nullptr, &saved, &flown);
     outcome.derivative_evaluations += flown.derivative_evaluations;
     if (flown.failure == FlightFailure::kSubterranean) {
       return subterranean("the sections before the block", flown);
@@ -126,11 +132,14 @@ GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet*
   outcome.restart_section = restart_section;
 
   GisSolver solver(SolverOptions(def, options.initial_slope));
-  std::vector<double> initial;
+  std::vector<double>& initial = scratch.initial;
+  initial.clear();
   for (const ControlGroup& g : def.controls) initial.push_back(ReadControl(*d, g.variable));
   GisStep step = solver.Start(initial);
-  model::ParameterSet trial = *d;
-  std::vector<double> residuals(def.controls.size(), 0.0);
+  model::ParameterSet& trial = scratch.trial;
+  trial = *d;
+  std::vector<double>& residuals = scratch.residuals;
+  residuals.assign(def.controls.size(), 0.0);
   // TRAJB 2090-2104: a linear-cotangent law set up in the block's sections
   // takes its end time with L = the block's control variables, t_f kept from
   // the block's first trajectory when L = 2.
@@ -139,14 +148,14 @@ GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet*
   lcs.last_section = def.last_section;
   lcs.control_variables = static_cast<int>(def.controls.size());
   FlightCheckpoint end;
-  // One plan, recorder and result for every trajectory of the block: a trial
-  // allocates nothing of its own.
-  FlightPlan plan;
+  // One plan, recorder and result for every trajectory of the block, on the
+  // scratch's storage: a trial allocates nothing of its own.
+  FlightPlan& plan = scratch.plan;
   plan.first_section = restart_section;
   plan.last_section = def.last_section;  // each trajectory flies to the block's last section
   plan.start = restart ? &*restart : nullptr;
-  EndConditionRecorder recorder(def.end_conditions);
-  TrajectoryResult flown;
+  EndConditionRecorder recorder(def.end_conditions, &scratch.end_values, &scratch.end_seen);
+  TrajectoryResult& flown = scratch.flown;
   outcome.residual_history.reserve(static_cast<size_t>(std::max(0, def.iteration_limit)) + 2);
   while (step.fly_again()) {
     outcome.controls.assign(step.controls.begin(), step.controls.begin() + residuals.size());
@@ -176,7 +185,13 @@ GisBlockOutcome IterateBlock(const GisBlockDefinition& def, model::ParameterSet*
     for (size_t i = 0; i < residuals.size(); ++i) {
       residuals[i] = recorder.values()[i] - def.end_conditions[i].required;
     }
-    outcome.residual_history.push_back(residuals);
+    std::vector<double> row;
+    if (!scratch.spare_rows.empty()) {
+      row = std::move(scratch.spare_rows.back());
+      scratch.spare_rows.pop_back();
+    }
+    row.assign(residuals.begin(), residuals.end());
+    outcome.residual_history.push_back(std::move(row));
     step = solver.Next(residuals);
   }
   outcome.result = step.type;
@@ -226,42 +241,52 @@ bool SetTargetEndConditions(model::ParameterSet* d, std::string* error) {
   return true;
 }
 
-IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const Pass& pass,
-                             const FlightBudget& budget, const IterationOptions& options,
-                             FlightRecorder* recorder) {
-  // $DATA1 copied in place (a default IteratedFlightResult would first fill a
-  // set with the compiled values, only to overwrite it).
-  IteratedFlightResult result{.input_error = {},
-                              .blocks = {},
-                              .flight = {},
-                              .data1 = data1,
-                              .xnew1_slope = options.initial_slope};
+// `result` as a fresh IteratedFlightResult with `data1` in it, on the storage
+// it already has (its blocks' vectors go back to `scratch`).
+void StartResult(const model::ParameterSet& data1, double initial_slope, GisScratch& scratch,
+                 IteratedFlightResult* result) {
+  result->input_error.clear();
+  scratch.Recycle(&result->blocks);
+  ClearKeepingStorage(&result->flight);
+  result->data1 = data1;
+  result->xnew1_slope = initial_slope;
+}
+
+void FlyPass(const model::ParameterSet& data1, int fsec, const Pass& pass,
+             const FlightBudget& budget, const IterationOptions& options, FlightRecorder* recorder,
+             IteratedFlightResult* result_out) {
+  std::optional<GisScratch> own_scratch;
+  GisScratch& scratch = options.scratch ? *options.scratch : own_scratch.emplace();
+  IteratedFlightResult& result = *result_out;
+  StartResult(data1, options.initial_slope, scratch, &result);
   std::string error;
   if (!SetTargetEndConditions(&result.data1, &error)) {
     result.input_error = error;
-    return result;
+    return;
   }
   const model::ParameterSet& d = result.data1;
-  std::vector<GisBlockDefinition> blocks;
-  blocks.reserve(kGisBlockCount);
+  // Every block's definition, made in the scratch's storage.
+  std::vector<GisBlockDefinition>& all = scratch.definitions;
+  all.resize(kGisBlockCount);
   for (int m = 1; m <= kGisBlockCount; ++m) {
-    std::optional<GisBlockDefinition> def = GisBlockFrom(d, m, &error);
-    if (!def) {
+    if (!GisBlockFrom(d, m, &all[static_cast<size_t>(m - 1)], &error)) {
       result.input_error = error;
-      return result;
+      return;
     }
-    blocks.push_back(std::move(*def));
   }
-  if (!ValidateBlocks(blocks, &error)) {
+  if (!ValidateBlocks(all, &error)) {
     result.input_error = error;
-    return result;
+    return;
   }
   // The pass's own two blocks (GTSM: KI = 1, 2 on the ascent, 3, 4 on the return).
-  std::erase_if(blocks, [&](const GisBlockDefinition& b) {
-    return !b.active() || b.block < pass.first_block || b.block > pass.first_block + 1;
-  });
-  std::sort(blocks.begin(), blocks.end(),
-            [](const auto& a, const auto& b) { return a.first_section < b.first_section; });
+  std::array<const GisBlockDefinition*, kGisBlockCount> blocks{};
+  size_t block_count = 0;
+  for (const GisBlockDefinition& b : all) {
+    if (b.active() && b.block >= pass.first_block && b.block <= pass.first_block + 1)
+      blocks[block_count++] = &b;
+  }
+  std::sort(blocks.begin(), blocks.begin() + static_cast<std::ptrdiff_t>(block_count),
+            [](const auto* a, const auto* b) { return a->first_section < b->first_section; });
   std::optional<FlightCheckpoint> phase = pass.start;
   int phase_section = pass.first_section;
   // Built once for the pass (or carried from the caller's previous pass);
@@ -274,28 +299,30 @@ IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const P
     carried = &own_inputs.emplace(fsec, pass.solids, pass.return_flight);
   }
   TrajectoryInputsCache& inputs = *carried;
-  std::vector<LcsBlockContext> contexts;
-  contexts.reserve(blocks.size());
-  result.blocks.reserve(blocks.size());
+  std::vector<LcsBlockContext>& contexts = scratch.contexts;
+  contexts.clear();
+  contexts.reserve(block_count);
+  result.blocks.reserve(block_count);
   // One 1x1 slope for the whole pass (SV(24)): each 1x1 block starts from what
   // the previous one converged with.
   IterationOptions block_options = options;
   result.xnew1_slope = options.initial_slope;
-  for (const GisBlockDefinition& def : blocks) {
+  for (size_t k = 0; k < block_count; ++k) {
+    const GisBlockDefinition& def = *blocks[k];
     if (def.last_section > pass.last_section) continue;  // the original skips a block beyond LSEC
     if (def.last_section < phase_section) {
       result.input_error = "GIS block " + std::to_string(def.block) + " ends in section " +
                            std::to_string(def.last_section) + ", before section " +
                            std::to_string(phase_section) + " of its pass";
-      return result;
+      return;
     }
     std::optional<FlightCheckpoint> block_end;
     LcsBlockContext context;
     block_options.initial_slope = result.xnew1_slope;
-    result.blocks.push_back(IterateBlock(def, &result.data1, &inputs, phase, phase_section,
-                                         budget, block_options, &block_end, &context));
+    result.blocks.push_back(IterateBlock(def, &result.data1, &inputs, phase, phase_section, budget,
+                                         block_options, scratch, &block_end, &context));
     // A failed block ends the case, as a failed GIS abandons the synthesis case.
-    if (result.blocks.back().result != GisStepType::kConverged) return result;
+    if (result.blocks.back().result != GisStepType::kConverged) return;
     if (const auto& slope = result.blocks.back().converged_slope; slope && std::isfinite(*slope)) {
       result.xnew1_slope = *slope;
     }
@@ -310,20 +337,41 @@ IteratedFlightResult FlyPass(const model::ParameterSet& data1, int fsec, const P
   const TrajectoryInputs* in = inputs.For(result.data1, &error);
   if (!in) {
     result.flight.input_error = error;
-    return result;
+    return;
   }
-  FlightPlan plan;
+  FlightPlan& plan = scratch.pass_plan;
   plan.first_section = pass.first_section;
   plan.last_section = pass.last_section;
   plan.start = pass.start ? &*pass.start : nullptr;
-  plan.lcs_blocks = contexts;
-  result.flight = FlySections(*in, plan, budget, recorder, nullptr);
-  return result;
+  plan.lcs_blocks.assign(contexts.begin(), contexts.end());
+  FlySections(*in, plan, budget, recorder, nullptr, &result.flight);
 }
 
 int SectionCount(const model::ParameterSet& d) { return math::FlagValue(d.Get<"SEC">()); }
 
 }  // namespace
+
+void GisScratch::Recycle(std::vector<GisBlockOutcome>* blocks) {
+  for (GisBlockOutcome& b : *blocks) spare_outcomes.push_back(std::move(b));
+  blocks->clear();
+}
+
+GisBlockOutcome GisScratch::TakeOutcome() {
+  if (spare_outcomes.empty()) return GisBlockOutcome{};
+  GisBlockOutcome spare = std::move(spare_outcomes.back());
+  spare_outcomes.pop_back();
+  for (std::vector<double>& row : spare.residual_history) spare_rows.push_back(std::move(row));
+  GisBlockOutcome out;
+  out.controls = std::move(spare.controls);
+  out.end_conditions = std::move(spare.end_conditions);
+  out.residual_history = std::move(spare.residual_history);
+  out.message = std::move(spare.message);
+  out.controls.clear();
+  out.end_conditions.clear();
+  out.residual_history.clear();
+  out.message.clear();
+  return out;
+}
 
 bool IteratedFlightResult::succeeded() const {
   if (!input_error.empty() || !flight.succeeded()) return false;
@@ -331,16 +379,24 @@ bool IteratedFlightResult::succeeded() const {
                      [](const GisBlockOutcome& b) { return b.result == GisStepType::kConverged; });
 }
 
-IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec,
-                                      const FlightBudget& budget, const IterationOptions& options,
-                                      FlightRecorder* recorder) {
+void FlyWithIteration(const model::ParameterSet& data1, int fsec, const FlightBudget& budget,
+                      const IterationOptions& options, FlightRecorder* recorder,
+                      IteratedFlightResult* result) {
   // GTSM's ascent call: sections 1..SV(36) = 7, fewer when SEC < 7.
   Pass pass;
   pass.first_section = 1;
   pass.last_section = std::clamp(SectionCount(data1), 1, kAscentSectionCount);
   pass.first_block = 1;
   pass.solids = options.solids;
-  return FlyPass(data1, fsec, pass, budget, options, recorder);
+  FlyPass(data1, fsec, pass, budget, options, recorder, result);
+}
+
+IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec,
+                                      const FlightBudget& budget, const IterationOptions& options,
+                                      FlightRecorder* recorder) {
+  IteratedFlightResult result;
+  FlyWithIteration(data1, fsec, budget, options, recorder, &result);
+  return result;
 }
 
 IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec,
@@ -367,20 +423,20 @@ std::optional<ReturnStart> StagingStateOf(const TrajectoryResult& ascent,
   return std::nullopt;
 }
 
-IteratedFlightResult FlyReturnWithIteration(const model::ParameterSet& data1, int fsec,
-                                            const ReturnStart& start, const FlightBudget& budget,
-                                            const IterationOptions& options,
-                                            FlightRecorder* recorder) {
+void FlyReturnWithIteration(const model::ParameterSet& data1, int fsec, const ReturnStart& start,
+                            const FlightBudget& budget, const IterationOptions& options,
+                            FlightRecorder* recorder, IteratedFlightResult* result) {
   const int sections = SectionCount(data1);
   if (sections <= kAscentSectionCount || !(start.booster_entry_weight_lb > 0.0) ||
       !start.y.allFinite() || !std::isfinite(start.t_s)) {
-    IteratedFlightResult result;
-    result.data1 = data1;
-    result.input_error =
+    GisScratch own_scratch;
+    StartResult(data1, IteratedFlightResult{}.xnew1_slope,
+                options.scratch ? *options.scratch : own_scratch, result);
+    result->input_error =
         sections <= kAscentSectionCount
             ? "no booster return: SEC must exceed 7"
             : "the return needs a finite staging state and a positive entry weight";
-    return result;
+    return;
   }
   // TRAJB 2025-2047: the staging state with the entry weight, the ideal
   // velocity, the losses and the heating 0; the staging attitude.
@@ -399,7 +455,16 @@ IteratedFlightResult FlyReturnWithIteration(const model::ParameterSet& data1, in
   c.model.entry = start.attitude;
   c.model.latest = start.attitude;
   pass.start = c;
-  return FlyPass(data1, fsec, pass, budget, options, recorder);
+  FlyPass(data1, fsec, pass, budget, options, recorder, result);
+}
+
+IteratedFlightResult FlyReturnWithIteration(const model::ParameterSet& data1, int fsec,
+                                            const ReturnStart& start, const FlightBudget& budget,
+                                            const IterationOptions& options,
+                                            FlightRecorder* recorder) {
+  IteratedFlightResult result;
+  FlyReturnWithIteration(data1, fsec, start, budget, options, recorder, &result);
+  return result;
 }
 
 IteratedFlightResult FlyReturnWithIteration(const model::ParameterSet& data1, int fsec,

@@ -57,6 +57,30 @@ struct IteratedFlightResult {
   double xnew1_slope = 100.0;
 };
 
+/// Storage the GIS iteration reuses from one trajectory, block, pass and case
+/// to the next, so that a warm worker's trials allocate nothing: the trial
+/// $DATA1, the end-condition values, each trial's flight, and the vectors of
+/// the outcomes a caller is done with (Recycle). It carries no value from one
+/// use to the next: every use overwrites what it then reads, so a result
+/// never depends on it (tests/engine/synthesis/allocation_test.cpp).
+struct GisScratch {
+  model::ParameterSet trial{model::Block::kData1};
+  std::vector<double> initial, residuals, end_values;
+  std::vector<char> end_seen;
+  FlightPlan plan, pass_plan;
+  std::vector<GisBlockDefinition> definitions;
+  std::vector<LcsBlockContext> contexts;
+  TrajectoryResult prefix, flown;
+  /// Outcomes whose storage a block takes (GisBlockOutcome's vectors and
+  /// message), and residual rows whose storage a trajectory takes.
+  std::vector<GisBlockOutcome> spare_outcomes;
+  std::vector<std::vector<double>> spare_rows;
+  /// Hands the outcomes' storage back for the next blocks; `blocks` is left empty.
+  void Recycle(std::vector<GisBlockOutcome>* blocks);
+  /// An outcome as default-constructed, on storage of a recycled one when there is one.
+  GisBlockOutcome TakeOutcome();
+};
+
 struct IterationOptions {
   /// The 1x1 solver's first slope d(end condition)/d(control) (the
   /// synthesis supplies it, the original's SV(24); 100 alone).
@@ -74,6 +98,9 @@ struct IterationOptions {
   /// the pieces whose $DATA1 elements changed since (the synthesis keeps one
   /// for the ascent and one for the return). Null: the pass builds its own.
   TrajectoryInputsCache* inputs = nullptr;
+  /// The storage the blocks' trials reuse (GisScratch), kept by the caller;
+  /// null: each block makes its own.
+  GisScratch* scratch = nullptr;
 };
 
 /// Flies the ascent of $DATA1, sections 1..min(SEC, 7), with its active GIS
@@ -84,6 +111,11 @@ struct IterationOptions {
 IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec,
                                       const FlightBudget& budget, const IterationOptions& options,
                                       FlightRecorder* recorder);
+/// The same into a caller's result, whose storage (and that of
+/// options.scratch) it reuses: the result equals the one returned above.
+void FlyWithIteration(const model::ParameterSet& data1, int fsec, const FlightBudget& budget,
+                      const IterationOptions& options, FlightRecorder* recorder,
+                      IteratedFlightResult* result);
 /// The same with the default options and the given first slope.
 IteratedFlightResult FlyWithIteration(const model::ParameterSet& data1, int fsec,
                                       const FlightBudget& budget, double initial_slope,
@@ -118,6 +150,10 @@ IteratedFlightResult FlyReturnWithIteration(const model::ParameterSet& data1, in
                                             const ReturnStart& start, const FlightBudget& budget,
                                             const IterationOptions& options,
                                             FlightRecorder* recorder);
+/// The same into a caller's result, whose storage it reuses (FlyWithIteration).
+void FlyReturnWithIteration(const model::ParameterSet& data1, int fsec, const ReturnStart& start,
+                            const FlightBudget& budget, const IterationOptions& options,
+                            FlightRecorder* recorder, IteratedFlightResult* result);
 IteratedFlightResult FlyReturnWithIteration(const model::ParameterSet& data1, int fsec,
                                             const ReturnStart& start, const FlightBudget& budget,
                                             double initial_slope, FlightRecorder* recorder);

@@ -618,6 +618,7 @@ StageSizing SizeStage(const StageInputs& given, StageRole role, const SizingOpti
   if (!last.succeeded()) return fail(last.failure, last.message, last);
   double dw1 = last.gross_weight_lb - w1;
   std::vector<SolveIteration> history;
+  history.reserve(kMaxSolveIterations);  // one allocation a sizing, not one a doubling
   for (int iter = 1;; ++iter) {
     const double w2 = last.gross_weight_lb + gain * dw1;
     const double v2 = last.body_volume_ft3 * (w2 / last.gross_weight_lb);
