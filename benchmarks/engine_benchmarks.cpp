@@ -131,16 +131,19 @@ void BM_WarmWorkerCase(benchmark::State& bench) {
                                  nullptr);
   sssp::model::CaseInput input = cases.front();
   sssp::synthesis::SynthesisWorkspace workspace;
+  // Into one kept result, as a study's worker evaluates into an outcome the
+  // writer handed back.
+  sssp::synthesis::CaseResult result;
   const auto evaluate = [&](int variant) {
     input.orbiter.Set("C", {103}, 20000.0 + 100.0 * (variant % 100));
-    return sssp::synthesis::EvaluateCase(input, {}, sssp::synthesis::EvaluationMode::kSynthesis,
-                                         &workspace);
+    sssp::synthesis::EvaluateCase(input, {}, sssp::synthesis::EvaluationMode::kSynthesis,
+                                  &workspace, nullptr, nullptr, &result);
   };
   evaluate(99);  // the workspace warm, as after a worker's first case
   std::int64_t evaluations = 0, allocations = 0, count = 0;
   for (auto _ : bench) {
     const long before = sssp::testing::AllocationCount();
-    const sssp::synthesis::CaseResult result = evaluate(static_cast<int>(count));
+    evaluate(static_cast<int>(count));
     allocations += sssp::testing::AllocationCount() - before;
     evaluations += result.rhs_evaluations;
     ++count;

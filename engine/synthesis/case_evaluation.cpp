@@ -148,28 +148,47 @@ double CaseResult::MetricValue(std::string_view name, double missing) const {
 CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
                         EvaluationMode mode, SynthesisWorkspace* workspace,
                         const WarmStart* warm_start, WarmStart* converged_state) {
-  if (mode == EvaluationMode::kTrajectory)
-    return EvaluateTrajectory(input, budget, warm_start, converged_state);
+  CaseResult out;
+  EvaluateCase(input, budget, mode, workspace, warm_start, converged_state, &out);
+  return out;
+}
+
+void EvaluateCase(const model::CaseInput& input, const CaseBudget& budget, EvaluationMode mode,
+                  SynthesisWorkspace* workspace, const WarmStart* warm_start,
+                  WarmStart* converged_state, CaseResult* result) {
+  if (mode == EvaluationMode::kTrajectory) {
+    *result = EvaluateTrajectory(input, budget, warm_start, converged_state);
+    return;
+  }
   SynthesisBudget synthesis_budget;
   synthesis_budget.max_integration_steps = budget.max_integration_steps;
   synthesis_budget.max_rhs_evaluations = budget.max_rhs_evaluations;
   synthesis_budget.deadline = Deadline(budget);
   SynthesisResult r =
       Synthesize(input, synthesis_budget, nullptr, workspace, warm_start, converged_state);
-  CaseResult out;
+  CaseResult& out = *result;
+  out.failure_code.clear();
+  out.message.clear();
   if (!r.succeeded()) {
     out.failure_code = SynthesisFailureName(r.failure);
     out.message = r.message;
   }
-  out.notes = std::move(r.notes);  // nothing below reads them
+  out.notes.clear();  // the notes moved over, the vector's storage kept
+  for (std::string& note : r.notes) out.notes.push_back(std::move(note));
   out.iterations = static_cast<int>(r.passes.size());
   out.rhs_evaluations = r.rhs_evaluations;
   out.integration_steps = r.integration_steps;
   // A case that failed before a vehicle was sized has no sheet to report.
   if (r.orbiter.gross_weight_lb > 0.0 && r.booster.gross_weight_lb > 0.0) {
-    out.metrics = SummaryMetrics(r);
+    SummaryMetrics(r, &out.metrics);
+  } else {
+    out.metrics.clear();
   }
-  return out;
+  if (workspace != nullptr) {
+    // The final pass's GIS outcomes: their storage serves the next case's blocks.
+    workspace->gis.Recycle(&r.ascent_blocks);
+    workspace->gis.Recycle(&r.return_blocks);
+  }
 }
 
 }  // namespace sssp::synthesis

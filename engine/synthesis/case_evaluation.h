@@ -71,4 +71,12 @@ CaseResult EvaluateCase(const model::CaseInput& input, const CaseBudget& budget,
                         const WarmStart* warm_start = nullptr,
                         WarmStart* converged_state = nullptr);
 
+/// The same into a caller's result, reusing the storage it holds (its
+/// metrics, their names, its notes): a worker that keeps one CaseResult (and
+/// one workspace) from case to case allocates little per case
+/// (docs/performance.md). *result ends equal to what the overload above returns.
+void EvaluateCase(const model::CaseInput& input, const CaseBudget& budget, EvaluationMode mode,
+                  SynthesisWorkspace* workspace, const WarmStart* warm_start,
+                  WarmStart* converged_state, CaseResult* result);
+
 }  // namespace sssp::synthesis

@@ -70,8 +70,15 @@ SummaryQuantities DeriveSummary(const SynthesisResult& r) {
 }
 
 std::vector<Metric> SummaryMetrics(const SynthesisResult& r) {
+  std::vector<Metric> metrics;
+  SummaryMetrics(r, &metrics);
+  return metrics;
+}
+
+void SummaryMetrics(const SynthesisResult& r, std::vector<Metric>* metrics) {
   const SummaryQuantities s = DeriveSummary(r);
-  // Names as literals, made into strings once, in a vector of the right size.
+  // Names as literals, assigned over the names already there (a name's
+  // storage is reused when it fits), in a vector of the right size.
   const std::pair<const char*, double> values[] = {
       {"glow_lb", r.glow_lb},
       {"vehicle_gross_lb", s.vehicle_gross},
@@ -128,10 +135,11 @@ std::vector<Metric> SummaryMetrics(const SynthesisResult& r) {
       {"stage_sizings", static_cast<double>(r.sizings)},
       {"trajectories_flown", static_cast<double>(r.trajectories)},
   };
-  std::vector<Metric> metrics;
-  metrics.reserve(std::size(values));
-  for (const auto& [name, value] : values) metrics.push_back(Metric{name, value});
-  return metrics;
+  metrics->resize(std::size(values));
+  for (size_t i = 0; i < std::size(values); ++i) {
+    (*metrics)[i].name.assign(values[i].first);
+    (*metrics)[i].value = values[i].second;
+  }
 }
 
 }  // namespace sssp::synthesis

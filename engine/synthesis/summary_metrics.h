@@ -41,5 +41,8 @@ SummaryQuantities DeriveSummary(const SynthesisResult& result);
 /// Every summary-sheet quantity as a metric whose name carries its unit
 /// (`glow_lb`, `staging_q_psf`), in the sheet's order.
 std::vector<Metric> SummaryMetrics(const SynthesisResult& result);
+/// The same into *metrics, reusing the storage of the metrics (and of their
+/// names) it holds: a vector filled by the last case allocates nothing.
+void SummaryMetrics(const SynthesisResult& result, std::vector<Metric>* metrics);
 
 }  // namespace sssp::synthesis

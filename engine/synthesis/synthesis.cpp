@@ -92,21 +92,28 @@ FlightPoint PointFrom(const SectionEndRecorder::End& e) {
 // Everything the synthesis carries from one sizing to the next: the stage
 // data as ORBSTO/BOOSTO keep them, and the WTVOL/ITER8/RANGE memory.
 struct Run {
+  // The three sets live in the worker's workspace, whose storage a copy of
+  // the case's own (of the same sizes) reuses.
   Run(const model::CaseInput& case_input, const SynthesisOptions& options,
-      const SynthesisBudget& case_budget)
+      const SynthesisBudget& case_budget, SynthesisWorkspace* case_workspace)
       : input(case_input),
         opt(options),
         budget(case_budget),
-        orbiter(case_input.orbiter),
-        booster(case_input.booster),
-        data1(case_input.trajectory) {}
+        orbiter(case_workspace->orbiter),
+        booster(case_workspace->booster),
+        data1(case_workspace->data1),
+        workspace(case_workspace) {
+    orbiter = case_input.orbiter;
+    booster = case_input.booster;
+    data1 = case_input.trajectory;
+  }
   const model::CaseInput& input;
   SynthesisOptions opt;
   SynthesisBudget budget;
-  model::ParameterSet orbiter;  // TO*/SCO
-  model::ParameterSet booster;  // TB*/SCB
+  model::ParameterSet& orbiter;  // TO*/SCO
+  model::ParameterSet& booster;  // TB*/SCB
   std::optional<weights::SizingState> orbiter_state, booster_state;
-  model::ParameterSet data1;
+  model::ParameterSet& data1;
   double mu_o = 1.0;          // TO34(3)
   double mu_b = 1.0;          // TB34(3)
   double isp_o = 0.0;         // TO27(3) = TO27(4) = IVACO(5)
@@ -128,7 +135,7 @@ struct Run {
   // pass to the next (and from the worker's previous case): a pass rebuilds
   // only the pieces whose $DATA1 elements the sizing or the previous pass
   // changed.
-  SynthesisWorkspace* workspace = nullptr;
+  SynthesisWorkspace* workspace;
   // Last sizing and hand-off.
   StageSizing orbiter_sizing, booster_sizing;
   double liftoff_tw_vac = 0.0, liftoff_tw_sl = 0.0;  // SV(11), SV(13)
@@ -565,12 +572,14 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   options.initial_slope = run.predictor.slope;
   options.solids = run.opt.solids;
   options.inputs = &run.workspace->ascent;
+  options.scratch = &run.workspace->gis;
   // The last pass's ascent, or every pass's with $DATA2 PRNTX(2) != 0 (the
   // original prints the ascent of each synthesis iteration then).
   const bool print_ascent = run.state == Run::PassState::kLast || run.opt.PRNTX[1] != 0;
   TeeRecorder both(ends, print_ascent ? final_ascent : nullptr);
-  tr::IteratedFlightResult flight =
-      tr::FlyWithIteration(run.data1, run.opt.FSEC, flight_budget, options, &both);
+  // Flown into the workspace's result, whose storage the last pass left there.
+  tr::IteratedFlightResult& flight = run.workspace->ascent_flight;
+  tr::FlyWithIteration(run.data1, run.opt.FSEC, flight_budget, options, &both, &flight);
   Account(run, flight, &run.result.passes.back());
   const std::string problem = FlightProblem(flight);
   if (!problem.empty()) {
@@ -587,11 +596,13 @@ bool FlyAscent(Run& run, SectionEndRecorder* ends, tr::FlightRecorder* final_asc
   }
   // The converged controls carry into the next pass (the original's Q and V
   // arrays keep them); block 1's last slope seeds the next 1x1 iteration.
-  run.data1 = std::move(flight.data1);  // nothing below reads flight.data1
+  // Swapped, not moved: the flight's set keeps storage for the next pass.
+  std::swap(run.data1, flight.data1);  // nothing below reads flight.data1
   // XNEW1 keeps its last slope for the next 1x1 iteration (SV(24)).
   run.predictor.slope = flight.xnew1_slope;
   run.staging_start = tr::StagingStateOf(flight.flight, run.booster_sizing.entry_weight_lb);
-  run.result.ascent_blocks = std::move(flight.blocks);  // the last read of them
+  run.workspace->gis.Recycle(&run.result.ascent_blocks);
+  std::swap(run.result.ascent_blocks, flight.blocks);  // the last read of them
   run.result.max_q_psf = flight.flight.max_q_psf;
   run.design_q_psf = flight.flight.max_q_psf;
   if (!ends->at(kAscentSections).reached || !ends->at(kStagingSection).reached) {
@@ -639,8 +650,10 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   tr::IterationOptions options;
   options.initial_slope = run.predictor.slope;
   options.inputs = &run.workspace->return_flight;
-  tr::IteratedFlightResult flight = tr::FlyReturnWithIteration(
-      run.data1, run.opt.FSEC, *run.staging_start, flight_budget, options, recorder);
+  options.scratch = &run.workspace->gis;
+  tr::IteratedFlightResult& flight = run.workspace->return_flight_result;
+  tr::FlyReturnWithIteration(run.data1, run.opt.FSEC, *run.staging_start, flight_budget, options,
+                             recorder, &flight);
   Account(run, flight, nullptr);
   const std::string problem = FlightProblem(flight);
   if (!problem.empty()) {
@@ -656,9 +669,10 @@ bool FlyReturn(Run& run, tr::FlightRecorder* recorder) {
   // The return's converged controls carry into the next pass, as the ascent's
   // do, and so does the 1x1 slope its blocks left: TAMPER(2) and the next
   // ascent's block 1 start from it, as they start from SV(24).
-  run.data1 = std::move(flight.data1);  // nothing below reads flight.data1
+  std::swap(run.data1, flight.data1);  // nothing below reads flight.data1
   run.predictor.slope = flight.xnew1_slope;
-  run.result.return_blocks = std::move(flight.blocks);  // the last read of them
+  run.workspace->gis.Recycle(&run.result.return_blocks);
+  std::swap(run.result.return_blocks, flight.blocks);  // the last read of them
   run.range_nmi = flight.flight.end_outputs[95] + run.opt.range.DRNG_nmi;
   SynthesisResult::ReturnEnd& end = run.result.return_end;
   end.surface_range_nmi = flight.flight.end_outputs[95];
@@ -970,11 +984,10 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
                            const WarmStart* warm_start, WarmStart* converged_state) {
   // On the heap: the run is 38 KB, which a process's first case would
   // otherwise fault in page by page at the bottom of its stack.
-  const auto owned_run =
-      std::make_unique<Run>(input, ReadSynthesisOptions(input.synthesis), budget);
-  Run& run = *owned_run;
   std::optional<SynthesisWorkspace> own_workspace;
-  run.workspace = workspace ? workspace : &own_workspace.emplace();
+  const auto owned_run = std::make_unique<Run>(input, ReadSynthesisOptions(input.synthesis), budget,
+                                               workspace ? workspace : &own_workspace.emplace());
+  Run& run = *owned_run;
   const SynthesisOptions& o = run.opt;
   if (const std::string why = ValidateOptions(input, o); !why.empty()) {
     Fail(run, SynthesisFailure::kInvalidInput, why);
@@ -1008,6 +1021,8 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
   if (warm_start != nullptr && warm_start->has_synthesis_state) SeedFromBase(run, *warm_start);
   const Solids solids = SolidConstants(o);
   run.result.options = o;
+  // The passes: at most SYNIT + 1 iterating ones and the printing one.
+  run.result.passes.reserve(static_cast<size_t>(std::max(0, o.SYNIT)) + 2);
   run.result.solid_propellant_lb = solids.propellant_lb;
   run.result.solid_weight_lb = solids.weight_lb;
 
@@ -1055,20 +1070,21 @@ SynthesisResult Synthesize(const model::CaseInput& input, const SynthesisBudget&
     run.result.flyback_printed =
         run.state == Run::PassState::kDone && o.range.FLYBCK != 5 ? before : run.result.flyback;
   }
-  run.result.orbiter = run.orbiter_sizing;
-  run.result.booster = run.booster_sizing;
+  // Moved, not copied (their solve histories): nothing below reads run's.
+  run.result.orbiter = std::move(run.orbiter_sizing);
+  run.result.booster = std::move(run.booster_sizing);
   run.result.booster_mass_ratio = run.mu_b;
   run.result.glow_lb = run.glow_lb;
   run.result.liftoff_tw_vacuum = run.liftoff_tw_vac;
   run.result.liftoff_tw_sea_level = run.liftoff_tw_sl;
-  run.result.orbiter_vacuum_thrust_lb = run.orbiter_sizing.total_vacuum_thrust_lb;
-  run.result.booster_vacuum_thrust_lb = run.booster_sizing.total_vacuum_thrust_lb;
+  run.result.orbiter_vacuum_thrust_lb = run.result.orbiter.total_vacuum_thrust_lb;
+  run.result.booster_vacuum_thrust_lb = run.result.booster.total_vacuum_thrust_lb;
   run.result.flyback_range_nmi = run.range_nmi;
   run.result.orbiter_propellant_burned_before_staging_lb = run.orbiter_burned_before_staging_lb;
   if (converged && converged_state != nullptr) {
     *converged_state = ConvergedState(run, mu_o_estimate);
   }
-  run.result.data1 = std::move(run.data1);  // read last by ConvergedState
+  run.result.data1 = run.data1;  // a copy: the workspace's set keeps its storage
   if (!converged) {
     const PassRecord& last = run.result.passes.back();
     Fail(run, SynthesisFailure::kNotConverged,

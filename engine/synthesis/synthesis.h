@@ -164,6 +164,15 @@ struct SynthesisBudget {
 struct SynthesisWorkspace {
   trajectory::TrajectoryInputsCache ascent{0, trajectory::SolidMotors{}, false};
   trajectory::TrajectoryInputsCache return_flight{0, trajectory::SolidMotors{}, true};
+  /// Storage only, no values a case reads: the GIS blocks' trials, and the
+  /// last ascent's and return's iterated flights, reused by the next pass and
+  /// case so that a warm worker's flights allocate (almost) nothing.
+  trajectory::GisScratch gis;
+  trajectory::IteratedFlightResult ascent_flight, return_flight_result;
+  /// The case's stage sets and $DATA1 as the synthesis changes them, each
+  /// pass; a case copies its own over them first.
+  model::ParameterSet orbiter{model::Block::kData3}, booster{model::Block::kData3};
+  model::ParameterSet data1{model::Block::kData1};
 };
 
 /// Runs the synthesis of one case. Never throws for anything the input can do.

@@ -3,6 +3,8 @@
 // counting operator new around the code under test).
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 
@@ -16,6 +18,12 @@ namespace sssp::synthesis {
 namespace {
 
 namespace tr = sssp::trajectory;
+
+// A warm worker's case (AWarmWorkerAllocatesLittlePerCase): at most 20, the
+// bound issue 31 set (18 today: the synthesis's run and its result's $DATA1,
+// the stage sizings' solve histories, the GIS solvers' convergence messages;
+// docs/performance.md).
+constexpr double kWarmCaseAllocationBound = 20.0;
 
 model::CaseInput TrialCase() {
   const auto cases = input::ReadCasesFile(testing::TrialDeck(), nullptr);
@@ -61,21 +69,21 @@ TEST(CaseAllocations, AFlightsStepsAllocateNothing) {
   EXPECT_EQ(steps.allocations_, 0) << "over " << steps.points_ << " printed points";
 }
 
-// A worker's case, once its workspace is warm: the allocations of
-// EvaluateCase, the result it returns included. The bound is today's figure
-// (226 a case: the summary metrics' names are about 50 of them, the GIS
-// blocks' outcomes and definitions most of the rest) with a little room, so
-// that a change that allocates more per case shows; docs/performance.md.
+// A worker's case, once its workspace and its result are warm: the
+// allocations of EvaluateCase into the result the worker keeps.
+// docs/performance.md gives the figure and what is left of it.
 TEST(CaseAllocations, AWarmWorkerAllocatesLittlePerCase) {
   const model::CaseInput base = TrialCase();
   SynthesisWorkspace workspace;
+  CaseResult r;
+  model::CaseInput input = base;
   long allocations = 0;
   constexpr int kCases = 6, kWarmUp = 2;
   for (int i = 0; i < kCases; ++i) {
-    model::CaseInput input = base;
+    input = base;  // storage kept: a copy-assignment of equal sizes
     input.orbiter.Set("C", {103}, 20000.0 + 500.0 * i);  // payload variants, as a study's
     const long before = ::sssp::testing::AllocationCount();
-    const CaseResult r = EvaluateCase(input, CaseBudget{}, EvaluationMode::kSynthesis, &workspace);
+    EvaluateCase(input, CaseBudget{}, EvaluationMode::kSynthesis, &workspace, nullptr, nullptr, &r);
     const long made = ::sssp::testing::AllocationCount() - before;
     ASSERT_TRUE(r.succeeded()) << r.message;
     std::printf("case %d: %ld allocations\n", i, made);
@@ -83,7 +91,39 @@ TEST(CaseAllocations, AWarmWorkerAllocatesLittlePerCase) {
   }
   const double per_case = static_cast<double>(allocations) / (kCases - kWarmUp);
   std::printf("a warm worker's case: %.1f allocations\n", per_case);
-  EXPECT_LE(per_case, 240.0);
+  EXPECT_LE(per_case, kWarmCaseAllocationBound);
+}
+
+// The result filled in place is the result returned, metric for metric and
+// bit for bit, whatever the kept result held before (a failed case, here).
+TEST(CaseAllocations, AResultFilledInPlaceIsTheResultReturned) {
+  const model::CaseInput base = TrialCase();
+  SynthesisWorkspace workspace;
+  CaseResult kept;
+  CaseBudget too_little;
+  too_little.max_rhs_evaluations = 3000;  // spent in the first passes' ascents
+  EvaluateCase(base, too_little, EvaluationMode::kSynthesis, &workspace, nullptr, nullptr, &kept);
+  EXPECT_EQ(kept.failure_code, "budget_exceeded");
+  for (double payload_lb : {20000.0, 27000.0}) {
+    model::CaseInput input = base;
+    input.orbiter.Set("C", {103}, payload_lb);
+    EvaluateCase(input, CaseBudget{}, EvaluationMode::kSynthesis, &workspace, nullptr, nullptr,
+                 &kept);
+    const CaseResult fresh = EvaluateCase(input, CaseBudget{}, EvaluationMode::kSynthesis);
+    EXPECT_EQ(kept.failure_code, fresh.failure_code);
+    EXPECT_EQ(kept.message, fresh.message);
+    EXPECT_EQ(kept.iterations, fresh.iterations);
+    EXPECT_EQ(kept.rhs_evaluations, fresh.rhs_evaluations);
+    EXPECT_EQ(kept.integration_steps, fresh.integration_steps);
+    EXPECT_EQ(kept.notes, fresh.notes);
+    ASSERT_EQ(kept.metrics.size(), fresh.metrics.size());
+    for (size_t i = 0; i < fresh.metrics.size(); ++i) {
+      EXPECT_EQ(kept.metrics[i].name, fresh.metrics[i].name);
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(kept.metrics[i].value),
+                std::bit_cast<std::uint64_t>(fresh.metrics[i].value))
+          << fresh.metrics[i].name;
+    }
+  }
 }
 
 }  // namespace
