@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <vector>
 
 #include "sweep/store/case_sink.h"
 
@@ -34,6 +35,27 @@ class OutcomeQueue {
     ready_.notify_one();
     room_.notify_all();
   }
+  /// Outcomes the reader has written, handed back so that a worker's next
+  /// case fills one of them and reuses its storage (its metrics, their names,
+  /// its strings); `done` is left empty. At most `capacity` are kept.
+  void Recycle(std::vector<CaseOutcome>* done) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (CaseOutcome& outcome : *done) {
+        if (spare_.size() >= capacity_) break;
+        spare_.push_back(std::move(outcome));
+      }
+    }
+    done->clear();
+  }
+  /// A recycled outcome (its values stale, to be overwritten) or a new one.
+  CaseOutcome TakeSpare() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (spare_.empty()) return CaseOutcome{};
+    CaseOutcome outcome = std::move(spare_.back());
+    spare_.pop_back();
+    return outcome;
+  }
   /// Waits up to `wait` for outcomes and moves them all into `out` (which it
   /// replaces); returns false once closed and drained.
   bool PopAll(std::deque<CaseOutcome>& out, std::chrono::steady_clock::duration wait) {
@@ -51,6 +73,7 @@ class OutcomeQueue {
   std::mutex mutex_;
   std::condition_variable ready_, room_;
   std::deque<CaseOutcome> queue_;
+  std::vector<CaseOutcome> spare_;
   size_t capacity_;
   bool closed_ = false;
 };

@@ -10,6 +10,7 @@
 #include <exception>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "engine/synthesis/synthesis.h"
@@ -80,18 +81,32 @@ std::vector<PendingCase> ListCaseFeed::Next(int max_cases) {
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
                               const RunOptions& options, synthesis::SynthesisWorkspace* workspace) {
   CaseOutcome out;
+  EvaluateContained(c, base, options, workspace, &out);
+  return out;
+}
+
+void EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+                       const RunOptions& options, synthesis::SynthesisWorkspace* workspace,
+                       CaseOutcome* outcome) {
+  CaseOutcome& out = *outcome;
   out.case_index = c.case_index;
   out.identity = c.identity;
+  out.wall_s = 0.0;
   const Clock::time_point start = Clock::now();
   try {
-    model::CaseInput input = base;
+    // The base itself when the case changes nothing; else a copy with its delta.
+    std::optional<model::CaseInput> changed;
     if (!c.inputs.empty()) {
-      input = ApplyInputDelta(base, nlohmann::ordered_json::parse(c.inputs),
-                              "case " + std::to_string(c.case_index));
+      changed.emplace(ApplyInputDelta(base, nlohmann::ordered_json::parse(c.inputs),
+                                      "case " + std::to_string(c.case_index)));
     }
-    out.result = options.evaluator ? options.evaluator(input, options.budget, options.mode)
-                                   : synthesis::EvaluateCase(input, options.budget, options.mode,
-                                                             workspace, options.warm_start.get());
+    const model::CaseInput& input = changed ? *changed : base;
+    if (options.evaluator) {
+      out.result = options.evaluator(input, options.budget, options.mode);
+    } else {
+      synthesis::EvaluateCase(input, options.budget, options.mode, workspace,
+                              options.warm_start.get(), nullptr, &out.result);
+    }
   } catch (const std::exception& e) {
     out.result = synthesis::CaseResult{};
     out.result.failure_code = "internal_error";
@@ -102,7 +117,6 @@ CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base
     out.result.message = "an exception that is not a std::exception";
   }
   out.wall_s = Seconds(Clock::now() - start);
-  return out;
 }
 
 namespace {
@@ -124,7 +138,8 @@ class BatchWriter {
         last_heartbeat_(Clock::now()) {}
 
   /// Takes outcomes from `queue` until it is closed and drained, committing
-  /// as RunOptions says; `progress` is updated after every take.
+  /// as RunOptions says, and hands each committed outcome back to it
+  /// (OutcomeQueue::Recycle); `progress` is updated after every take.
   void Drain(OutcomeQueue& queue, ProgressLine& progress);
 
  private:
@@ -136,6 +151,7 @@ class BatchWriter {
   RunSummary& summary_;
   const std::int64_t committed_before_;
   const Clock::duration commit_age_;
+  OutcomeQueue* recycle_ = nullptr;  ///< where written outcomes go back (Drain's queue)
   std::vector<CaseOutcome> unwritten_;
   std::int64_t unwritten_converged_ = 0;
   std::map<std::string, std::int64_t> unwritten_failures_;
@@ -144,6 +160,7 @@ class BatchWriter {
 
 void BatchWriter::Drain(OutcomeQueue& queue, ProgressLine& progress) {
   const std::chrono::duration<double> heartbeat_every(kHeartbeatSeconds);
+  recycle_ = &queue;
   std::deque<CaseOutcome> batch;
   for (bool open = true; open;) {
     open = queue.PopAll(batch, std::chrono::milliseconds(100));
@@ -173,7 +190,11 @@ void BatchWriter::Take(CaseOutcome outcome) {
 void BatchWriter::Commit() {
   for (const CaseOutcome& outcome : unwritten_) sink_.Write(outcome);
   sink_.Commit();
-  unwritten_.clear();
+  if (recycle_ != nullptr) {
+    recycle_->Recycle(&unwritten_);
+  } else {
+    unwritten_.clear();
+  }
   last_heartbeat_ = Clock::now();
   summary_.evaluated = sink_.committed_cases() - committed_before_;
   summary_.converged += unwritten_converged_;
@@ -203,14 +224,17 @@ bool EvaluateFeed(CaseFeed& feed, const model::CaseInput& base, const RunOptions
         exhausted = true;
         break;
       }
-      tbb::parallel_for(
-          tbb::blocked_range<size_t>(0, cases.size(), 1),
-          [&](const tbb::blocked_range<size_t>& range) {
-            for (size_t i = range.begin(); i != range.end(); ++i) {
-              if (stopping()) return;
-              queue.Push(EvaluateContained(cases[i], base, options, &workspaces.local()));
-            }
-          });
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, cases.size(), 1),
+                        [&](const tbb::blocked_range<size_t>& range) {
+                          for (size_t i = range.begin(); i != range.end(); ++i) {
+                            if (stopping()) return;
+                            // On the storage of an outcome already written, when there is one.
+                            CaseOutcome outcome = queue.TakeSpare();
+                            EvaluateContained(cases[i], base, options, &workspaces.local(),
+                                              &outcome);
+                            queue.Push(std::move(outcome));
+                          }
+                        });
     }
   });
   return exhausted;

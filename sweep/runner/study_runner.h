@@ -134,6 +134,11 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, CaseSink& sink
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
                               const RunOptions& options,
                               synthesis::SynthesisWorkspace* workspace = nullptr);
+/// The same into *outcome, reusing its storage (a written outcome handed
+/// back: OutcomeQueue::Recycle); every field is overwritten.
+void EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+                       const RunOptions& options, synthesis::SynthesisWorkspace* workspace,
+                       CaseOutcome* outcome);
 
 /// What `sssp study run` and `sssp check` do with a study and a database:
 /// register, then (unless refused) run every pending case as one recorded run.
