@@ -83,6 +83,8 @@ class ParameterSet {
 
   /// Every element of the block in registry order (a read that is not recorded).
   std::span<const double> storage() const { return values_; }
+  /// The same, to write: element i of storage() (a write that is not recorded).
+  std::span<double> mutable_storage() { return values_; }
   /// Records reads: while on, every element read through Get or the const
   /// Values has `reader` ORed into (*marks)[its storage index]; `marks` must
   /// have storage().size() entries and outlive the recording. Lets a caller

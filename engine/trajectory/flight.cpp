@@ -177,17 +177,19 @@ const TrajectoryInputs* TrajectoryInputsCache::For(const model::ParameterSet& da
   } else {
     // Compared as bits: a NaN that stays a NaN is no change, -0 and 0 are.
     // What differs is copied into the set the inputs stand for, element by
-    // element; a trial changes a few elements of thousands, so a parameter
-    // whose elements compare equal as bytes is passed over whole.
-    const std::span<const double> now = data1.storage();
-    for (const model::ParameterSpec& spec :
-         model::ParameterRegistry::Get().Parameters(data1.block())) {
-      const std::span<double> mine = data1_->Values(spec);
-      const double* theirs = now.data() + spec.offset;
-      if (std::memcmp(mine.data(), theirs, mine.size_bytes()) == 0) continue;
-      for (size_t i = 0; i < mine.size(); ++i) {
+    // element; a trial changes a few elements of thousands, so the whole
+    // block is compared a run of kCompareRun elements at a time (one memcmp
+    // each, not one a parameter) and only a run that differs element by
+    // element. readers_ is indexed like the storage, so no parameter is named.
+    constexpr size_t kCompareRun = 64;
+    const std::span<const double> theirs = data1.storage();
+    const std::span<double> mine = data1_->mutable_storage();
+    for (size_t begin = 0; begin < theirs.size(); begin += kCompareRun) {
+      const size_t end = std::min(theirs.size(), begin + kCompareRun);
+      if (std::memcmp(&mine[begin], &theirs[begin], (end - begin) * sizeof(double)) == 0) continue;
+      for (size_t i = begin; i < end; ++i) {
         if (std::bit_cast<std::uint64_t>(mine[i]) != std::bit_cast<std::uint64_t>(theirs[i])) {
-          stale |= readers_[static_cast<size_t>(spec.offset) + i];
+          stale |= readers_[i];
           mine[i] = theirs[i];
         }
       }
