@@ -527,9 +527,14 @@ void Evaluate(const Study& study, const MpiStudyOptions& options) {
         ++unfinished;
         arena.enqueue(
             group.defer([&queue, &run, &study, &workspaces, placement = std::move(placement)] {
-              queue.Push(EvaluateContained(
-                  placement.index, [&] { return PlacedInput(study, placement); }, run,
-                  &workspaces.local()));
+              CaseOutcome outcome;
+              EvaluateContained(
+                  placement.index,
+                  [&](std::optional<model::CaseInput>& storage) -> const model::CaseInput& {
+                    return storage.emplace(PlacedInput(study, placement));
+                  },
+                  run, &workspaces.local(), &outcome);
+              queue.Push(std::move(outcome));
             }));
       }
     }

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -134,13 +135,21 @@ RunSummary RunCases(CaseFeed& feed, const model::CaseInput& base, CaseSink& sink
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
                               const RunOptions& options,
                               synthesis::SynthesisWorkspace* workspace = nullptr);
+/// The same into *outcome, reusing its storage (a written outcome handed
+/// back: OutcomeQueue::Recycle); every field but the identity is overwritten.
+void EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+                       const RunOptions& options, synthesis::SynthesisWorkspace* workspace,
+                       CaseOutcome* outcome);
+/// Builds a case's input: returns an input that outlives the call (the base,
+/// for a case that changes nothing) or one it places in `storage`.
+using CaseInputResolver =
+    std::function<const model::CaseInput&(std::optional<model::CaseInput>& storage)>;
 /// The same for a case whose input `resolve_input` builds (sssp-mpi's
 /// workers resolve theirs from a placement, PlacedInput): what either
-/// throws is contained alike, and the outcome has no identity.
-CaseOutcome EvaluateContained(std::int64_t case_index,
-                              const std::function<model::CaseInput()>& resolve_input,
-                              const RunOptions& options,
-                              synthesis::SynthesisWorkspace* workspace = nullptr);
+/// throws is contained alike, and the outcome's identity is left as it is.
+void EvaluateContained(std::int64_t case_index, const CaseInputResolver& resolve_input,
+                       const RunOptions& options, synthesis::SynthesisWorkspace* workspace,
+                       CaseOutcome* outcome);
 
 /// What `sssp study run` and `sssp check` do with a study and a database:
 /// register, then (unless refused) run every pending case as one recorded run.

@@ -145,8 +145,13 @@ TEST(CaseSink, ASinkThatFailsStopsTheRunAndIsRolledBack) {
 TEST(EvaluateContained, AnInputThatCannotBeBuiltIsAFailedCase) {
   RunOptions options;
   options.evaluator = Fake();
-  const CaseOutcome o = EvaluateContained(
-      7, []() -> model::CaseInput { throw std::runtime_error("no such input"); }, options);
+  CaseOutcome o;
+  EvaluateContained(
+      7,
+      [](std::optional<model::CaseInput>&) -> const model::CaseInput& {
+        throw std::runtime_error("no such input");
+      },
+      options, nullptr, &o);
   EXPECT_EQ(o.case_index, 7);
   EXPECT_TRUE(o.identity.empty());
   EXPECT_EQ(o.result.failure_code, "internal_error");
