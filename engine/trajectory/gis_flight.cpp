@@ -285,8 +285,13 @@ void FlyPass(const model::ParameterSet& data1, int fsec, const Pass& pass,
     if (b.active() && b.block >= pass.first_block && b.block <= pass.first_block + 1)
       blocks[block_count++] = &b;
   }
-  std::sort(blocks.begin(), blocks.begin() + static_cast<std::ptrdiff_t>(block_count),
-            [](const auto* a, const auto* b) { return a->first_section < b->first_section; });
+  // In the order they fly; an insertion sort of at most kGisBlockCount entries
+  // (std::sort's 16-entry insertion step trips GCC 12's -Warray-bounds here).
+  for (size_t i = 1; i < block_count; ++i) {
+    for (size_t j = i; j > 0 && blocks[j]->first_section < blocks[j - 1]->first_section; --j) {
+      std::swap(blocks[j], blocks[j - 1]);
+    }
+  }
   std::optional<FlightCheckpoint> phase = pass.start;
   int phase_section = pass.first_section;
   // Built once for the pass (or carried from the caller's previous pass);
