@@ -2,15 +2,27 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace sssp::model {
 
-int TextTable::Column(std::string_view name) const {
+int TextTable::FindColumn(std::string_view name) const {
   for (size_t i = 0; i < header.size(); ++i) {
     if (header[i] == name) return static_cast<int>(i);
   }
-  throw std::runtime_error("table has no column '" + std::string(name) + "'");
+  return -1;
 }
+
+int TextTable::Column(std::string_view name) const {
+  const int column = FindColumn(name);
+  if (column < 0) throw std::runtime_error("table has no column '" + std::string(name) + "'");
+  return column;
+}
+
+CsvError::CsvError(std::string_view source, int line, std::string detail)
+    : std::runtime_error(std::string(source) + ":" + std::to_string(line) + ": " + detail),
+      line_(line),
+      detail_(std::move(detail)) {}
 
 TextTable ParseCsv(std::string_view text, std::string_view source) {
   TextTable table;
@@ -70,8 +82,7 @@ TextTable ParseCsv(std::string_view text, std::string_view source) {
       }
     }
     if (quoted) {
-      throw std::runtime_error(std::string(source) + ":" + std::to_string(line) +
-                               ": unterminated quoted field");
+      throw CsvError(source, line, "unterminated quoted field");
     }
     if (!any) continue;
     cells.push_back(std::move(cell));
@@ -81,9 +92,9 @@ TextTable ParseCsv(std::string_view text, std::string_view source) {
       continue;
     }
     if (cells.size() != table.header.size()) {
-      throw std::runtime_error(std::string(source) + ":" + std::to_string(row_line) + ": " +
-                               std::to_string(cells.size()) + " cells, header has " +
-                               std::to_string(table.header.size()));
+      throw CsvError(source, row_line,
+                     std::to_string(cells.size()) + " cells, header has " +
+                     std::to_string(table.header.size()));
     }
     table.rows.push_back(std::move(cells));
     table.row_lines.push_back(row_line);

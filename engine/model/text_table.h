@@ -2,6 +2,7 @@
 // the stored atmosphere). Lines starting with '#' are comments.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,10 +16,25 @@ struct TextTable {
 
   /// Index of a header column; throws std::runtime_error when absent.
   int Column(std::string_view name) const;
+  /// Index of a header column, or -1 when absent.
+  int FindColumn(std::string_view name) const;
 };
 
-/// Parses CSV text; throws std::runtime_error naming `source` and the line on
-/// a malformed row.
+/// A malformed row: what() is "source:line: detail"; the line and detail
+/// apart, for a reader of a user's table to report them as its diagnostics.
+class CsvError : public std::runtime_error {
+ public:
+  CsvError(std::string_view source, int line, std::string detail);
+  int line() const { return line_; }  ///< 1-based
+  const std::string& detail() const { return detail_; }
+
+ private:
+  int line_;
+  std::string detail_;
+};
+
+/// Parses CSV text; throws CsvError naming `source` and the line on a
+/// malformed row.
 TextTable ParseCsv(std::string_view text, std::string_view source);
 
 }  // namespace sssp::model

@@ -5,6 +5,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "engine/input/diagnostics.h"
 #include "engine/model/text_table.h"
 #include "engine/synthesis/summary_metrics.h"
 
@@ -49,17 +50,26 @@ const char* FigureRoleName(FigureRole role) {
 }
 
 std::vector<PublishedFigure> ParsePublishedFigures(std::string_view csv, std::string_view file) {
-  const model::TextTable table = model::ParseCsv(csv, file);
+  // Every fault is the user's table's: an InputError with the file, the
+  // line, the column and the column's name as the parameter.
+  auto error = [&](int line, int column, const std::string& parameter, const std::string& what) {
+    return input::InputError({input::Diagnostic{input::Severity::kError,
+                                                {std::string(file), line, column},
+                                                parameter,
+                                                what}});
+  };
+  model::TextTable table;
+  try {
+    table = model::ParseCsv(csv, file);
+  } catch (const model::CsvError& e) {
+    throw error(e.line(), 0, "", e.detail());
+  }
   static constexpr const char* kColumns[] = {"design", "quantity", "metric", "value", "unit",
                                              "role",   "tolerance", "source", "url", "quote"};
   int column[std::size(kColumns)];
   for (size_t c = 0; c < std::size(kColumns); ++c) {
-    try {
-      column[c] = table.Column(kColumns[c]);
-    } catch (const std::runtime_error&) {
-      throw std::runtime_error(std::string(file) + ":1: the header has no column '" +
-                               kColumns[c] + "'");
-    }
+    column[c] = table.FindColumn(kColumns[c]);
+    if (column[c] < 0) throw error(1, 0, kColumns[c], "the header has no such column");
   }
   std::vector<PublishedFigure> figures;
   for (size_t r = 0; r < table.rows.size(); ++r) {
@@ -67,8 +77,7 @@ std::vector<PublishedFigure> ParsePublishedFigures(std::string_view csv, std::st
     const int line = table.row_lines[r];
     auto cell = [&](int c) -> const std::string& { return cells[static_cast<size_t>(column[c])]; };
     auto fail = [&](int c, const std::string& what) {
-      throw std::runtime_error(std::string(file) + ":" + std::to_string(line) + ": column " +
-                               std::to_string(column[c] + 1) + " (" + kColumns[c] + "): " + what);
+      throw error(line, column[c] + 1, kColumns[c], what);
     };
     auto number = [&](int c) {
       size_t used = 0;

@@ -37,8 +37,9 @@ struct PublishedFigure {
 
 /// Parses the anchor table. Every row needs a known metric (one of
 /// SummaryMetrics), a finite value, a role, a source URL and a quote; an
-/// anchor row a tolerance in (0, 1). Throws std::runtime_error naming
-/// `file`, the line, the column and what is wrong.
+/// anchor row a tolerance in (0, 1). Throws input::InputError whose
+/// diagnostic names `file`, the line, the column (the CSV field's number,
+/// from 1) and, as its parameter, the column's name.
 std::vector<PublishedFigure> ParsePublishedFigures(std::string_view csv, std::string_view file);
 
 struct FigureComparison {

@@ -173,8 +173,8 @@ int RunCommand::Run() const {
   if (!anchors_path_.empty()) {
     try {
       figures = report::ParsePublishedFigures(input::ReadTextFile(anchors_path_), anchors_path_);
-    } catch (const std::runtime_error& e) {
-      std::cerr << e.what() << '\n';
+    } catch (const input::InputError& e) {
+      for (const input::Diagnostic& d : e.errors()) std::cerr << d.Format() << '\n';
       return kExitBadInput;
     }
   }

@@ -482,6 +482,20 @@ MpiStudyOutcome Coordinate(const Study& study, const Expansion& expansion,
 // Ranks 1..N-1: evaluate on every core, the next chunk always asked for
 // before the threads run out of cases. A worker holds the study and the
 // chunks in hand, never the study's cases.
+// A worker's case: its input placed from the values rank 0 sent, evaluated
+// and contained as the threaded runner does.
+CaseOutcome EvaluatePlacement(const Study& study, const CasePlacement& placement,
+                              const RunOptions& run, synthesis::SynthesisWorkspace* workspace) {
+  CaseOutcome outcome;
+  EvaluateContained(
+      placement.index,
+      [&](std::optional<model::CaseInput>& storage) -> const model::CaseInput& {
+        return storage.emplace(PlacedInput(study, placement));
+      },
+      run, workspace, &outcome);
+  return outcome;
+}
+
 void Evaluate(const Study& study, const MpiStudyOptions& options) {
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   // The main thread only talks to rank 0 (MPI_THREAD_FUNNELED), so the arena
@@ -527,14 +541,7 @@ void Evaluate(const Study& study, const MpiStudyOptions& options) {
         ++unfinished;
         arena.enqueue(
             group.defer([&queue, &run, &study, &workspaces, placement = std::move(placement)] {
-              CaseOutcome outcome;
-              EvaluateContained(
-                  placement.index,
-                  [&](std::optional<model::CaseInput>& storage) -> const model::CaseInput& {
-                    return storage.emplace(PlacedInput(study, placement));
-                  },
-                  run, &workspaces.local(), &outcome);
-              queue.Push(std::move(outcome));
+              queue.Push(EvaluatePlacement(study, placement, run, &workspaces.local()));
             }));
       }
     }

@@ -317,10 +317,25 @@ TEST(CliRun, AnchorsPrintTheCaseBesideThePublishedFigures) {
                         "X,gross liftoff weight,glow_lb,3500000,lb,anchor,0.05,S,https://a.b/c,\n";
   const auto refused = Sssp("run " + deck + " -q --anchors " + bad.string() + " 2>&1");
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
-  EXPECT_NE(
-      refused.output.find(bad.string() + ":2: column 10 (quote): every figure quotes its source"),
-      std::string::npos)
+  EXPECT_NE(refused.output.find(bad.string() +
+                                ":2:10: error: quote: every figure quotes its source"),
+            std::string::npos)
       << refused.output;
+
+  // A row of the wrong width, a missing column: the same diagnostics, exit 2.
+  std::ofstream(bad) << "design,quantity,metric,value,unit,role,tolerance,source,url,quote\n"
+                        "X,gross liftoff weight\n";
+  const auto narrow = Sssp("run " + deck + " -q --anchors " + bad.string() + " 2>&1");
+  EXPECT_EQ(narrow.exit_code, 2) << narrow.output;
+  EXPECT_NE(narrow.output.find(bad.string() + ":2: error: 2 cells, header has 10"),
+            std::string::npos)
+      << narrow.output;
+  std::ofstream(bad) << "design,quantity,metric,value,unit,role,tolerance,source,url\n";
+  const auto headless = Sssp("run " + deck + " -q --anchors " + bad.string() + " 2>&1");
+  EXPECT_EQ(headless.exit_code, 2) << headless.output;
+  EXPECT_NE(headless.output.find(bad.string() + ":1: error: quote: the header has no such column"),
+            std::string::npos)
+      << headless.output;
 }
 
 TEST(CliRun, ACaseThatDoesNotConvergeExitsThreeWithItsReason) {
