@@ -3,6 +3,9 @@
 // every case stored exactly once.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstring>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -174,9 +177,18 @@ int RunAndSignal(const std::filesystem::path& study, const std::filesystem::path
   const pid_t pid =
       SpawnCli({"study", "run", study.string(), "--db", db.string(), "--threads", "2",
                 "--commit-every", "10", "--commit-seconds", "0.02", "--progress-seconds", "0"});
+  // A child that could not be started (SpawnCli has failed the test) is a
+  // run that exited 127, never a wait on a database no one writes.
+  constexpr int kNotStarted = 127 << 8;
+  if (pid <= 0) return kNotStarted;
   int status = 0;
   while (true) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return status;  // finished before the signal
+    const pid_t waited = waitpid(pid, &status, WNOHANG);
+    if (waited == pid) return status;  // finished before the signal
+    if (waited < 0) {
+      ADD_FAILURE() << "waitpid on the child failed: " << std::strerror(errno);
+      return kNotStarted;
+    }
     const std::string n = Query(db, "SELECT COUNT(*) FROM study_gtsm_cli WHERE status != 'pending'");
     if (!n.empty() && std::stoi(n) >= committed) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
