@@ -117,16 +117,21 @@ def test_evaluate_many_on_two_threads_equals_one_thread(baseline_deck):
 
 def test_the_gil_is_released_while_a_case_runs(baseline_deck):
     # With a switch interval of 1000 s the thread that holds the GIL keeps it
-    # until it lets go itself: the main thread runs while the worker is
-    # inside synthesize only if synthesize released it.
+    # until it lets go itself. The worker runs cases until the main thread
+    # asks it to stop; the main thread can ask only while the worker is
+    # inside synthesize, and only if synthesize released the GIL. Without the
+    # release the worker runs all its cases and never sees the request. No
+    # clock is read: a loaded machine only makes the worker run more cases.
     case = sssp.read_case(baseline_deck)
-    state = {"done": False}
+    most_cases = 2000
+    state = {"stop": False, "cases": 0}
     started = threading.Event()
 
     def work():
         started.set()
-        sssp.synthesize(case)
-        state["done"] = True
+        while not state["stop"] and state["cases"] < most_cases:
+            sssp.synthesize(case)
+            state["cases"] += 1
 
     interval = sys.getswitchinterval()
     sys.setswitchinterval(1000.0)
@@ -134,12 +139,11 @@ def test_the_gil_is_released_while_a_case_runs(baseline_deck):
         worker = threading.Thread(target=work)
         worker.start()
         started.wait()
-        seen_during = not state["done"]
+        state["stop"] = True
         worker.join()
     finally:
         sys.setswitchinterval(interval)
-    assert seen_during
-    assert state["done"]
+    assert state["cases"] < most_cases, "the main thread never ran while a case ran"
 
 
 def test_fly_gives_the_time_history_as_a_structured_array_and_a_frame(source_dir, sssp_cli,
