@@ -113,7 +113,8 @@ void PrintProblem(const Study& study, const OptimizeDesign& design,
             << std::flush;
 }
 
-// Runs the optimization; a store fault becomes the result's store_error.
+// Runs the optimization; a store fault, or a study gone from the store,
+// becomes the result's store_error.
 OptimizeResult Optimize(const Study& study, const OptimizeDesign& design, ResultsStore& store,
                         const RegisterResult& registered, std::int64_t writer_id,
                         const RunOptions& options) {
@@ -126,7 +127,13 @@ OptimizeResult Optimize(const Study& study, const OptimizeDesign& design, Result
   run.progress_seconds = options.progress_seconds;
   OptimizeResult result;
   try {
-    result = RunOptimization(study, design, store, registered.study_id, writer_id, run);
+    std::string error;
+    std::optional<OptimizeResult> ran =
+        RunOptimization(study, design, store, registered.study_id, writer_id, run, &error);
+    if (ran)
+      result = std::move(*ran);
+    else
+      result.store_error = error;
   } catch (const StoreError& e) {
     result.store_error = e.what();
   }

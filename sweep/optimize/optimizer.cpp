@@ -16,6 +16,7 @@
 
 #include "engine/model/format.h"
 #include "engine/synthesis/synthesis.h"
+#include "sweep/analysis/printed_table.h"
 #include "sweep/identity/case_identity.h"
 #include "sweep/optimize/optimizer_store.h"
 #include "sweep/study/expansion.h"
@@ -673,16 +674,19 @@ void SettleEvaluations(Evaluations& evaluations, OptimizeResult* out) {
 }
 
 // The stored evaluations' count and, from the optimum's row, its identity and
-// each constraint's value, margin and whether it is active.
+// each constraint's value, margin and whether it is active (read anew: the
+// run added the metric columns).
 void ReadOptimumRow(ResultsStore& store, const Study& study, const OptimizeDesign& design,
-                    const StudyInfo& info, const std::vector<std::string>& metrics,
-                    OptimizeResult* out) {
-  // Read anew: the run added the metric columns.
-  const std::optional<StudyInfo> now = store.Info(study.name);
-  const std::vector<StoredEvaluation> stored =
-      ReadOptimizerEvaluations(store.connection(), now ? *now : info, metrics);
-  out->stored_cases = static_cast<std::int64_t>(stored.size());
-  for (const StoredEvaluation& e : stored) {
+                    const std::vector<std::string>& metrics, OptimizeResult* out) {
+  std::string error;
+  const std::optional<std::vector<StoredEvaluation>> stored =
+      ReadOptimizerEvaluations(store, study.name, metrics, &error);
+  if (!stored) {
+    out->store_error = error;  // the study went from the store during the run
+    return;
+  }
+  out->stored_cases = static_cast<std::int64_t>(stored->size());
+  for (const StoredEvaluation& e : *stored) {
     if (!out->found || e.case_index != out->case_index) continue;
     out->identity = e.identity;
     for (size_t i = 0; i < design.constraints.size(); ++i) {
@@ -699,19 +703,26 @@ void ReadOptimumRow(ResultsStore& store, const Study& study, const OptimizeDesig
 
 }  // namespace
 
-OptimizeResult RunOptimization(const Study& study, const OptimizeDesign& design,
-                               ResultsStore& store, std::int64_t study_id, std::int64_t writer_id,
-                               const OptimizeOptions& options) {
+std::optional<OptimizeResult> RunOptimization(const Study& study, const OptimizeDesign& design,
+                                              ResultsStore& store, std::int64_t study_id,
+                                              std::int64_t writer_id,
+                                              const OptimizeOptions& options, std::string* error) {
   const Clock::time_point begin = Clock::now();
   OptimizeResult out;
   const std::optional<StudyInfo> info = store.Info(study.name);
-  if (!info) throw StoreError(store.connection().path().string() + ": no study " + study.name);
+  if (!info) {
+    *error = store.connection().path().string() + ": no study " + study.name;
+    return std::nullopt;
+  }
   EnsureOptimizerColumns(store.connection(), info->table);
   std::vector<std::string> metrics = {design.objective};
   for (const MetricConstraint& c : design.constraints) metrics.push_back(c.metric);
+  const std::optional<std::vector<StoredEvaluation>> stored =
+      ReadOptimizerEvaluations(store, study.name, metrics, error);
+  if (!stored) return std::nullopt;
 
   Evaluations evaluations(study, design, store, *info, study_id, writer_id, options);
-  evaluations.Preload(ReadOptimizerEvaluations(store.connection(), *info, metrics));
+  evaluations.Preload(*stored);
 
   const std::vector<std::vector<double>> initial =
       InitialPoints(design, static_cast<int>(study.variables.size()));
@@ -732,7 +743,7 @@ OptimizeResult RunOptimization(const Study& study, const OptimizeDesign& design,
                 reference, has_reference, &out);
   }
   SettleEvaluations(evaluations, &out);
-  ReadOptimumRow(store, study, design, *info, metrics, &out);
+  ReadOptimumRow(store, study, design, metrics, &out);
   out.wall_s = Seconds(Clock::now() - begin);
   if (!out.interrupted && out.store_error.empty() && out.input_error.empty()) {
     try {
@@ -764,7 +775,6 @@ json OptimizeResultJson(const Study& study, const OptimizeDesign& design,
     out["objective_value"] = result.objective;
     out["best_start"] = result.best_start;
   }
-  auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   json constraints = json::array();
   for (size_t i = 0; i < result.constraints.size(); ++i) {
     const ConstraintAtOptimum& c = result.constraints[i];
@@ -774,13 +784,14 @@ json OptimizeResultJson(const Study& study, const OptimizeDesign& design,
          {"value", c.value},
          {"margin", c.margin},
          {"active", c.active},
-         {"shadow_price",
-          i < result.shadow_prices.size() ? finite(result.shadow_prices[i]) : json(nullptr)}});
+         {"shadow_price", i < result.shadow_prices.size()
+                              ? JsonMeasure(FiniteMeasure(result.shadow_prices[i]))
+                              : json(nullptr)}});
   }
   if (!result.derivatives.empty()) {
     json d = json::object();
     for (size_t k = 0; k < result.derivatives.size() && k < study.variables.size(); ++k)
-      d[study.variables[k].name] = finite(result.derivatives[k]);
+      d[study.variables[k].name] = JsonMeasure(FiniteMeasure(result.derivatives[k]));
     out["derivatives"] = d;
   }
   out["constraints"] = constraints;

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -79,9 +80,13 @@ struct OptimizeResult {
 /// Runs (or resumes) the optimization of `study` into the registered study
 /// `study_id` of `store`; `writer_id` (StartRun) gets a heartbeat at every
 /// commit. Stores the result (StoreOptimizeResult) unless interrupted.
-OptimizeResult RunOptimization(const Study& study, const OptimizeDesign& design,
-                               ResultsStore& store, std::int64_t study_id, std::int64_t writer_id,
-                               const OptimizeOptions& options);
+/// nullopt with *error set (naming the database) when `store` holds no
+/// study named study.name; a database fault before the starts throws
+/// StoreError, one during them is the result's store_error.
+std::optional<OptimizeResult> RunOptimization(const Study& study, const OptimizeDesign& design,
+                                              ResultsStore& store, std::int64_t study_id,
+                                              std::int64_t writer_id,
+                                              const OptimizeOptions& options, std::string* error);
 
 /// The result as stored (optimizer_results.result): JSON.
 nlohmann::ordered_json OptimizeResultJson(const Study& study, const OptimizeDesign& design,

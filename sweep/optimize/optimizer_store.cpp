@@ -1,11 +1,12 @@
 #include "sweep/optimize/optimizer_store.h"
 
+#include <algorithm>
 #include <limits>
-#include <map>
 
 #include "sweep/optimize/optimize_design.h"
 #include "sweep/store/case_status.h"
 #include "sweep/store/schema_migration.h"
+#include "sweep/store/study_reader.h"
 
 namespace sssp::sweep {
 
@@ -16,37 +17,37 @@ void EnsureOptimizerColumns(Connection& db, const std::string& table) {
   }
 }
 
-std::vector<StoredEvaluation> ReadOptimizerEvaluations(Connection& db, const StudyInfo& info,
-                                                       const std::vector<std::string>& metrics) {
-  std::map<std::string, std::string> columns(info.metric_columns.begin(),
-                                             info.metric_columns.end());
-  const bool has_start = HasColumn(db, info.table, "optimizer_start");
-  std::string sql = "SELECT case_index, identity, status, COALESCE(failure_code, ''), ";
-  sql += has_start ? "COALESCE(optimizer_start, -1), COALESCE(optimizer_iteration, -1)" : "-1, -1";
-  for (const std::string& v : info.variables) sql += ", " + QuotedIdentifier(v);
-  for (const std::string& m : metrics) {
-    auto it = columns.find(m);
-    sql += ", " + (it == columns.end() ? std::string("NULL") : QuotedIdentifier(it->second));
-  }
-  sql += " FROM " + QuotedIdentifier(info.table) + " WHERE role = 'optimizer' ORDER BY case_index";
-  Statement select(db, sql);
+std::optional<std::vector<StoredEvaluation>> ReadOptimizerEvaluations(
+    ResultsStore& store, const std::string& study, const std::vector<std::string>& metrics,
+    std::string* error) {
+  StudySelection selection;
+  selection.metrics = metrics;
+  selection.roles = {CaseRole::kOptimizer};
+  selection.named = false;
+  selection.optimizer = true;
+  // Before the first evaluation no case has stored the objective.
+  selection.unstored_metrics_missing = true;
+  std::optional<StudyReader> reader = StudyReader::Open(store, study, selection, error);
+  if (!reader) return std::nullopt;
+  // The reader reads the metrics in the engine's order: where each asked-for one is.
+  const std::vector<std::string>& read = reader->header().read_metrics;
+  std::vector<size_t> positions;
+  for (const std::string& m : metrics)
+    positions.push_back(static_cast<size_t>(std::find(read.begin(), read.end(), m) - read.begin()));
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   std::vector<StoredEvaluation> out;
-  const int first_value = 6;
-  const int first_metric = first_value + static_cast<int>(info.variables.size());
-  while (select.Step()) {
+  StoredCase stored;
+  while (reader->Next(stored)) {
     StoredEvaluation e;
-    e.case_index = select.Int(0);
-    e.identity = select.Text(1);
-    e.status = ParseStatus(select.Text(2)).value_or(CaseStatus::kPending);
-    e.failure_code = select.Text(3);
-    e.start = static_cast<int>(select.Int(4));
-    e.iteration = static_cast<int>(select.Int(5));
-    for (size_t k = 0; k < info.variables.size(); ++k)
-      e.values.push_back(select.OptionalDouble(first_value + static_cast<int>(k))
-                             .value_or(std::numeric_limits<double>::quiet_NaN()));
-    for (size_t k = 0; k < metrics.size(); ++k)
-      e.metrics.push_back(select.OptionalDouble(first_metric + static_cast<int>(k))
-                              .value_or(std::numeric_limits<double>::quiet_NaN()));
+    e.case_index = stored.case_index;
+    e.identity = stored.identity;
+    e.status = stored.status;
+    e.failure_code = stored.failure_code;
+    e.start = static_cast<int>(stored.optimizer_start.value_or(-1));
+    e.iteration = static_cast<int>(stored.optimizer_iteration.value_or(-1));
+    for (const std::optional<double>& v : stored.variable_values)
+      e.values.push_back(v.value_or(kNaN));
+    for (size_t p : positions) e.metrics.push_back(stored.metric_values[p].value_or(kNaN));
     out.push_back(std::move(e));
   }
   return out;

@@ -31,10 +31,13 @@ struct StoredEvaluation {
 /// Gives the study's table the optimizer's columns when it lacks them.
 void EnsureOptimizerColumns(Connection& db, const std::string& table);
 
-/// The study's evaluations (role optimizer), in case_index order, with
-/// `metrics` read from their columns (NaN where a metric has none yet).
-std::vector<StoredEvaluation> ReadOptimizerEvaluations(Connection& db, const StudyInfo& info,
-                                                       const std::vector<std::string>& metrics);
+/// The evaluations (role optimizer) of the stored study `study`, read
+/// through its StudyReader in case_index order, with `metrics` in the order
+/// given (NaN where a metric has no column yet). nullopt with *error set
+/// when there is no such study (a database fault throws StoreError).
+std::optional<std::vector<StoredEvaluation>> ReadOptimizerEvaluations(
+    ResultsStore& store, const std::string& study, const std::vector<std::string>& metrics,
+    std::string* error);
 
 /// Inserts a pending evaluation row (kept as it is when its identity is stored already);
 /// true when a row was added.

@@ -146,8 +146,7 @@ class PageBuilder {
     return c < 0 ? std::nan("") : t_->Column(row, static_cast<size_t>(c));
   }
   std::optional<double> MetricOf(size_t row, const std::string& metric) const {
-    const double v = Value(row, metric);
-    return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+    return FiniteMeasure(Value(row, metric));
   }
   bool Feasible(size_t row) const {
     if (!t_->Converged(row)) return false;

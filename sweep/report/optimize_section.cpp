@@ -162,9 +162,10 @@ void AddOptimizeSection(ResultsStore& store, const std::string& name, const std:
     WriteOptimum(r, objective, minimize, html);
   WriteStarts(r, html);
 
-  const OptimizerChartData data =
-      ChartData(ReadOptimizerEvaluations(store.connection(), *info, metrics), r, constraints,
-                minimize, !info->variables.empty());
+  std::string error;  // none: the study is stored (info)
+  const OptimizerChartData data = ChartData(ReadOptimizerEvaluations(store, name, metrics, &error)
+                                                .value_or(std::vector<StoredEvaluation>{}),
+                                            r, constraints, minimize, !info->variables.empty());
   const std::string label = AxisLabel(objective);
   const std::string convergence =
       "Each start's convergence: its best feasible objective so far against its iterations";

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep/store/results_store.h"
+#include "sweep/store/schema_migration.h"
 #include "sweep/store/sqlite.h"
 #include "sweep/store/study_registry.h"
 #include "sweep/study/study.h"
@@ -72,7 +73,7 @@ bool SelectionFits(const StudyHeader& header, const StudySelection& selection, s
     }
   }
   for (const std::string& m : selection.metrics) {
-    if (!header.HasMetric(m)) {
+    if (!header.HasMetric(m) && !selection.unstored_metrics_missing) {
       *error = "study '" + header.name + "' has no metric '" + m + "'" +
                (header.metrics.empty() ? std::string(" (no case has finished)")
                                        : " (metrics: " + Names(header.metrics) + ")");
@@ -83,7 +84,8 @@ bool SelectionFits(const StudyHeader& header, const StudySelection& selection, s
 }
 
 // The header's read_variables, read_metrics and read_metric_columns: the
-// selection's, in study and engine order.
+// selection's, in study and engine order, then the selected metrics of no
+// column (unstored_metrics_missing), in the selection's order.
 void SelectColumns(const StudyInfo& info, const StudySelection& selection, StudyHeader* header) {
   auto wanted = [](const std::vector<std::string>& only, const std::string& n) {
     return only.empty() || Contains(only, n);
@@ -96,6 +98,20 @@ void SelectColumns(const StudyInfo& info, const StudySelection& selection, Study
     header->read_metrics.push_back(metric);
     header->read_metric_columns.push_back(column);
   }
+  for (const std::string& m : selection.metrics) {
+    if (header->HasMetric(m) || Contains(header->read_metrics, m)) continue;
+    header->read_metrics.push_back(m);
+    header->read_metric_columns.emplace_back();  // ValueColumnsSql reads it as NULL
+  }
+}
+
+// The optimizer's two columns, or NULL for each the table lacks (a table no
+// optimizer has written to).
+std::string OptimizerColumnsSql(Connection& db, const std::string& table) {
+  std::string sql;
+  for (const char* column : {"optimizer_start", "optimizer_iteration"})
+    sql += ", " + (HasColumn(db, table, column) ? QuotedIdentifier(column) : std::string("NULL"));
+  return sql;
 }
 
 // The WHERE clause of the selection's roles and statuses ("" for none), its
@@ -133,13 +149,15 @@ std::string FilterSql(const StudySelection& selection, std::vector<std::string>*
 }
 
 // The cursor's statement: the fixed columns Next reads first, the header's
-// read columns, the details when selected, in case_index order.
-std::string SelectSql(const StudyInfo& info, const StudyHeader& header,
+// read columns, the optimizer's and the details when selected, in case_index
+// order.
+std::string SelectSql(Connection& db, const StudyInfo& info, const StudyHeader& header,
                       const StudySelection& selection, std::vector<std::string>* words) {
   std::string sql =
       "SELECT identity, case_index, COALESCE(role, ''), COALESCE(role_variable, ''), status,"
       " COALESCE(failure_code, '')";
   sql += ValueColumnsSql(info, header.read_variables, header.read_metrics);
+  if (selection.optimizer) sql += OptimizerColumnsSql(db, info.table);
   if (selection.details) {
     sql +=
         ", role, role_variable, failure_code, failure_message, notes, iterations,"
@@ -147,6 +165,26 @@ std::string SelectSql(const StudyInfo& info, const StudyHeader& header,
   }
   return sql + " FROM " + QuotedIdentifier(info.table) + FilterSql(selection, words) +
          " ORDER BY case_index";
+}
+
+std::optional<std::int64_t> OptionalInt(Statement& row, int column) {
+  return row.IsNull(column) ? std::nullopt : std::optional<std::int64_t>(row.Int(column));
+}
+
+// The export's columns of `row`, from `column` on.
+void ReadDetails(Statement& row, int column, StoredCase::Details* d) {
+  auto text = [&](int k) {
+    return row.IsNull(k) ? std::nullopt : std::optional<std::string>(row.Text(k));
+  };
+  d->role = text(column);
+  d->role_variable = text(column + 1);
+  d->failure_code = text(column + 2);
+  d->failure_message = text(column + 3);
+  d->notes = text(column + 4);
+  d->iterations = OptionalInt(row, column + 5);
+  d->rhs_evaluations = OptionalInt(row, column + 6);
+  d->integration_steps = OptionalInt(row, column + 7);
+  d->wall_s = row.IsNull(column + 8) ? std::nullopt : std::optional<double>(row.Double(column + 8));
 }
 
 }  // namespace
@@ -180,7 +218,7 @@ std::optional<StudyReader> StudyReader::Open(ResultsStore& store, const std::str
   if (!SelectionFits(header, selection, error)) return std::nullopt;
   SelectColumns(*info, selection, &header);
   std::vector<std::string> words;
-  const std::string sql = SelectSql(*info, header, selection, &words);
+  const std::string sql = SelectSql(store.connection(), *info, header, selection, &words);
   StudyReader reader;
   reader.select_ = std::make_unique<Statement>(store.connection(), sql);
   for (size_t k = 0; k < words.size(); ++k)
@@ -188,6 +226,7 @@ std::optional<StudyReader> StudyReader::Open(ResultsStore& store, const std::str
   reader.header_ = std::move(header);
   reader.named_ = selection.named;
   reader.details_ = selection.details;
+  reader.optimizer_ = selection.optimizer;
   return reader;
 }
 
@@ -239,25 +278,12 @@ bool StudyReader::Next(StoredCase& out) {
     out.metric_values[k] = row.OptionalDouble(column);
     if (named_ && !pending) out.metrics[header_.read_metrics[k]] = out.metric_values[k];
   }
-  if (details_) {
-    StoredCase::Details& d = out.details;
-    auto text = [&](int k) {
-      return row.IsNull(k) ? std::nullopt : std::optional<std::string>(row.Text(k));
-    };
-    auto integer = [&](int k) {
-      return row.IsNull(k) ? std::nullopt : std::optional<std::int64_t>(row.Int(k));
-    };
-    d.role = text(column);
-    d.role_variable = text(column + 1);
-    d.failure_code = text(column + 2);
-    d.failure_message = text(column + 3);
-    d.notes = text(column + 4);
-    d.iterations = integer(column + 5);
-    d.rhs_evaluations = integer(column + 6);
-    d.integration_steps = integer(column + 7);
-    d.wall_s =
-        row.IsNull(column + 8) ? std::nullopt : std::optional<double>(row.Double(column + 8));
+  if (optimizer_) {
+    out.optimizer_start = OptionalInt(row, column);
+    out.optimizer_iteration = OptionalInt(row, column + 1);
+    column += 2;
   }
+  if (details_) ReadDetails(row, column, &out.details);
   return true;
 }
 

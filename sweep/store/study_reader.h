@@ -45,6 +45,10 @@ struct StoredCase {
     std::optional<std::int64_t> iterations, rhs_evaluations, integration_steps;
     std::optional<double> wall_s;
   } details;
+  /// An optimizer's evaluation's start and iteration (read when
+  /// StudySelection::optimizer); nullopt where NULL or the study's table has
+  /// no such column (no optimizer has stored an evaluation in it).
+  std::optional<std::int64_t> optimizer_start, optimizer_iteration;
 
   bool converged() const { return status == CaseStatus::kConverged; }
   bool failed() const { return status == CaseStatus::kFailed; }
@@ -66,7 +70,9 @@ struct StudyHeader {
   /// The columns the cursor reads (the selection's, in study / engine order).
   std::vector<std::string> read_variables, read_metrics;
   /// The table column of each of read_metrics (a metric named like a
-  /// variable is stored as "metric_<name>").
+  /// variable is stored as "metric_<name>"); "" for a metric of no column
+  /// (StudySelection::unstored_metrics_missing), which read_metrics lists
+  /// after the stored ones, in the selection's order.
   std::vector<std::string> read_metric_columns;
 
   bool HasVariable(const std::string& name) const;
@@ -82,6 +88,14 @@ struct StudySelection {
   /// value vectors alone, for long reads that index by position.
   bool named = true;
   bool details = false;  ///< also read StoredCase::details (the export's columns)
+  /// Also read StoredCase::optimizer_start and ::optimizer_iteration.
+  bool optimizer = false;
+  /// A metric of `metrics` that no case has stored yet (the study has no
+  /// column of it) reads as missing, nullopt in every case, instead of
+  /// refusing the selection: an optimizer asks for its objective and
+  /// constraints before its first evaluation. An analysis leaves it false, so
+  /// that a misspelt metric is refused.
+  bool unstored_metrics_missing = false;
 };
 
 /// A study's cases, one at a time. Open it, read header(), then call Next
@@ -91,7 +105,8 @@ class StudyReader {
  public:
   /// Opens the study `name` with `selection`. nullopt with *error set when
   /// there is no such study or the selection names a variable or metric the
-  /// study lacks (a database fault throws StoreError).
+  /// study lacks (a metric only without unstored_metrics_missing; a database
+  /// fault throws StoreError).
   static std::optional<StudyReader> Open(ResultsStore& store, const std::string& name,
                                          const StudySelection& selection, std::string* error);
   /// The header alone (no cursor).
@@ -110,7 +125,7 @@ class StudyReader {
   StudyReader();
   StudyHeader header_;
   std::unique_ptr<Statement> select_;
-  bool named_ = true, details_ = false;
+  bool named_ = true, details_ = false, optimizer_ = false;
 };
 
 /// The study to analyse: `name` when given, else the only stored one. Empty

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -219,6 +220,26 @@ TEST(OptimizeAttribution, APointTwoStartsAskForCarriesTheLowestStartAndIteration
   EXPECT_TRUE(RunOptimizeFile(study, stopped, first).interrupted);
   ASSERT_TRUE(RunOptimizeFile(study, stopped, two).found);
   EXPECT_EQ(Attribution(stopped), reference);
+}
+
+// A study the store does not hold is a refusal the caller reports (sssp
+// study run prints it and exits 5), not an exception.
+TEST(OptimizeFailures, AStudyTheStoreDoesNotHoldIsRefusedWithTheDatabasesName) {
+  const auto dir = ScratchDir();
+  const auto file = WriteOptimizeStudy(dir, "unregistered", "baseline-25klb.deck", kVariables,
+                                       R"({"type": "optimize", "minimize": "glow_lb"})");
+  const Study study = ReadStudyFile(file);
+  const OptimizeDesign design = ReadOptimizeDesign(study);
+  ResultsStore store(dir / "empty.sqlite");
+  OptimizeOptions options;
+  std::atomic<int> calls{0};
+  options.evaluator = Parabola(2.0, &calls);
+  std::string error;
+  std::optional<OptimizeResult> result;
+  EXPECT_NO_THROW(result = RunOptimization(study, design, store, 1, 1, options, &error));
+  EXPECT_FALSE(result);
+  EXPECT_EQ(error, (dir / "empty.sqlite").string() + ": no study unregistered");
+  EXPECT_EQ(calls.load(), 0);
 }
 
 }  // namespace

@@ -2,8 +2,11 @@
 // and run in process into a results database, as `sssp study run` runs it.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "sweep/optimize/optimize_design.h"
@@ -41,8 +44,11 @@ inline sweep::OptimizeResult RunOptimizeFile(const std::filesystem::path& study_
   const sweep::RegisterResult registered = store.RegisterStudy(study, expansion, registration);
   const std::int64_t writer =
       store.StartRun(registered.study_id, sweep::CurrentProvenance(options.threads, 1));
-  sweep::OptimizeResult result =
-      sweep::RunOptimization(study, design, store, registered.study_id, writer, options);
+  std::string error;
+  std::optional<sweep::OptimizeResult> ran =
+      sweep::RunOptimization(study, design, store, registered.study_id, writer, options, &error);
+  EXPECT_TRUE(ran) << error;
+  sweep::OptimizeResult result = ran ? std::move(*ran) : sweep::OptimizeResult{};
   store.FinishRun(registered.study_id, writer, !result.interrupted);
   return result;
 }

@@ -357,5 +357,69 @@ TEST(StudyRegistry, NamesAndTables) {
   EXPECT_THROW(store.registry().TableOf(r.study_id + 1), StoreError);
 }
 
+// An analysis's misspelt metric is refused; an optimizer, which asks for its
+// objective before any case has stored it, reads it as missing when it says so.
+TEST(StudyReader, AMetricNoCaseHasStoredReadsAsMissingOnlyWhenAsked) {
+  const Study study = GridStudy("[0.30, 0.40]", "unstored");
+  Registered r = Register("unstored.sqlite", study);
+  CaseWriter writer(r.store->connection(), r.study_id);
+  writer.Write(Outcome(r.cases[0], "m", 1.5));
+  writer.Commit();
+  StudySelection selection;
+  selection.metrics = {"not_yet", "m", "not_yet"};
+  std::string error;
+  EXPECT_FALSE(StudyReader::Open(*r.store, "unstored", selection, &error));
+  EXPECT_NE(error.find("no metric 'not_yet'"), std::string::npos) << error;
+
+  selection.unstored_metrics_missing = true;
+  std::optional<StudyReader> reader = StudyReader::Open(*r.store, "unstored", selection, &error);
+  ASSERT_TRUE(reader) << error;
+  // The stored metric in the engine's order, then the unstored one, once.
+  EXPECT_EQ(reader->header().read_metrics, (std::vector<std::string>{"m", "not_yet"}));
+  EXPECT_EQ(reader->header().read_metric_columns, (std::vector<std::string>{"m", ""}));
+  StoredCase c;
+  ASSERT_TRUE(reader->Next(c));
+  EXPECT_EQ(c.metric_values, (std::vector<std::optional<double>>{1.5, std::nullopt}));
+  EXPECT_EQ(c.metrics,
+            (std::map<std::string, std::optional<double>>{{"m", 1.5}, {"not_yet", std::nullopt}}));
+  ASSERT_TRUE(reader->Next(c));
+  EXPECT_EQ(c.metric_values, (std::vector<std::optional<double>>{std::nullopt, std::nullopt}));
+  EXPECT_FALSE(reader->Next(c));
+
+  // A variable the study lacks is still refused.
+  selection.variables = {"no_such_variable"};
+  EXPECT_FALSE(StudyReader::Open(*r.store, "unstored", selection, &error));
+  EXPECT_NE(error.find("no variable 'no_such_variable'"), std::string::npos) << error;
+}
+
+// The optimizer's start and iteration, read when asked: nullopt on a table
+// without the optimizer's columns, and where a row holds NULL.
+TEST(StudyReader, ReadsTheOptimizersStartAndIterationWhenAsked) {
+  const Study study = GridStudy("[0.30, 0.40]", "iterations");
+  Registered r = Register("iterations.sqlite", study);
+  StudySelection selection;
+  selection.optimizer = true;
+  using Read = std::vector<std::pair<std::optional<std::int64_t>, std::optional<std::int64_t>>>;
+  auto read = [&](const StudySelection& s) {
+    std::string error;
+    std::optional<StudyReader> reader = StudyReader::Open(*r.store, "iterations", s, &error);
+    EXPECT_TRUE(reader) << error;
+    Read out;
+    StoredCase c;
+    while (reader && reader->Next(c)) out.emplace_back(c.optimizer_start, c.optimizer_iteration);
+    return out;
+  };
+  const Read none = {{std::nullopt, std::nullopt}, {std::nullopt, std::nullopt}};
+  EXPECT_EQ(read(selection), none) << "a table without the optimizer's columns";
+
+  r.store->connection().Exec("ALTER TABLE study_iterations ADD COLUMN optimizer_start INTEGER");
+  r.store->connection().Exec("ALTER TABLE study_iterations ADD COLUMN optimizer_iteration INTEGER");
+  r.store->connection().Exec(
+      "UPDATE study_iterations SET optimizer_start = 2, optimizer_iteration = 7"
+      " WHERE case_index = 1");
+  EXPECT_EQ(read(selection), (Read{{std::nullopt, std::nullopt}, {2, 7}}));
+  EXPECT_EQ(read(StudySelection{}), none) << "not asked for";
+}
+
 }  // namespace
 }  // namespace sssp::sweep
