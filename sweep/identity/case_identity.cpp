@@ -1,7 +1,11 @@
 #include "sweep/identity/case_identity.h"
 
+#include <array>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <nlohmann/json.hpp>
 
 #include "engine/input/json_case.h"
 
@@ -49,7 +53,90 @@ std::string ParameterPiece(const model::ParameterSet& set, const model::Paramete
   return text.substr(1, text.size() - 2);
 }
 
+// The hash continued over JsonNumberText(value).
+std::uint64_t HashJsonNumber(std::uint64_t hash, double value) {
+  std::array<char, 64> digits;
+  return Fnv1a64Continue(hash, JsonNumberText(value, digits));
+}
+
+// The hash continued over `"NAME(i,j)":`, the key ElementName gives (a
+// registry name needs no escaping: tests/sweep/identity/case_identity_test.cpp).
+std::uint64_t HashElementKey(std::uint64_t hash, const model::ParameterSpec& spec, int flat_index) {
+  hash = Fnv1a64Continue(Fnv1a64Continue(hash, "\""), spec.name);
+  if (!spec.is_scalar()) {
+    std::array<char, 16> number;
+    for (size_t k = 0; k < spec.extents.size(); ++k) {
+      const int extent = spec.extents[k];
+      const auto [end, error] =
+          std::to_chars(number.data(), number.data() + number.size(), flat_index % extent + 1);
+      flat_index /= extent;
+      hash = Fnv1a64Continue(hash, k == 0 ? "(" : ",");
+      hash = Fnv1a64Continue(hash, std::string_view(number.data(), end - number.data()));
+    }
+    hash = Fnv1a64Continue(hash, ")");
+  }
+  return Fnv1a64Continue(hash, "\":");
+}
+
+// The hash continued over the entries ParameterPiece writes for `spec`, each
+// after a comma unless it is the scope's first (*first): the same bytes,
+// written into the hash instead of into a JSON object and its text, so that
+// a study's case allocates nothing for them. The runs are model::ChangedRuns'.
+std::uint64_t HashParameterEntries(std::uint64_t hash, const model::ParameterSet& set,
+                                   const model::ParameterSet& defaults,
+                                   const model::ParameterSpec& spec, bool* first) {
+  const auto values = set.Values(spec);
+  const auto old = defaults.Values(spec);
+  const int n = spec.element_count();
+  const bool split = !spec.element_notes.empty();
+  for (int i = 0; i < n;) {
+    if (values[static_cast<size_t>(i)] == old[static_cast<size_t>(i)]) {
+      ++i;
+      continue;
+    }
+    int end = i + 1;
+    while (!split && end < n && values[static_cast<size_t>(end)] != old[static_cast<size_t>(end)])
+      ++end;
+    if (!*first) hash = Fnv1a64Continue(hash, ",");
+    *first = false;
+    hash = HashElementKey(hash, spec, i);
+    if (end - i == 1) {
+      hash = HashJsonNumber(hash, values[static_cast<size_t>(i)]);
+    } else {
+      for (int j = i; j < end; ++j) {
+        hash = Fnv1a64Continue(hash, j == i ? "[" : ",");
+        hash = HashJsonNumber(hash, values[static_cast<size_t>(j)]);
+      }
+      hash = Fnv1a64Continue(hash, "]");
+    }
+    i = end;
+  }
+  return hash;
+}
+
 }  // namespace
+
+std::string_view JsonNumberText(double value, std::array<char, 64>& buffer) {
+  // The serializer's own conversion, into a buffer of its number buffer's size.
+  if (!std::isfinite(value)) return "null";
+  const char* end = nlohmann::detail::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string_view(buffer.data(), static_cast<size_t>(end - buffer.data()));
+}
+
+void AppendElementName(const model::ParameterSpec& spec, int flat_index, std::string* out) {
+  out->append(spec.name);
+  if (spec.is_scalar()) return;
+  std::array<char, 16> number;
+  for (size_t k = 0; k < spec.extents.size(); ++k) {
+    const int extent = spec.extents[k];
+    const auto [end, error] =
+        std::to_chars(number.data(), number.data() + number.size(), flat_index % extent + 1);
+    flat_index /= extent;
+    out->push_back(k == 0 ? '(' : ',');
+    out->append(number.data(), end);
+  }
+  out->push_back(')');
+}
 
 std::string CaseIdentity(const model::CaseInput& input) {
   return HexDigest(Fnv1a64(CanonicalInputText(input)));
@@ -73,7 +160,6 @@ CaseIdentifier::CaseIdentifier(const model::CaseInput& base) : base_(base) {
 std::string CaseIdentifier::operator()(const model::CaseInput& input) const {
   const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
   std::uint64_t hash = Fnv1a64("{");
-  std::string piece;
   for (const Scope& s : scopes_) {
     const model::ParameterSet& set = model::ScopeSet(input, s.scope);
     const model::ParameterSet& base = model::ScopeSet(base_, s.scope);
@@ -82,14 +168,14 @@ std::string CaseIdentifier::operator()(const model::CaseInput& input) const {
     bool first = true;
     const auto specs = registry.Parameters(base.block());
     for (size_t i = 0; i < specs.size(); ++i) {
-      const std::string* text = &s.pieces[i];
       if (!same_scope && !SameBits(set.Values(specs[i]), base.Values(specs[i]))) {
-        piece = ParameterPiece(set, s.defaults, specs[i]);
-        text = &piece;
+        hash = HashParameterEntries(hash, set, s.defaults, specs[i], &first);
+        continue;
       }
-      if (text->empty()) continue;
+      const std::string& text = s.pieces[i];
+      if (text.empty()) continue;
       if (!first) hash = Fnv1a64Continue(hash, ",");
-      hash = Fnv1a64Continue(hash, *text);
+      hash = Fnv1a64Continue(hash, text);
       first = false;
     }
     hash = Fnv1a64Continue(hash, "}");

@@ -4,8 +4,10 @@
 // and merge by identity.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/model/case_input.h"
@@ -24,6 +26,13 @@ std::uint64_t Fnv1a64Continue(std::uint64_t hash, std::string_view text);
 
 /// A 64-bit digest as 16 lower-case hex digits (identities, study keys and digests).
 std::string HexDigest(std::uint64_t hash);
+
+/// The text nlohmann's dump writes for a double (its shortest round-trip
+/// digits, or null when it is not finite), written into `buffer`.
+std::string_view JsonNumberText(double value, std::array<char, 64>& buffer);
+/// Appends spec.ElementName(flat_index) ("C(103)", "LNG") to *out, making no
+/// temporary: a reused *out allocates nothing.
+void AppendElementName(const model::ParameterSpec& spec, int flat_index, std::string* out);
 
 /// 16 lower-case hex digits of Fnv1a64(CanonicalInputText(input)).
 std::string CaseIdentity(const model::CaseInput& input);

@@ -1,5 +1,6 @@
 #include "sweep/study/case_rows.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -32,15 +33,25 @@ bool CaseRows::Next(std::vector<CaseRow>* piece) {
   piece->clear();
   if (n <= 0) return false;
   piece->resize(static_cast<size_t>(n));
+  // Each thread resolves its placements into one input and writes their
+  // deltas into one text, both kept from row to row (Expansion::At would
+  // make a case a row): a row allocates its own strings and values only.
+  struct Workspace {
+    model::CaseInput input;
+    std::string inputs;
+  };
+  tbb::enumerable_thread_specific<Workspace> workspaces;
   tbb::parallel_for(std::int64_t{0}, n, [&](std::int64_t i) {
-    StudyCase c = expansion_.At(start + i);
+    Workspace& work = workspaces.local();
+    CasePlacement placement = expansion_.Place(start + i);
+    PlaceInput(study_, placement, &work.input);
     CaseRow& row = (*piece)[static_cast<size_t>(i)];
-    row.identity = std::move(c.identity);
-    row.values = std::move(c.values);
-    row.role = c.role;
-    row.role_variable = c.role_variable;
-    const nlohmann::ordered_json delta = InputDelta(c.input, study_.base);
-    if (!delta.empty()) row.inputs = delta.dump();
+    row.identity = expansion_.Identify(work.input);
+    row.values = std::move(placement.values);
+    row.role = placement.role;
+    row.role_variable = placement.role_variable;
+    WriteInputDelta(work.input, study_.base, &work.inputs);
+    row.inputs = work.inputs;
   });
   for (const CaseRow& row : *piece) digester_.Add(row.identity);
   next_ = start + n;

@@ -1,6 +1,7 @@
 #include "sweep/study/expansion.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <unordered_set>
 
@@ -13,12 +14,10 @@ namespace {
 
 // A one-at-a-time case moves its own variable only, so every other one keeps
 // the base's value bit for bit; every other design moves them all.
-std::vector<bool> MovedFlags(size_t variables, CaseRole role, int role_variable) {
-  if (role != CaseRole::kBase && role != CaseRole::kMinus && role != CaseRole::kPlus)
-    return std::vector<bool>(variables, true);
-  std::vector<bool> moved(variables, false);
-  if (role_variable >= 0) moved[static_cast<size_t>(role_variable)] = true;
-  return moved;
+bool Moves(const CasePlacement& placement, size_t variable) {
+  const CaseRole role = placement.role;
+  if (role != CaseRole::kBase && role != CaseRole::kMinus && role != CaseRole::kPlus) return true;
+  return placement.role_variable >= 0 && static_cast<size_t>(placement.role_variable) == variable;
 }
 
 }  // namespace
@@ -175,19 +174,23 @@ CasePlacement Expansion::Place(std::int64_t index) const {
 }
 
 model::CaseInput PlacedInput(const Study& study, const CasePlacement& placement) {
+  model::CaseInput input = study.base;
+  PlaceInput(study, placement, &input);
+  return input;
+}
+
+void PlaceInput(const Study& study, const CasePlacement& placement, model::CaseInput* input) {
   const auto& vars = study.variables;
   const size_t nv = vars.size();
-  model::CaseInput input = study.base;
-  const std::vector<bool> moved = MovedFlags(nv, placement.role, placement.role_variable);
+  if (input != &study.base) *input = study.base;  // copy-assigned: its vectors keep their storage
   for (size_t k = 0; k < nv && k < placement.values.size(); ++k) {
-    if (!moved[k]) continue;
+    if (!Moves(placement, k)) continue;
     const Variable& v = vars[k];
     const double parameter = v.ParameterValue(placement.values[k]);
     for (const ParameterTarget& t : v.targets) {
-      model::ScopeSet(input, t.scope).Set(*t.spec, t.flat_index, parameter);
+      model::ScopeSet(*input, t.scope).Set(*t.spec, t.flat_index, parameter);
     }
   }
-  return input;
 }
 
 StudyCase Expansion::At(std::int64_t index) const {
@@ -285,6 +288,37 @@ nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::Ca
     }
   }
   return delta;
+}
+
+void WriteInputDelta(const model::CaseInput& input, const model::CaseInput& base,
+                     std::string* text) {
+  text->clear();
+  if (input.title != base.title) {  // a title is escaped as JSON: nlohmann writes it
+    const nlohmann::ordered_json delta = InputDelta(input, base);
+    if (!delta.empty()) *text = delta.dump();
+    return;
+  }
+  const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
+  std::array<char, 64> digits;
+  for (model::Scope scope : model::kAllScopes) {
+    const model::ParameterSet& set = model::ScopeSet(input, scope);
+    const model::ParameterSet& from = model::ScopeSet(base, scope);
+    if (set == from) continue;
+    for (const model::ParameterSpec& spec : registry.Parameters(model::ScopeBlock(scope))) {
+      const std::span<const double> a = set.Values(spec), b = from.Values(spec);
+      for (size_t i = 0; i < a.size(); ++i) {
+        // Bitwise, as InputDelta compares; the key is ParameterTarget::Name.
+        if (std::memcmp(&a[i], &b[i], sizeof(double)) == 0) continue;
+        text->append(text->empty() ? "{\"" : ",\"");
+        text->append(model::ScopeName(scope));
+        text->push_back('.');
+        AppendElementName(spec, static_cast<int>(i), text);
+        text->append("\":");
+        text->append(JsonNumberText(a[i], digits));
+      }
+    }
+  }
+  if (!text->empty()) text->push_back('}');
 }
 
 model::CaseInput ApplyInputDelta(const model::CaseInput& base, const nlohmann::ordered_json& delta,

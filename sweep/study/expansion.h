@@ -44,6 +44,9 @@ struct CasePlacement {
 /// variable the placement moves (all of them, except in a one-at-a-time
 /// design) written over, bit for bit the input Expansion::At resolves.
 model::CaseInput PlacedInput(const Study& study, const CasePlacement& placement);
+/// PlacedInput written into *input, whose storage is kept from call to call:
+/// a caller that reuses one (a worker's) allocates nothing for the input.
+void PlaceInput(const Study& study, const CasePlacement& placement, model::CaseInput* input);
 
 /// The cases of a study, one at a time. Placement `index` in [0, size())
 /// is the design's index-th point; two placements may resolve to the same
@@ -57,6 +60,8 @@ class Expansion {
   /// Placement `index` alone: its values and role, without resolving its
   /// input or identity (At is Place, PlacedInput and the identity).
   CasePlacement Place(std::int64_t index) const;
+  /// The identity of a resolved input (CaseIdentity, as At gives it).
+  std::string Identify(const model::CaseInput& input) const { return identify_(input); }
 
  private:
   const Study& study_;
@@ -104,6 +109,11 @@ std::string StudyKey(const Study& study);
 /// {"orbiter.C(103)": 30000, ...} (plus "title" where it differs); an empty
 /// object when none does.
 nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::CaseInput& base);
+/// InputDelta(input, base).dump() written into *text (replaced; its
+/// capacity kept), or "" when the delta is empty: the same bytes, written
+/// directly where no title differs, so a reused *text allocates nothing.
+void WriteInputDelta(const model::CaseInput& input, const model::CaseInput& base,
+                     std::string* text);
 /// `base` with a delta of InputDelta applied. Throws input::InputError
 /// naming `where` for an element that is not a manual parameter.
 model::CaseInput ApplyInputDelta(const model::CaseInput& base, const nlohmann::ordered_json& delta,

@@ -11,6 +11,7 @@
 #include "engine/model/parameter_registry.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/test_paths.h"
 
 namespace sssp::sweep {
@@ -100,6 +101,84 @@ TEST(CaseIdentifier, StudyExpansionsKeepTheirIdentities) {
     ++studies;
   }
   EXPECT_GE(studies, 8);
+}
+
+// The identifier writes a changed parameter's entries straight into the
+// hash: the keys are written unescaped, which is the JSON text only while no
+// registry name holds a character the serializer escapes.
+TEST(CaseIdentifier, RegistryNamesNeedNoEscaping) {
+  const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
+  int names = 0;
+  for (model::Scope scope : model::kAllScopes) {
+    for (const model::ParameterSpec& spec : registry.Parameters(model::ScopeBlock(scope))) {
+      for (unsigned char c : spec.name) {
+        ASSERT_TRUE(c >= 0x20 && c < 0x80 && c != '"' && c != '\\') << spec.name;
+      }
+      ++names;
+    }
+  }
+  EXPECT_GT(names, 100);
+}
+
+// A study's case changes a few elements of the base; identifying it makes
+// only its identity's text (a payload variant of the trial deck changes one
+// element of the orbiter's C array, whose other changed elements the
+// identity's canonical text holds as well).
+TEST(CaseIdentifier, AStudyCaseAllocatesOnlyItsIdentity) {
+  const model::CaseInput base =
+      input::ReadCasesFile(testing::TrialDeck(), nullptr, nullptr).front();
+  const CaseIdentifier identify(base);
+  model::CaseInput c = base;
+  c.orbiter.Set("C", {103}, 20100.0);
+  c.orbiter.Set("C", {104}, -0.0);
+  const std::string expected = CaseIdentity(c);
+  const long before = testing::AllocationCount();
+  const std::string identity = identify(c);
+  const long allocations = testing::AllocationCount() - before;
+  EXPECT_EQ(identity, expected);
+  EXPECT_LE(allocations, 1);
+}
+
+// A study row's inputs are written without a JSON object: the same text as
+// InputDelta's dump for any change (-0, NaN, runs, several scopes, a title),
+// and nothing allocated once the text has grown.
+TEST(WriteInputDelta, IsInputDeltasTextAndReusesItsStorage) {
+  const model::CaseInput base =
+      input::ReadCasesFile(testing::TrialDeck(), nullptr, nullptr).front();
+  const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
+  std::mt19937_64 random(20261225);
+  const double specials[] = {0.0,
+                             -0.0,
+                             1e300,
+                             -2.5e-310,
+                             std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity(),
+                             20100.0,
+                             0.1};
+  std::string text;
+  for (int trial = 0; trial < 400; ++trial) {
+    model::CaseInput c = base;
+    if (trial % 50 == 7) c.title = "A \"QUOTED\" TITLE";
+    for (int n = static_cast<int>(random() % 4); n > 0; --n) {
+      const model::Scope scope = model::kAllScopes[random() % std::size(model::kAllScopes)];
+      model::ParameterSet& set = model::ScopeSet(c, scope);
+      const auto specs = registry.Parameters(set.block());
+      const model::ParameterSpec& spec = specs[random() % specs.size()];
+      const int element = static_cast<int>(random() % static_cast<unsigned>(spec.element_count()));
+      set.Set(spec, element, specials[random() % std::size(specials)]);
+    }
+    const nlohmann::ordered_json delta = InputDelta(c, base);
+    WriteInputDelta(c, base, &text);
+    ASSERT_EQ(text, delta.empty() ? std::string() : delta.dump()) << "trial " << trial;
+  }
+  model::CaseInput c = base;
+  c.orbiter.Set("C", {103}, 20100.0);
+  WriteInputDelta(c, base, &text);
+  c.orbiter.Set("C", {103}, 20200.0);
+  const long before = testing::AllocationCount();
+  WriteInputDelta(c, base, &text);
+  EXPECT_EQ(testing::AllocationCount() - before, 0);
+  EXPECT_EQ(text, "{\"orbiter.C(103)\":20200.0}");
 }
 
 TEST(Fnv1a64, KnownVectors) {
