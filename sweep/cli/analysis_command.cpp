@@ -24,6 +24,7 @@
 #include "sweep/cli/path_option.h"
 #include "sweep/cli/scratch_directory.h"
 #include "sweep/cli/stop_signals.h"
+#include "sweep/cli/store_notes.h"
 #include "sweep/cli/study_command.h"
 #include "sweep/runner/study_runner.h"
 #include "sweep/store/results_store.h"
@@ -242,10 +243,9 @@ std::optional<StoredStudy> AnalysisCommand::OpenStudy(ResultsStore& store,
 
 std::unique_ptr<ResultsStore> OpenAnalysisStore(const std::string& db, bool writable) {
   if (!std::filesystem::exists(db)) throw StoreError(db + ": no such database");
-  if (writable) return std::make_unique<ResultsStore>(db);
-  auto store = ResultsStore::OpenReadOnly(db);
-  if (!store->connection().read_only_note().empty())
-    std::cerr << store->connection().read_only_note() << '\n';
+  std::unique_ptr<ResultsStore> store =
+      writable ? std::make_unique<ResultsStore>(db) : ResultsStore::OpenReadOnly(db);
+  cli::PrintOpenNotes(*store);
   return store;
 }
 
@@ -377,6 +377,7 @@ int AnalysisCommand::RunCheck() const {
   if (db_.empty()) scratch.emplace();
   const std::filesystem::path db_path = scratch ? scratch->path() : std::filesystem::path(db_);
   ResultsStore store(db_path);
+  cli::PrintOpenNotes(store);
   if (const int ran = RunStudy(study, store, threads_); ran != 0) return ran;
 
   std::string error;

@@ -8,6 +8,7 @@
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/output_file.h"
 #include "sweep/cli/path_option.h"
+#include "sweep/cli/store_notes.h"
 
 namespace sssp::sweep {
 
@@ -31,8 +32,7 @@ bool ExportCommand::parsed() const { return export_->parsed(); }
 int ExportCommand::Run() const {
   try {
     auto store = ResultsStore::OpenReadOnly(db_);
-    if (!store->connection().read_only_note().empty())
-      std::cerr << store->connection().read_only_note() << '\n';
+    cli::PrintOpenNotes(*store);
     std::string error;
     const std::string name = ResolveStudyName(*store, study_, &error);
     if (name.empty()) {

@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
   }
   sssp::sweep::MpiStudyOptions options;
   options.stop = &sssp::cli::StopRequested();
+  options.messages = &std::cerr;
+  options.summary = &std::cout;
   std::string study, db;
   CLI::App app{"Run a study across MPI ranks: rank 0 writes the database, the others evaluate"};
   app.add_option("STUDY", study, "Study definition (JSON)")->required();

@@ -8,6 +8,7 @@
 #include "engine/input/deck.h"
 #include "engine/model/format.h"
 #include "sweep/cli/exit_codes.h"
+#include "sweep/cli/store_notes.h"
 #include "sweep/optimize/optimize_design.h"
 #include "sweep/optimize/optimizer.h"
 #include "sweep/optimize/optimizer_store.h"
@@ -178,6 +179,7 @@ int RunOptimizeStudy(const Study& study, const std::string& file, const std::str
     return cli::kExitBadInput;
   }
   ResultsStore store(db);
+  cli::PrintOpenNotes(store);
   const Expansion expansion(study);
   const RegisterResult registered = store.RegisterStudy(study, expansion, registration);
   if (registered.outcome == Registration::kRefused) {

@@ -22,6 +22,7 @@
 #include "sweep/cli/path_option.h"
 #include "sweep/cli/scratch_directory.h"
 #include "sweep/cli/stop_signals.h"
+#include "sweep/cli/store_notes.h"
 #include "sweep/report/html_report.h"
 
 namespace sssp::sweep {
@@ -265,8 +266,7 @@ int ReportCommand::Run() const {
     return kExitBadInput;
   }
   const std::unique_ptr<ResultsStore> store = ResultsStore::OpenReadOnly(db_);
-  if (!store->connection().read_only_note().empty())
-    std::cerr << store->connection().read_only_note() << '\n';
+  cli::PrintOpenNotes(*store);
   const std::string title =
       title_.empty() ? "SSSP report: " + std::filesystem::path(db_).filename().string() : title_;
   const std::optional<Report> report = BuildReport(*store, title, options, &error);

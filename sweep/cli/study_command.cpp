@@ -15,6 +15,7 @@
 #include "sweep/cli/optimize_command.h"
 #include "sweep/cli/path_option.h"
 #include "sweep/cli/stop_signals.h"
+#include "sweep/cli/store_notes.h"
 #include "sweep/runner/study_runner.h"
 #include "sweep/store/case_status.h"
 #include "sweep/store/results_store.h"
@@ -182,8 +183,7 @@ int StudyCommand::Expand() const {
 
 int StudyCommand::ShowStatus() const {
   auto store = ResultsStore::OpenReadOnly(db_);
-  if (!store->connection().read_only_note().empty())
-    std::cerr << store->connection().read_only_note() << '\n';
+  cli::PrintOpenNotes(*store);
   std::vector<std::string> names =
       name_.empty() ? store->StudyNames() : std::vector<std::string>{name_};
   if (names.empty()) std::cout << db_ << ": no studies\n";
@@ -335,6 +335,7 @@ int StudyCommand::RunStudy() const {
   if (study.design.type == DesignType::kOptimize)
     return RunOptimizeStudy(study, file_, db_, options, registration);
   ResultsStore store(db_);
+  cli::PrintOpenNotes(store);
   const StudyRunOutcome run =
       RunStudyInStore(study, store, registration, options,
                       [&](const RegisterResult& registered, std::int64_t to_run) {

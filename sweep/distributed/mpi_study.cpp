@@ -14,7 +14,7 @@
 #include <climits>
 #include <cstdio>
 #include <deque>
-#include <iostream>
+#include <ostream>
 #include <list>
 #include <optional>
 #include <string>
@@ -45,6 +45,18 @@ namespace {
 // by the other stream's output (a test reads them together).
 void WholeLine(std::ostream& out, const std::string& line) {
   out << (line + '\n') << std::flush;
+}
+
+// The streams the program handed the study, or one that writes nowhere.
+std::ostream& NullStream() {
+  static std::ostream nowhere(nullptr);
+  return nowhere;
+}
+std::ostream& Messages(const MpiStudyOptions& options) {
+  return options.messages ? *options.messages : NullStream();
+}
+std::ostream& Summary(const MpiStudyOptions& options) {
+  return options.summary ? *options.summary : NullStream();
 }
 
 constexpr int kTagReport = 1;  // worker -> rank 0: a WorkerReport (JSON text)
@@ -276,12 +288,13 @@ MpiStudyOutcome Coordinator::Start(const Expansion& expansion) {
     registration.engine_version = std::string(GetBuildInfo().version);
     const RegisterResult registered = store_->RegisterStudy(study_, expansion, registration);
     if (registered.outcome == Registration::kRefused) {
-      WholeLine(std::cerr, options_.study_file.string() + ": error: " + registered.message);
+      WholeLine(Messages(options_),
+                options_.study_file.string() + ": error: " + registered.message);
       return MpiStudyOutcome::kBadInput;
     }
     // As `sssp study run` says it (a --rerun with nothing to redo).
     if (!registered.note.empty())
-      WholeLine(std::cerr, options_.study_file.string() + ": note: " + registered.note);
+      WholeLine(Messages(options_), options_.study_file.string() + ": note: " + registered.note);
     study_id_ = registered.study_id;
     total_cases_ = registered.total_cases;
     finished_before_ = Finished(store_->Report(study_.name));
@@ -290,18 +303,18 @@ MpiStudyOutcome Coordinator::Start(const Expansion& expansion) {
     to_run_ = feed_->Total();
     writer_ = std::make_unique<CaseWriter>(store_->connection(), study_id_, writer_id_);
   } catch (const StoreError& e) {
-    std::cerr << options_.db.string() << ": error: " << e.what() << '\n';
+    Messages(options_) << options_.db.string() << ": error: " << e.what() << '\n';
     return MpiStudyOutcome::kDatabaseError;
   }
   return MpiStudyOutcome::kAllConverged;
 }
 
 MpiStudyOutcome Coordinator::Run() {
-  std::cout << "study " << study_.name << " on " << ranks_ - 1
+  Summary(options_) << "study " << study_.name << " on " << ranks_ - 1
             << " evaluating ranks: " << total_cases_ << " cases, " << to_run_ << " to run\n"
             << std::flush;
   RunOptions progress_options;
-  progress_options.progress = &std::cerr;
+  progress_options.progress = options_.messages;
   progress_options.progress_is_terminal = isatty(STDERR_FILENO) != 0;
   progress_options.progress_seconds = options_.progress_seconds;
   ProgressLine progress(progress_options, to_run_);
@@ -315,7 +328,7 @@ MpiStudyOutcome Coordinator::Run() {
   progress.Update(received_, received_failed_, true);
   if (store_failed_) return MpiStudyOutcome::kDatabaseError;
   if (unexpected_ > 0) {
-    std::cerr << "warning: " << unexpected_
+    Messages(options_) << "warning: " << unexpected_
               << " results were for cases not handed to the rank that sent them; not stored\n";
   }
   return Finish(wall_s, cpu_s);
@@ -346,7 +359,7 @@ void Coordinator::Serve(ProgressLine& progress) {
 
 void Coordinator::FailStore(const StoreError& e) {
   sink().Rollback();
-  std::cerr << options_.db.string() << ": error: " << e.what() << '\n';
+  Messages(options_) << options_.db.string() << ": error: " << e.what() << '\n';
   store_failed_ = true;
   stopping_ = true;
 }
@@ -453,19 +466,19 @@ MpiStudyOutcome Coordinator::Finish(double wall_s, double cpu_s) {
                   wall_s > 0 ? 100.0 * cpu_s / wall_s : 0.0);
     // What the database took, not what arrived: a case stored meanwhile by
     // another writer is not counted twice.
-    std::cout << "stored " << Finished(report) - finished_before_ << " cases ("
+    Summary(options_) << "stored " << Finished(report) - finished_before_ << " cases ("
               << (report ? report->failed : 0) << " failed in all, "
               << (report ? report->pending : 0) << " pending); view "
               << ResultsStore::TableName(study_.name) << "; " << usage << '\n';
     if (interrupted) {
-      std::cerr << "interrupted: " << Finished(report) - finished_before_
+      Messages(options_) << "interrupted: " << Finished(report) - finished_before_
                 << " cases committed; run again to resume\n";
       return MpiStudyOutcome::kInterrupted;
     }
     return report && report->failed > 0 ? MpiStudyOutcome::kSomeCaseFailed
                                         : MpiStudyOutcome::kAllConverged;
   } catch (const StoreError& e) {
-    std::cerr << options_.db.string() << ": error: " << e.what() << '\n';
+    Messages(options_) << options_.db.string() << ": error: " << e.what() << '\n';
     return MpiStudyOutcome::kDatabaseError;
   }
 }
@@ -516,7 +529,7 @@ void Evaluate(const Study& study, const MpiStudyOptions& options) {
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     if (!run.warm_start && rank == 1)
-      std::cerr << options.study_file.string() << ": warning: " << cold_because << '\n';
+      Messages(options) << options.study_file.string() << ": warning: " << cold_because << '\n';
   }
 
   Outbox outbox;
@@ -600,14 +613,15 @@ Study ReadStudyForRanks(const MpiStudyOptions& options) {
 
 // Whether every rank read the study (`errors`: this rank's); else the lowest
 // rank that could not says why.
-bool EveryRankRead(const std::vector<std::string>& errors, int rank) {
+bool EveryRankRead(const std::vector<std::string>& errors, int rank,
+                   const MpiStudyOptions& options) {
   int first_failed = errors.empty() ? INT_MAX : rank;
   AllReduceInt(&first_failed, MPI_MIN);
   if (first_failed == INT_MAX) return true;
   if (rank == first_failed) {
     for (const std::string& error : errors) {
-      if (rank != 0) std::cerr << "rank " << rank << " on " << HostName() << ": ";
-      std::cerr << error << '\n';
+      if (rank != 0) Messages(options) << "rank " << rank << " on " << HostName() << ": ";
+      Messages(options) << error << '\n';
     }
   }
   return false;
@@ -623,7 +637,7 @@ bool EveryRankReadTheSame(const std::string& key, int rank, const MpiStudyOption
   const std::string root_version = BroadcastText(version);
   int differs = key == root_key && version == root_version ? 0 : 1;
   if (differs) {
-    std::cerr << "error: rank " << rank << " on " << HostName() << " read "
+    Messages(options) << "error: rank " << rank << " on " << HostName() << " read "
               << options.study_file.string() << " as study key " << key << " with sssp " << version
               << ", rank 0 as " << root_key << " with sssp " << root_version
               << ": every rank must read the same study and base deck with the same sssp; "
@@ -640,7 +654,7 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   if (ranks < 2) {
-    std::cerr << "error: an MPI study needs at least two ranks (rank 0 stores, the others "
+    Messages(options) << "error: an MPI study needs at least two ranks (rank 0 stores, the others "
                  "evaluate); on one machine use `sssp study run`\n";
     return MpiStudyOutcome::kBadInput;
   }
@@ -659,7 +673,7 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
     for (const input::Diagnostic& d : e.errors()) errors.push_back(d.Format());
     if (errors.empty()) errors.push_back(e.what());
   }
-  if (!EveryRankRead(errors, rank) || !EveryRankReadTheSame(key, rank, options))
+  if (!EveryRankRead(errors, rank, options) || !EveryRankReadTheSame(key, rank, options))
     return MpiStudyOutcome::kBadInput;
 
   MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;

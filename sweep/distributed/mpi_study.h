@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
@@ -33,6 +34,12 @@ struct MpiStudyOptions {
   /// Set by SIGINT/SIGTERM on any rank: hand out nothing more, finish and
   /// commit the chunks in flight, end kInterrupted.
   const std::atomic<bool>* stop = nullptr;
+  /// Where the study writes, which the program chooses (sssp-mpi: its
+  /// standard error and output; a null stream when unset): `messages` takes
+  /// errors, warnings, notes and rank 0's progress line, `summary` the lines
+  /// that say what ran and what was stored.
+  std::ostream* messages = nullptr;
+  std::ostream* summary = nullptr;
 };
 
 /// How a study on ranks ended, the same on every rank. The library says what

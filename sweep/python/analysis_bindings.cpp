@@ -50,7 +50,7 @@ py::value_error Refusal(const std::filesystem::path& db, const std::string& erro
 // (as sssp.Database.study raises) when there is no such study.
 std::pair<std::unique_ptr<sweep::ResultsStore>, sweep::StudyHeader> OpenStudyHeader(
     const std::filesystem::path& db, const std::string& name) {
-  auto store = sweep::ResultsStore::OpenReadOnly(db);
+  auto store = OpenForReading(db);
   std::string error;
   std::optional<sweep::StudyHeader> header = sweep::StudyReader::ReadHeader(*store, name, &error);
   if (!header) throw py::key_error(db.string() + ": " + error);

@@ -6,10 +6,13 @@
 
 #include <pybind11/pybind11.h>
 
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/input/diagnostics.h"
+#include "sweep/store/results_store.h"
 
 namespace sssp::python {
 
@@ -29,6 +32,11 @@ py::list DiagnosticTuples(const std::vector<input::Diagnostic>& diagnostics);
 /// Issues each warning as a Python sssp.InputWarning (warnings.warn), so that
 /// a notebook shows it and `warnings.simplefilter("error")` can refuse it.
 void WarnAll(const std::vector<input::Diagnostic>& warnings);
+
+/// A results database opened for reading; what opening it did that its user
+/// should hear of (a schema 1 conversion: ResultsStore::open_note) is issued
+/// as a Python UserWarning, as the CLI prints it.
+std::unique_ptr<sweep::ResultsStore> OpenForReading(const std::filesystem::path& db);
 
 /// The unit of a study column or case parameter: the unit its name ends in
 /// ("glow_lb" -> "lb", "staging_q_psf" -> "psf"), else the manual unit of the

@@ -49,6 +49,12 @@ void WarnAll(const std::vector<input::Diagnostic>& warnings) {
   py::module_::import("sssp._errors").attr("warn_all")(DiagnosticTuples(warnings));
 }
 
+std::unique_ptr<sweep::ResultsStore> OpenForReading(const std::filesystem::path& db) {
+  std::unique_ptr<sweep::ResultsStore> store = sweep::ResultsStore::OpenReadOnly(db);
+  if (!store->open_note().empty()) py::module_::import("warnings").attr("warn")(store->open_note());
+  return store;
+}
+
 }  // namespace sssp::python
 
 PYBIND11_MODULE(_sssp, module) {

@@ -152,6 +152,7 @@ void RunInStore(const sweep::Study& study, const std::filesystem::path& db,
                 LineQueue& lines, BackgroundRun& out) {
   try {
     sweep::ResultsStore store(db);
+    if (!store.open_note().empty()) lines.Push(store.open_note());
     out.run = sweep::RunStudyInStore(
         study, store, registration, options,
         [&](const sweep::RegisterResult& registered, std::int64_t to_run) {
@@ -264,11 +265,11 @@ py::dict RunStudy(const std::filesystem::path& file, const std::filesystem::path
 }
 
 std::vector<std::string> StudyNames(const std::filesystem::path& db) {
-  return sweep::ResultsStore::OpenReadOnly(db)->StudyNames();
+  return OpenForReading(db)->StudyNames();
 }
 
 std::string ResolveName(const std::filesystem::path& db, const std::string& name) {
-  auto store = sweep::ResultsStore::OpenReadOnly(db);
+  auto store = OpenForReading(db);
   std::string error;
   const std::string resolved = sweep::ResolveStudyName(*store, name, &error);
   if (resolved.empty()) throw py::key_error(db.string() + ": " + error);
@@ -282,7 +283,7 @@ class StudyCursor {
  public:
   StudyCursor(const std::filesystem::path& db, const std::string& name,
               const std::vector<std::string>& variables, const std::vector<std::string>& metrics)
-      : store_(sweep::ResultsStore::OpenReadOnly(db)) {
+      : store_(OpenForReading(db)) {
     sweep::StudySelection selection;
     selection.variables = variables;
     selection.metrics = metrics;
@@ -380,7 +381,7 @@ py::dict FindBest(const std::filesystem::path& db, const std::string& name,
     if (!constraint) throw py::value_error(text + ": " + error);
     constraints.push_back(std::move(*constraint));
   }
-  auto store = sweep::ResultsStore::OpenReadOnly(db);
+  auto store = OpenForReading(db);
   sweep::StudySelection selection;
   selection.metrics = sweep::DesignMetrics({metric}, constraints);
   std::string error;

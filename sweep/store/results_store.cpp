@@ -63,24 +63,23 @@ ResultsStore::ResultsStore(const std::filesystem::path& path, int busy_timeout_m
 }
 
 std::unique_ptr<ResultsStore> ResultsStore::OpenReadOnly(const std::filesystem::path& path) {
-  {
-    // A schema-1 database is converted once by the first sssp that opens it.
-    const DatabaseIdentity found = ProbeDatabase(path);
-    RefuseForeign(found, path);
-    const int version = found.kind == DatabaseIdentity::Kind::kOurs ? found.schema_version : 0;
-    if (version == 1) {
-      if (access(path.c_str(), W_OK) != 0) {
-        throw StoreError(path.string() +
-                         ": a results database of schema 1 (sssp 0.1.0) in a place this sssp "
-                         "cannot write: copy it somewhere writable, where it is converted");
-      }
+  // A schema-1 database is converted once by the first sssp that opens it.
+  const DatabaseIdentity found = ProbeDatabase(path);
+  RefuseForeign(found, path);
+  const int version = found.kind == DatabaseIdentity::Kind::kOurs ? found.schema_version : 0;
+  std::string note;
+  if (version == 1) {
+    if (access(path.c_str(), W_OK) != 0) {
+      throw StoreError(path.string() +
+                       ": a results database of schema 1 (sssp 0.1.0) in a place this sssp "
+                       "cannot write: copy it somewhere writable, where it is converted");
     }
-    if (version == 1) {
-      ResultsStore convert(path);
-    }
+    note = ResultsStore(path).open_note();
   }
-  return std::unique_ptr<ResultsStore>(
+  auto store = std::unique_ptr<ResultsStore>(
       new ResultsStore(std::make_unique<Connection>(path, OpenMode::kReadOnly), false));
+  store->open_note_ = std::move(note);
+  return store;
 }
 
 ResultsStore::~ResultsStore() = default;
@@ -116,7 +115,7 @@ void ResultsStore::Open(bool writable) {
   // a million cases writes its whole table through the WAL in one transaction.
   db_->Exec("PRAGMA journal_size_limit = 67108864");
   db_->SetForeignKeys(true);
-  MigrateSchema(*db_, version);
+  open_note_ = MigrateSchema(*db_, version);
   RecordWriterVersion(*db_, GetBuildInfo().version);
 }
 

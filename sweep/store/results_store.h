@@ -50,6 +50,10 @@ class ResultsStore {
   ResultsStore& operator=(const ResultsStore&) = delete;
 
   Connection& connection() { return *db_; }
+  /// What opening the database did that its user should hear of (a schema 1
+  /// conversion, ConvertSchema1), a line starting "note: "; empty when
+  /// nothing. The program prints it; the store prints nothing.
+  const std::string& open_note() const { return open_note_; }
   /// The studies it holds (study_registry.h).
   StudyRegistry& registry() { return registry_; }
   /// The leases and claims of its studies (run_lease.h).
@@ -94,6 +98,7 @@ class ResultsStore {
   std::unique_ptr<Connection> db_;
   StudyRegistry registry_{*db_};
   RunLease lease_{*db_};
+  std::string open_note_;
 };
 
 }  // namespace sssp::sweep

@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -416,7 +415,7 @@ bool ReadableAsIs(int stored_version) {
   return stored_version == 0 || stored_version == 2 || stored_version == kResultsSchemaVersion;
 }
 
-void ConvertSchema1(Connection& db) {
+std::string ConvertSchema1(Connection& db) {
   const std::string path = db.path().string();
   std::string backup = path + ".schema1.bak";
   for (int n = 2; std::filesystem::exists(backup); ++n)
@@ -458,8 +457,8 @@ void ConvertSchema1(Connection& db) {
     transaction.Commit();
   }
   db.SetForeignKeys(true);
-  std::cerr << "note: " << path << ": converted from results schema 1 to "
-            << kResultsSchemaVersion << "; the original is kept as " << backup << '\n';
+  return "note: " + path + ": converted from results schema 1 to " +
+         std::to_string(kResultsSchemaVersion) + "; the original is kept as " + backup;
 }
 
 namespace {
@@ -565,13 +564,15 @@ void MigrateSchema2(Connection& db) {
 
 }  // namespace
 
-void MigrateSchema(Connection& db, int stored_version) {
-  if (stored_version == 1) ConvertSchema1(db);  // writes schema 3's tables itself
+std::string MigrateSchema(Connection& db, int stored_version) {
+  std::string note;
+  if (stored_version == 1) note = ConvertSchema1(db);  // writes schema 3's tables itself
   if (stored_version == 2) MigrateSchema2(db);
   db.Exec(std::string(ResultsSchemaSql()));
   if (stored_version != kResultsSchemaVersion) {
     db.Exec("PRAGMA user_version = " + std::to_string(kResultsSchemaVersion));
   }
+  return note;
 }
 
 }  // namespace sssp::sweep

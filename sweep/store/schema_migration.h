@@ -70,8 +70,10 @@ void ResetForRerun(Connection& db, std::int64_t study_id, const std::string& tab
 /// (ConvertSchema1), schema 2 migrated in one transaction (every table of
 /// schemas/results.sql whose CREATE statement is not schema 3's is rebuilt as
 /// schema 3 creates it, its rows kept; the study tables are the same in
-/// both), and the schema is applied.
-void MigrateSchema(Connection& db, int stored_version);
+/// both), and the schema is applied. Returns what its user should hear of
+/// ("note: FILE: converted from results schema 1 ..."), empty when nothing:
+/// the program prints it (ResultsStore::open_note).
+std::string MigrateSchema(Connection& db, int stored_version);
 /// Whether a database of `stored_version` is read, without migrating it, by
 /// a read-only command: a new one, schema 2 and this schema.
 bool ReadableAsIs(int stored_version);
@@ -84,6 +86,6 @@ bool HasColumn(Connection& db, const std::string& table, const std::string& colu
 
 /// Converts a schema-1 database in place; first writes `<file>.schema1.bak`
 /// (or .schema1.bak.2, ...) and says so on stderr. Leaves user_version to the caller.
-void ConvertSchema1(Connection& db);
+std::string ConvertSchema1(Connection& db);
 
 }  // namespace sssp::sweep

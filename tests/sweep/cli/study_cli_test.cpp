@@ -352,5 +352,22 @@ TEST(StudyCli, AWalDatabaseInAReadOnlyPlaceCanBeRead) {
   EXPECT_NE(result.output.find("\"case_index\":2"), std::string::npos) << result.output;
 }
 
+// The store says what opening a database did and the command prints it: a
+// schema 1 database read by `sssp study status` is converted, noted once.
+TEST(StudyCli, TheConversionOfASchema1DatabaseIsNotedByTheCommandOnce) {
+  const auto dir = testing::ScratchDir();
+  const auto db = dir / "old.sqlite";
+  std::filesystem::copy_file(testing::DataFile("store/schema1.sqlite"), db);
+  const auto first = RunCommand(Sssp("study status --db " + db.string()));
+  EXPECT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_NE(first.output.find("note: " + db.string() + ": converted from results schema 1 to 3"
+                              "; the original is kept as " + db.string() + ".schema1.bak"),
+            std::string::npos)
+      << first.output;
+  const auto second = RunCommand(Sssp("study status --db " + db.string()));
+  EXPECT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_EQ(second.output.find("converted"), std::string::npos) << second.output;
+}
+
 }  // namespace
 }  // namespace sssp::sweep

@@ -7,6 +7,7 @@ import sqlite3
 import subprocess
 import sys
 import textwrap
+import warnings
 
 import numpy as np
 import pandas as pd
@@ -161,3 +162,17 @@ def test_best_gives_the_rows_of_sssp_best(payload_db, sssp_cli):
     assert [r["case_index"] for r in cli["designs"]] == list(best["case_index"])
     with pytest.raises(ValueError, match="no_such_metric"):
         study.best("no_such_metric")
+
+
+def test_opening_a_schema1_database_warns_of_its_conversion_once(source_dir, tmp_path):
+    # The store says what opening it did; the module says it as a warning,
+    # as the CLI prints it: once, when the conversion happens.
+    db = tmp_path / "old.sqlite"
+    db.write_bytes((source_dir / "tests/data/store/schema1.sqlite").read_bytes())
+    with pytest.warns(UserWarning, match="converted from results schema 1 to 3"):
+        database = sssp.open(db)
+    assert len(database.studies) == 3
+    assert (tmp_path / "old.sqlite.schema1.bak").exists()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert sssp.open(db).studies == database.studies

@@ -57,12 +57,17 @@ TEST(StoreSchema, ASchema1DatabaseIsConvertedInPlaceAfterABackup) {
   {
     ResultsStore store(db);
     EXPECT_EQ(One(store, "PRAGMA user_version"), std::to_string(kResultsSchemaVersion));
+    // The store says what it did for the program to print; it prints nothing.
+    EXPECT_EQ(store.open_note(), "note: " + db.string() + ": converted from results schema 1 to " +
+                                     std::to_string(kResultsSchemaVersion) +
+                                     "; the original is kept as " + db.string() + ".schema1.bak");
   }
   const auto backup = dir / "old.sqlite.schema1.bak";
   ASSERT_TRUE(std::filesystem::exists(backup));
   Connection old(backup, OpenMode::kReadOnly);
   EXPECT_EQ(StoredSchemaVersion(old), 1);
   ResultsStore store(db);
+  EXPECT_EQ(store.open_note(), "") << "converted once";
   std::int64_t cases = 0, metrics = 0;
   for (const std::string& name : store.StudyNames()) {
     const std::optional<StudyInfo> info = store.Info(name);
