@@ -3,7 +3,7 @@
 # tree with only the installed site-packages on its path; and the .deb of the
 # module (python3-sssp) made by CPack, unpacked and imported the same way.
 # -DBUILD_DIR -DWORK_DIR -DPYTHON -DSITE_DIR -DDEB_SITE_DIR -DCPACK -DVERSION
-include(${CMAKE_CURRENT_LIST_DIR}/../package/package_test_steps.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../../package/package_test_steps.cmake)
 
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
