@@ -38,6 +38,17 @@ int ExitCodeOf(sssp::sweep::MpiStudyOutcome outcome) {
   return sssp::cli::kExitInternalError;
 }
 
+// Whether the MPI library lets a rank's threads run while only its main
+// thread calls MPI (MPI_THREAD_FUNNELED); rank 0 says so when it does not.
+bool OffersFunneledThreads(int provided, int rank) {
+  if (provided >= MPI_THREAD_FUNNELED) return true;
+  if (rank == 0) {
+    std::cerr << "error: this MPI library offers no MPI_THREAD_FUNNELED support, which "
+                 "sssp-mpi needs (its ranks run threads)\n";
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,11 +62,7 @@ int main(int argc, char** argv) {
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (provided < MPI_THREAD_FUNNELED) {
-    if (rank == 0) {
-      std::cerr << "error: this MPI library offers no MPI_THREAD_FUNNELED support, which "
-                   "sssp-mpi needs (its ranks run threads)\n";
-    }
+  if (!OffersFunneledThreads(provided, rank)) {
     MPI_Finalize();
     return sssp::cli::kExitUsage;
   }
