@@ -20,6 +20,7 @@ struct CaseWriter::Columns {
   std::vector<int> last_positions;
   std::unique_ptr<Statement> update;          ///< names every metric column
   std::vector<std::optional<double>> values;  ///< scratch, by position
+  std::string notes;  ///< scratch: the row's notes joined by newlines, bound uncopied
 };
 
 CaseWriter::CaseWriter(Connection& db, std::int64_t study_id, std::int64_t writer_id)
@@ -109,23 +110,32 @@ void CaseWriter::Write(const CaseOutcome& outcome) {
   for (size_t i = 0; i < r.metrics.size(); ++i)
     c.values[static_cast<size_t>(c.last_positions[i])] = r.metrics[i].value;
   Statement& u = Update();
-  u.Bind(1, outcome.case_index).Bind(2, outcome.identity);
-  u.Bind(3, StatusText(OutcomeStatus(outcome)));
+  // Every text below is bound uncopied (BindUncopied): `outcome` and its
+  // result are the caller's and outlive this function, StatusText's words
+  // are static, and the notes are joined into c.notes, which is changed
+  // only by the next Write, after it rebinds every parameter; the statement
+  // steps only in the u.Run() below.
+  u.Bind(1, outcome.case_index).BindUncopied(2, outcome.identity);
+  u.BindUncopied(3, StatusText(OutcomeStatus(outcome)));
   if (r.succeeded()) {
     u.BindNull(4).BindNull(5);
   } else {
-    u.Bind(4, r.failure_code).Bind(5, r.message);
+    u.BindUncopied(4, r.failure_code).BindUncopied(5, r.message);
   }
   u.Bind(6, r.iterations).Bind(7, r.rhs_evaluations).Bind(8, r.integration_steps);
   u.Bind(9, outcome.wall_s);
   if (r.notes.empty()) {
     u.BindNull(10);
   } else {
-    std::string notes;
-    for (const std::string& note : r.notes) notes += (notes.empty() ? "" : "\n") + note;
-    u.Bind(10, notes);
+    c.notes.clear();
+    for (const std::string& note : r.notes) {
+      if (!c.notes.empty()) c.notes += '\n';
+      c.notes += note;
+    }
+    u.BindUncopied(10, c.notes);
   }
-  u.Bind(11, StatusText(CaseStatus::kPending));  // a case is written once, while pending
+  // A case is written once, while pending.
+  u.BindUncopied(11, StatusText(CaseStatus::kPending));
   for (size_t i = 0; i < c.values.size(); ++i) u.Bind(static_cast<int>(12 + i), c.values[i]);
   u.Run();
   if (db_.Changes() > 0)

@@ -201,12 +201,24 @@ void RunLease::Heartbeat(std::int64_t writer_id) {
   heartbeat_->Bind(1, writer_id).Bind(2, UnixSeconds()).Run();
 }
 
+Statement& RunLease::Prepared(const std::string& sql) {
+  auto it = prepared_.find(sql);
+  if (it == prepared_.end())
+    it = prepared_.emplace(sql, std::make_unique<Statement>(db_, sql)).first;
+  Statement& statement = *it->second;
+  statement.Reset();
+  statement.ClearBindings();
+  return statement;
+}
+
 std::vector<PendingCase> RunLease::PendingCases(std::int64_t study_id, std::int64_t after_index,
                                                 int max_cases) {
   const StudyTable study = TableOf(db_, study_id);
-  Statement select(db_, PendingSql(study, "1"));
+  Statement& select = Prepared(PendingSql(study, "1"));
   select.Bind(1, after_index).Bind(2, max_cases).Bind(4, StatusText(CaseStatus::kPending));
-  return ReadPending(select, study);
+  std::vector<PendingCase> out = ReadPending(select, study);
+  select.Reset();
+  return out;
 }
 
 std::vector<PendingCase> RunLease::ClaimPending(std::int64_t study_id, std::int64_t writer_id,
@@ -219,24 +231,37 @@ std::vector<PendingCase> RunLease::ClaimPending(std::int64_t study_id, std::int6
   for (std::int64_t id : LiveWriters(study_id)) {
     if (id != writer_id) live.push_back(id);
   }
-  Statement select(db_, PendingSql(study,
-                                   "claim IS NULL OR claim NOT IN"
-                                   " (SELECT value FROM json_each(?3))"));
-  select.Bind(1, after_index).Bind(2, max_cases).Bind(3, live.dump());
+  const std::string live_text = live.dump();
+  const std::string free = "claim IS NULL OR claim NOT IN (SELECT value FROM json_each(?3))";
+  Statement& select = Prepared(PendingSql(study, free));
+  select.Bind(1, after_index).Bind(2, max_cases).Bind(3, live_text);
   select.Bind(4, StatusText(CaseStatus::kPending));
-  Statement claim(
-      db_, "UPDATE " + QuotedIdentifier(study.table) + " SET claim = ?2 WHERE case_index = ?1");
   std::vector<PendingCase> out = ReadPending(select, study);
-  for (const PendingCase& c : out) claim.Bind(1, c.case_index).Bind(2, writer_id).Run();
+  select.Reset();
+  if (!out.empty()) {
+    // One statement claims the piece: inside this transaction the cases
+    // from the piece's first case_index to its last that are pending and
+    // free are exactly the ones read (the read took them in case_index
+    // order, up to its limit), so no case outside it is claimed.
+    Statement& claim = Prepared("UPDATE " + QuotedIdentifier(study.table) +
+                                " SET claim = ?5 WHERE case_index BETWEEN ?1 AND ?2"
+                                " AND +status = ?4 AND (" +
+                                free + ")");
+    claim.Bind(1, out.front().case_index).Bind(2, out.back().case_index).Bind(3, live_text);
+    claim.Bind(4, StatusText(CaseStatus::kPending)).Bind(5, writer_id).Run();
+  }
   transaction.Commit();
   return out;
 }
 
 std::vector<std::int64_t> RunLease::LiveWriters(std::int64_t study_id) {
-  // A read-only database of sssp 0.2.0 has no pid_start: the heartbeat decides.
-  Statement select(db_, std::string("SELECT writer_id, host, pid, heartbeat_s, ") +
-                            (HasColumn(db_, "writers", "pid_start") ? "pid_start" : "NULL") +
-                            " FROM writers WHERE study_id = ?1 AND finished IS NULL");
+  if (live_writers_sql_.empty()) {
+    // A read-only database of sssp 0.2.0 has no pid_start: the heartbeat decides.
+    live_writers_sql_ = std::string("SELECT writer_id, host, pid, heartbeat_s, ") +
+                        (HasColumn(db_, "writers", "pid_start") ? "pid_start" : "NULL") +
+                        " FROM writers WHERE study_id = ?1 AND finished IS NULL";
+  }
+  Statement& select = Prepared(live_writers_sql_);
   select.Bind(1, study_id);
   const std::string host = HostName();
   const double now = UnixSeconds();
@@ -255,6 +280,7 @@ std::vector<std::int64_t> RunLease::LiveWriters(std::int64_t study_id) {
     }
     if (alive) out.push_back(select.Int(0));
   }
+  select.Reset();
   return out;
 }
 

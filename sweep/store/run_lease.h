@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -93,8 +95,18 @@ class RunLease {
   std::vector<std::int64_t> LiveWriters(std::int64_t study_id);
 
  private:
+  /// The statement of `sql`, prepared at its first use and kept: the feed
+  /// asks for a piece of cases many times with the same statements, and a
+  /// prepare allocates more than the piece's rows. Returned reset, its
+  /// bindings cleared.
+  Statement& Prepared(const std::string& sql);
+
   Connection& db_;
   std::unique_ptr<Statement> heartbeat_;  ///< Heartbeat's, prepared once
+  std::map<std::string, std::unique_ptr<Statement>, std::less<>> prepared_;  ///< by SQL text
+  /// LiveWriters' statement text (whether the writers table has pid_start),
+  /// read once: a database's schema is migrated before any lease reads it.
+  std::string live_writers_sql_;
 };
 
 }  // namespace sssp::sweep

@@ -137,6 +137,12 @@ Statement& Statement::Bind(int index, std::string_view text) {
       index);
 }
 
+Statement& Statement::BindUncopied(int index, std::string_view text) {
+  return Bound(
+      sqlite3_bind_text64(stmt_, index, text.data(), text.size(), SQLITE_STATIC, SQLITE_UTF8),
+      index);
+}
+
 Statement& Statement::Bind(int index, std::int64_t value) {
   return Bound(sqlite3_bind_int64(stmt_, index, value), index);
 }
@@ -153,6 +159,8 @@ Statement& Statement::Bind(int index, std::optional<double> value) {
 Statement& Statement::BindNull(int index) { return Bound(sqlite3_bind_null(stmt_, index), index); }
 
 void Statement::Reset() { sqlite3_reset(stmt_); }
+
+void Statement::ClearBindings() { sqlite3_clear_bindings(stmt_); }
 
 bool Statement::Step() {
   const int rc = sqlite3_step(stmt_);

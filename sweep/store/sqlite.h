@@ -87,7 +87,14 @@ class Statement {
   Statement(const Statement&) = delete;
   Statement& operator=(const Statement&) = delete;
 
-  Statement& Bind(int index, std::string_view text);
+  Statement& Bind(int index, std::string_view text);  ///< SQLite keeps its own copy
+  /// Binds `text` without copying it (SQLITE_STATIC): SQLite reads the
+  /// caller's bytes when the statement steps. Only for text whose storage
+  /// stays alive and unchanged until the last Step() or Run() of this
+  /// binding, and until the parameter is bound again or the statement is
+  /// reset for new bindings: each caller says in a comment why its text does.
+  /// It spares the copy's allocation on every row.
+  Statement& BindUncopied(int index, std::string_view text);
   Statement& Bind(int index, std::int64_t value);
   Statement& Bind(int index, int value) { return Bind(index, static_cast<std::int64_t>(value)); }
   Statement& Bind(int index, double value);  ///< a non-finite value binds NULL
@@ -95,6 +102,8 @@ class Statement {
   Statement& BindNull(int index);
   /// Ready to step again from the first row, bindings kept.
   void Reset();
+  /// Every parameter NULL again (sqlite3_clear_bindings).
+  void ClearBindings();
   /// True while a row is ready, false when done; throws on failure.
   bool Step();
   /// Steps a statement without results to its end, then resets it for new bindings.

@@ -280,20 +280,23 @@ std::int64_t StudyRegistry::InsertPendingCases(const std::string& table,
   }
   Statement insert(db_, sql + ") VALUES (" + values + ")");
   std::int64_t added = 0;
+  // Texts bound uncopied (BindUncopied): `rows` and `variables` are the
+  // caller's and unchanged while this runs, RoleText's words are static, and
+  // every parameter is bound again for each row before its insert.Run().
   for (const CaseRow& row : rows) {
-    insert.Bind(1, *next).Bind(2, row.identity);
+    insert.Bind(1, *next).BindUncopied(2, row.identity);
     if (row.role == CaseRole::kNone)
       insert.BindNull(3);
     else
-      insert.Bind(3, RoleText(row.role));
+      insert.BindUncopied(3, RoleText(row.role));
     if (row.role_variable < 0)
       insert.BindNull(4);
     else
-      insert.Bind(4, variables[static_cast<size_t>(row.role_variable)]);
+      insert.BindUncopied(4, variables[static_cast<size_t>(row.role_variable)]);
     if (row.inputs.empty())
       insert.BindNull(5);
     else
-      insert.Bind(5, row.inputs);
+      insert.BindUncopied(5, row.inputs);
     for (size_t k = 0; k < row.values.size(); ++k)
       insert.Bind(static_cast<int>(6 + k), row.values[k]);
     insert.Run();

@@ -327,6 +327,37 @@ TEST(RunLease, PendingCasesCarryTheirStoredValues) {
   EXPECT_EQ(claimed[1].values, r.cases[1].values);
 }
 
+// A piece is claimed by one statement over its case_index range: a case
+// inside that range that another live run holds stays that run's, and a
+// piece read again after its claims gives nothing to a third reader.
+TEST(RunLease, AClaimedPieceLeavesAnotherRunsCaseInsideItsRange) {
+  const Study study = GridStudy("[0.30, 0.35, 0.40]", "claims");
+  Registered r = Register("claims.sqlite", study);
+  ASSERT_EQ(r.cases.size(), 3u);
+  RunLease& lease = r.store->lease();
+  const std::int64_t first = r.store->StartRun(r.study_id, CurrentProvenance(1, 1));
+  const std::int64_t second = r.store->StartRun(r.study_id, CurrentProvenance(1, 1));
+  const std::vector<PendingCase> middle = lease.ClaimPending(r.study_id, second, 0, 1);
+  ASSERT_EQ(middle.size(), 1u);
+  EXPECT_EQ(middle[0].case_index, 1);
+  const std::vector<PendingCase> rest = lease.ClaimPending(r.study_id, first, -1, 10);
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_EQ(rest[0].case_index, 0);
+  EXPECT_EQ(rest[1].case_index, 2);
+  Statement claims(r.store->connection(), "SELECT case_index, claim FROM " +
+                                              QuotedIdentifier(StudyRegistry::TableName("claims")) +
+                                              " ORDER BY case_index");
+  const std::vector<std::int64_t> expected = {first, second, first};
+  for (std::int64_t expected_claim : expected) {
+    ASSERT_TRUE(claims.Step());
+    EXPECT_EQ(claims.Int(1), expected_claim) << "case " << claims.Int(0);
+  }
+  EXPECT_FALSE(claims.Step());
+  // Both runs are alive and hold every case: nothing is free.
+  const std::int64_t third = r.store->StartRun(r.study_id, CurrentProvenance(1, 1));
+  EXPECT_TRUE(lease.ClaimPending(r.study_id, third, -1, 10).empty());
+}
+
 // A reader at its end stays there: SQLite would start a finished statement
 // over, and a caller that asks once more must not read the study twice.
 TEST(StudyReader, AReaderAtItsEndStaysAtItsEnd) {

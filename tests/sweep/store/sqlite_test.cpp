@@ -29,6 +29,21 @@ std::int64_t CountRows(Connection& db) {
   return count.Int(0);
 }
 
+// An uncopied bind stores what a copying one stores, byte for byte (an
+// embedded NUL included), from the caller's storage at the step.
+TEST(StoreSqlite, AnUncopiedBindStoresTheSameTextAsACopiedOne) {
+  Connection db(testing::ScratchDir() / "uncopied.sqlite", OpenMode::kReadWrite);
+  db.Exec("CREATE TABLE t (copied TEXT, uncopied TEXT)");
+  const std::string text("row \"one\"\0after", 16);
+  Statement insert(db, "INSERT INTO t VALUES (?1, ?2)");
+  insert.Bind(1, text).BindUncopied(2, text).Run();
+  Statement read(db, "SELECT copied, uncopied, copied = uncopied FROM t");
+  ASSERT_TRUE(read.Step());
+  EXPECT_EQ(read.Text(0), text);
+  EXPECT_EQ(read.Text(1), text);
+  EXPECT_EQ(read.Int(2), 1);
+}
+
 TEST(StoreSqlite, ABusyDatabaseReportsSqliteBusy) {
   const auto path = testing::ScratchDir() / "busy.sqlite";
   Connection writer(path, OpenMode::kReadWrite);
