@@ -59,22 +59,30 @@ std::uint64_t HashJsonNumber(std::uint64_t hash, double value) {
   return Fnv1a64Continue(hash, JsonNumberText(value, digits));
 }
 
+// The element name ElementName gives ("C(103)", "PT(2,3)"), handed to
+// `write` a piece at a time: for a hash and for a text alike.
+template <class Write>
+void WriteElementName(const model::ParameterSpec& spec, int flat_index, Write&& write) {
+  write(std::string_view(spec.name));
+  if (spec.is_scalar()) return;
+  std::array<char, 16> number;
+  for (size_t k = 0; k < spec.extents.size(); ++k) {
+    const int extent = spec.extents[k];
+    const auto [end, error] =
+        std::to_chars(number.data(), number.data() + number.size(), flat_index % extent + 1);
+    flat_index /= extent;
+    write(std::string_view(k == 0 ? "(" : ","));
+    write(std::string_view(number.data(), static_cast<size_t>(end - number.data())));
+  }
+  write(std::string_view(")"));
+}
+
 // The hash continued over `"NAME(i,j)":`, the key ElementName gives (a
 // registry name needs no escaping: tests/sweep/identity/case_identity_test.cpp).
 std::uint64_t HashElementKey(std::uint64_t hash, const model::ParameterSpec& spec, int flat_index) {
-  hash = Fnv1a64Continue(Fnv1a64Continue(hash, "\""), spec.name);
-  if (!spec.is_scalar()) {
-    std::array<char, 16> number;
-    for (size_t k = 0; k < spec.extents.size(); ++k) {
-      const int extent = spec.extents[k];
-      const auto [end, error] =
-          std::to_chars(number.data(), number.data() + number.size(), flat_index % extent + 1);
-      flat_index /= extent;
-      hash = Fnv1a64Continue(hash, k == 0 ? "(" : ",");
-      hash = Fnv1a64Continue(hash, std::string_view(number.data(), end - number.data()));
-    }
-    hash = Fnv1a64Continue(hash, ")");
-  }
+  hash = Fnv1a64Continue(hash, "\"");
+  WriteElementName(spec, flat_index,
+                   [&](std::string_view piece) { hash = Fnv1a64Continue(hash, piece); });
   return Fnv1a64Continue(hash, "\":");
 }
 
@@ -124,18 +132,7 @@ std::string_view JsonNumberText(double value, std::array<char, 64>& buffer) {
 }
 
 void AppendElementName(const model::ParameterSpec& spec, int flat_index, std::string* out) {
-  out->append(spec.name);
-  if (spec.is_scalar()) return;
-  std::array<char, 16> number;
-  for (size_t k = 0; k < spec.extents.size(); ++k) {
-    const int extent = spec.extents[k];
-    const auto [end, error] =
-        std::to_chars(number.data(), number.data() + number.size(), flat_index % extent + 1);
-    flat_index /= extent;
-    out->push_back(k == 0 ? '(' : ',');
-    out->append(number.data(), end);
-  }
-  out->push_back(')');
+  WriteElementName(spec, flat_index, [&](std::string_view piece) { out->append(piece); });
 }
 
 std::string CaseIdentity(const model::CaseInput& input) {

@@ -269,9 +269,14 @@ std::string StudyKey(const Study& study) {
   return HexDigest(Fnv1a64(text));
 }
 
-nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::CaseInput& base) {
-  nlohmann::ordered_json delta = nlohmann::ordered_json::object();
-  if (input.title != base.title) delta["title"] = input.title;
+namespace {
+
+// Each element of `input` that differs from `base`'s, scope by scope in the
+// registry's order: visit(scope, spec, flat_index, value). Bitwise: a NaN
+// that stays a NaN is no difference, -0 and +0 are.
+template <class Visit>
+void ForEachChangedElement(const model::CaseInput& input, const model::CaseInput& base,
+                           Visit&& visit) {
   const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
   for (model::Scope scope : model::kAllScopes) {
     const model::ParameterSet& set = model::ScopeSet(input, scope);
@@ -280,13 +285,22 @@ nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::Ca
     for (const model::ParameterSpec& spec : registry.Parameters(model::ScopeBlock(scope))) {
       const std::span<const double> a = set.Values(spec), b = from.Values(spec);
       for (size_t i = 0; i < a.size(); ++i) {
-        // Bitwise: a NaN that stays a NaN is no difference, -0 and +0 are.
         if (std::memcmp(&a[i], &b[i], sizeof(double)) == 0) continue;
-        const ParameterTarget target{scope, &spec, static_cast<int>(i)};
-        delta[target.Name()] = a[i];
+        visit(scope, spec, static_cast<int>(i), a[i]);
       }
     }
   }
+}
+
+}  // namespace
+
+nlohmann::ordered_json InputDelta(const model::CaseInput& input, const model::CaseInput& base) {
+  nlohmann::ordered_json delta = nlohmann::ordered_json::object();
+  if (input.title != base.title) delta["title"] = input.title;
+  ForEachChangedElement(input, base, [&](model::Scope scope, const model::ParameterSpec& spec,
+                                         int flat_index, double value) {
+    delta[ParameterTarget{scope, &spec, flat_index}.Name()] = value;
+  });
   return delta;
 }
 
@@ -298,26 +312,17 @@ void WriteInputDelta(const model::CaseInput& input, const model::CaseInput& base
     if (!delta.empty()) *text = delta.dump();
     return;
   }
-  const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
   std::array<char, 64> digits;
-  for (model::Scope scope : model::kAllScopes) {
-    const model::ParameterSet& set = model::ScopeSet(input, scope);
-    const model::ParameterSet& from = model::ScopeSet(base, scope);
-    if (set == from) continue;
-    for (const model::ParameterSpec& spec : registry.Parameters(model::ScopeBlock(scope))) {
-      const std::span<const double> a = set.Values(spec), b = from.Values(spec);
-      for (size_t i = 0; i < a.size(); ++i) {
-        // Bitwise, as InputDelta compares; the key is ParameterTarget::Name.
-        if (std::memcmp(&a[i], &b[i], sizeof(double)) == 0) continue;
-        text->append(text->empty() ? "{\"" : ",\"");
-        text->append(model::ScopeName(scope));
-        text->push_back('.');
-        AppendElementName(spec, static_cast<int>(i), text);
-        text->append("\":");
-        text->append(JsonNumberText(a[i], digits));
-      }
-    }
-  }
+  // The key is ParameterTarget::Name, written in place.
+  ForEachChangedElement(input, base, [&](model::Scope scope, const model::ParameterSpec& spec,
+                                         int flat_index, double value) {
+    text->append(text->empty() ? "{\"" : ",\"");
+    text->append(model::ScopeName(scope));
+    text->push_back('.');
+    AppendElementName(spec, flat_index, text);
+    text->append("\":");
+    text->append(JsonNumberText(value, digits));
+  });
   if (!text->empty()) text->push_back('}');
 }
 
