@@ -100,6 +100,11 @@ sssp_test(cli_outputs_test
   LIBS sssp_sweep LABELS cli)
 
 
+# The allocations of a study case's identity and inputs (counting operator
+# new): not in sweep_test, which the ThreadSanitizer build links without it.
+sssp_test(identity_allocation_test
+  SOURCES sweep/identity/allocation_test.cpp
+  LIBS sssp_sweep LABELS unit)
 # The architecture as tests: the layer table every include of engine/ and sweep/
 # keeps, and the public headers that stand on their own (docs/architecture.md).
 sssp_test(architecture_test

@@ -11,7 +11,6 @@
 #include "engine/model/parameter_registry.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/study.h"
-#include "tests/support/allocation_counter.h"
 #include "tests/support/test_paths.h"
 
 namespace sssp::sweep {
@@ -120,29 +119,10 @@ TEST(CaseIdentifier, RegistryNamesNeedNoEscaping) {
   EXPECT_GT(names, 100);
 }
 
-// A study's case changes a few elements of the base; identifying it makes
-// only its identity's text (a payload variant of the trial deck changes one
-// element of the orbiter's C array, whose other changed elements the
-// identity's canonical text holds as well).
-TEST(CaseIdentifier, AStudyCaseAllocatesOnlyItsIdentity) {
-  const model::CaseInput base =
-      input::ReadCasesFile(testing::TrialDeck(), nullptr, nullptr).front();
-  const CaseIdentifier identify(base);
-  model::CaseInput c = base;
-  c.orbiter.Set("C", {103}, 20100.0);
-  c.orbiter.Set("C", {104}, -0.0);
-  const std::string expected = CaseIdentity(c);
-  const long before = testing::AllocationCount();
-  const std::string identity = identify(c);
-  const long allocations = testing::AllocationCount() - before;
-  EXPECT_EQ(identity, expected);
-  EXPECT_LE(allocations, 1);
-}
-
 // A study row's inputs are written without a JSON object: the same text as
-// InputDelta's dump for any change (-0, NaN, runs, several scopes, a title),
-// and nothing allocated once the text has grown.
-TEST(WriteInputDelta, IsInputDeltasTextAndReusesItsStorage) {
+// InputDelta's dump for any change (-0, NaN, runs, several scopes, a title);
+// that it allocates nothing is tests/sweep/identity/allocation_test.cpp's.
+TEST(WriteInputDelta, IsInputDeltasText) {
   const model::CaseInput base =
       input::ReadCasesFile(testing::TrialDeck(), nullptr, nullptr).front();
   const model::ParameterRegistry& registry = model::ParameterRegistry::Get();
@@ -171,14 +151,6 @@ TEST(WriteInputDelta, IsInputDeltasTextAndReusesItsStorage) {
     WriteInputDelta(c, base, &text);
     ASSERT_EQ(text, delta.empty() ? std::string() : delta.dump()) << "trial " << trial;
   }
-  model::CaseInput c = base;
-  c.orbiter.Set("C", {103}, 20100.0);
-  WriteInputDelta(c, base, &text);
-  c.orbiter.Set("C", {103}, 20200.0);
-  const long before = testing::AllocationCount();
-  WriteInputDelta(c, base, &text);
-  EXPECT_EQ(testing::AllocationCount() - before, 0);
-  EXPECT_EQ(text, "{\"orbiter.C(103)\":20200.0}");
 }
 
 TEST(Fnv1a64, KnownVectors) {
