@@ -57,15 +57,11 @@ bool InsertOptimizerCase(Connection& db, const std::string& table,
                          const std::vector<std::string>& variables, std::int64_t case_index,
                          const std::string& identity, const std::string& inputs,
                          const std::vector<double>& values, int start, int iteration) {
-  std::string sql = "INSERT OR IGNORE INTO " + QuotedIdentifier(table) +
-                    " (case_index, identity, role, inputs, optimizer_start, optimizer_iteration";
-  // Every value bound, the role word included (sweep/store/case_status.h).
-  std::string parameters = "?1, ?2, ?3, ?4, ?5, ?6";
-  for (size_t k = 0; k < variables.size(); ++k) {
-    sql += ", " + QuotedIdentifier(variables[k]);
-    parameters += ", ?" + std::to_string(7 + k);
-  }
-  Statement insert(db, sql + ") VALUES (" + parameters + ")");
+  // Every value bound, the role word included (sweep/study/case_role.h).
+  Statement insert(db, InsertCaseRowSql(table,
+                                        {"case_index", "identity", "role", "inputs",
+                                         "optimizer_start", "optimizer_iteration"},
+                                        variables));
   insert.Bind(1, case_index).Bind(2, identity).Bind(3, std::string(RoleText(CaseRole::kOptimizer)));
   if (inputs.empty())
     insert.BindNull(4);

@@ -271,14 +271,9 @@ std::int64_t StudyRegistry::InsertPendingCases(const std::string& table,
                                                const std::vector<std::string>& variables,
                                                const std::vector<CaseRow>& rows,
                                                bool keep_positions, std::int64_t* next) {
-  std::string sql = "INSERT OR IGNORE INTO " + QuotedIdentifier(table) +
-                    " (case_index, identity, role, role_variable, inputs";
-  std::string values = "?1, ?2, ?3, ?4, ?5";
-  for (size_t k = 0; k < variables.size(); ++k) {
-    sql += ", " + QuotedIdentifier(variables[k]);
-    values += ", ?" + std::to_string(6 + k);
-  }
-  Statement insert(db_, sql + ") VALUES (" + values + ")");
+  Statement insert(db_, InsertCaseRowSql(
+                            table, {"case_index", "identity", "role", "role_variable", "inputs"},
+                            variables));
   std::int64_t added = 0;
   // Texts bound uncopied (BindUncopied): `rows` and `variables` are the
   // caller's and unchanged while this runs, RoleText's words are static, and
@@ -334,6 +329,22 @@ void StudyRegistry::AddMetricColumn(const std::string& table, std::int64_t posit
                    " SELECT study_id, ?2, ?3, ?4 FROM studies WHERE table_name = ?1");
   insert.Bind(1, table).Bind(2, position).Bind(3, metric).Bind(4, column);
   insert.Run();
+}
+
+std::string InsertCaseRowSql(const std::string& table, const std::vector<std::string>& fixed,
+                             const std::vector<std::string>& variables) {
+  std::string columns, parameters;
+  int n = 0;
+  for (const std::vector<std::string>* names : {&fixed, &variables}) {
+    for (const std::string& name : *names) {
+      const char* separator = n == 0 ? "" : ", ";
+      ++n;
+      columns += separator + QuotedIdentifier(name);
+      parameters += separator + ("?" + std::to_string(n));
+    }
+  }
+  return "INSERT OR IGNORE INTO " + QuotedIdentifier(table) + " (" + columns + ") VALUES (" +
+         parameters + ")";
 }
 
 std::string ValueColumnsSql(const StudyInfo& info, const std::vector<std::string>& variables,

@@ -114,6 +114,12 @@ class StudyRegistry {
   Connection& db_;
 };
 
+/// "INSERT OR IGNORE INTO "table" (fixed..., variables...) VALUES (?1, ...)":
+/// a case row's insert, the fixed columns' parameters first (?1 on), then
+/// one per variable in its order.
+std::string InsertCaseRowSql(const std::string& table, const std::vector<std::string>& fixed,
+                             const std::vector<std::string>& variables);
+
 /// The value columns a statement on the study's table lists after its fixed
 /// ones: ", " and the quoted column of each of `variables` (a variable's
 /// column is its name), then of each of `metrics` in the order given, "NULL"
