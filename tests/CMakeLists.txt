@@ -31,7 +31,7 @@ sssp_test(sweep_test
           sweep/distributed/outcome_wire_test.cpp
           sweep/store/schema_test.cpp support/thread_sanitizer_scope.cpp
           sweep/store/migration_test.cpp
-          sweep/study/study_limits_test.cpp
+          sweep/study/study_limits_test.cpp sweep/study/stored_delta_test.cpp
           sweep/store/sqlite_test.cpp
           sweep/store/parts_test.cpp
   LIBS sssp_sweep LABELS unit)
@@ -103,7 +103,7 @@ sssp_test(cli_outputs_test
 # The allocations of a study case's identity and inputs (counting operator
 # new): not in sweep_test, which the ThreadSanitizer build links without it.
 sssp_test(identity_allocation_test
-  SOURCES sweep/identity/allocation_test.cpp
+  SOURCES sweep/identity/allocation_test.cpp sweep/study/stored_delta_allocation_test.cpp
   LIBS sssp_sweep LABELS unit)
 # The architecture as tests: the layer table every include of engine/ and sweep/
 # keeps, and the public headers that stand on their own (docs/architecture.md).

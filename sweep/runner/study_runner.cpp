@@ -106,19 +106,23 @@ void EvaluateContained(std::int64_t case_index, const CaseInputResolver& resolve
   out.wall_s = Seconds(Clock::now() - start);
 }
 
-void EvaluateContained(const PendingCase& c, const model::CaseInput& base,
-                       const RunOptions& options, synthesis::SynthesisWorkspace* workspace,
-                       CaseOutcome* outcome) {
+void EvaluateContained(const PendingCase& c, StoredDeltaApplier& inputs, const RunOptions& options,
+                       synthesis::SynthesisWorkspace* workspace, CaseOutcome* outcome) {
   outcome->identity = c.identity;
   EvaluateContained(
       c.case_index,
-      [&](std::optional<model::CaseInput>& storage) -> const model::CaseInput& {
-        // The base itself when the case changes nothing; else a copy with its delta.
-        if (c.inputs.empty()) return base;
-        return storage.emplace(ApplyInputDelta(base, nlohmann::ordered_json::parse(c.inputs),
-                                               "case " + std::to_string(c.case_index)));
+      [&](std::optional<model::CaseInput>&) -> const model::CaseInput& {
+        // The base itself when the case changes nothing; else the worker's copy with its delta.
+        return inputs.Apply(c.inputs, "case " + std::to_string(c.case_index));
       },
       options, workspace, outcome);
+}
+
+void EvaluateContained(const PendingCase& c, const model::CaseInput& base,
+                       const RunOptions& options, synthesis::SynthesisWorkspace* workspace,
+                       CaseOutcome* outcome) {
+  StoredDeltaApplier inputs(base);
+  EvaluateContained(c, inputs, options, workspace, outcome);
 }
 
 CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base,
@@ -223,8 +227,14 @@ bool EvaluateFeed(CaseFeed& feed, const model::CaseInput& base, const RunOptions
                   int threads, OutcomeQueue& queue, const Stopping& stopping) {
   const int piece = std::max(256, 64 * threads);
   tbb::task_arena arena(threads);
-  // One engine workspace per worker thread, carried from case to case.
-  tbb::enumerable_thread_specific<synthesis::SynthesisWorkspace> workspaces;
+  // One engine workspace and one copy of the base per worker thread,
+  // carried from case to case.
+  struct Worker {
+    explicit Worker(const model::CaseInput& base) : inputs(base) {}
+    synthesis::SynthesisWorkspace workspace;
+    StoredDeltaApplier inputs;
+  };
+  tbb::enumerable_thread_specific<Worker> workers([&base] { return Worker(base); });
   bool exhausted = false;
   arena.execute([&] {
     while (!stopping()) {
@@ -239,7 +249,8 @@ bool EvaluateFeed(CaseFeed& feed, const model::CaseInput& base, const RunOptions
                             if (stopping()) return;
                             // On the storage of an outcome already written, when there is one.
                             CaseOutcome outcome = queue.TakeSpare();
-                            EvaluateContained(cases[i], base, options, &workspaces.local(),
+                            Worker& worker = workers.local();
+                            EvaluateContained(cases[i], worker.inputs, options, &worker.workspace,
                                               &outcome);
                             queue.Push(std::move(outcome));
                           }

@@ -140,6 +140,10 @@ CaseOutcome EvaluateContained(const PendingCase& c, const model::CaseInput& base
 void EvaluateContained(const PendingCase& c, const model::CaseInput& base,
                        const RunOptions& options, synthesis::SynthesisWorkspace* workspace,
                        CaseOutcome* outcome);
+/// The same with the calling worker's `inputs` (a StoredDeltaApplier over
+/// the base), which builds the case's input from its stored delta in place.
+void EvaluateContained(const PendingCase& c, StoredDeltaApplier& inputs, const RunOptions& options,
+                       synthesis::SynthesisWorkspace* workspace, CaseOutcome* outcome);
 /// Builds a case's input: returns an input that outlives the call (the base,
 /// for a case that changes nothing) or one it places in `storage`.
 using CaseInputResolver =

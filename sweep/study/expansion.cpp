@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cstring>
 #include <unordered_set>
 
@@ -347,6 +348,110 @@ model::CaseInput ApplyInputDelta(const model::CaseInput& base, const nlohmann::o
     model::ScopeSet(out, t.scope).Set(*t.spec, t.flat_index, value.get<double>());
   }
   return out;
+}
+
+}  // namespace sssp::sweep
+
+namespace sssp::sweep {
+namespace {
+
+bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+
+// The length of the JSON number (RFC 8259's grammar) at the start of `t`; 0
+// when none is there.
+size_t JsonNumberLength(std::string_view t) {
+  size_t i = 0;
+  auto digits = [&] {
+    const size_t first = i;
+    while (i < t.size() && IsDigit(t[i])) ++i;
+    return i > first;
+  };
+  if (i < t.size() && t[i] == '-') ++i;
+  if (i < t.size() && t[i] == '0') {
+    ++i;
+  } else if (i >= t.size() || !IsDigit(t[i]) || !digits()) {
+    return 0;
+  }
+  if (i < t.size() && t[i] == '.' && (++i, !digits())) return 0;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (!digits()) return 0;
+  }
+  return i;
+}
+
+// A number token's value as nlohmann's reader gives it: an integer token
+// that fits 64 bits is read as an integer and converted, any other token is
+// rounded correctly (as strtod does); nullopt for one out of a double's range
+// (left to nlohmann, which reads it as before).
+std::optional<double> JsonNumberValue(std::string_view token) {
+  const char* first = token.data();
+  const char* last = token.data() + token.size();
+  if (token.find_first_of(".eE") == std::string_view::npos) {
+    if (token.front() == '-') {
+      std::int64_t integer = 0;
+      const auto [end, error] = std::from_chars(first, last, integer);
+      if (error == std::errc() && end == last) return static_cast<double>(integer);
+    } else {
+      std::uint64_t integer = 0;
+      const auto [end, error] = std::from_chars(first, last, integer);
+      if (error == std::errc() && end == last) return static_cast<double>(integer);
+    }
+  }
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+StoredDeltaApplier::StoredDeltaApplier(const model::CaseInput& base) : base_(base), input_(base) {}
+
+const model::CaseInput& StoredDeltaApplier::Apply(std::string_view text, const std::string& where) {
+  if (text.empty()) return base_;
+  input_ = base_;  // the storage of the last case's copy is reused
+  if (ApplyPlain(text)) return input_;
+  input_ = ApplyInputDelta(base_, nlohmann::ordered_json::parse(text), where);
+  return input_;
+}
+
+const ParameterTarget* StoredDeltaApplier::Target(std::string_view key) {
+  for (const auto& [known, target] : targets_)
+    if (known == key) return &target;
+  std::string error;
+  const auto targets = ParseTargets(key, &error);
+  if (!targets || targets->size() != 1) return nullptr;  // ApplyInputDelta says why
+  targets_.emplace_back(std::string(key), targets->front());
+  return &targets_.back().second;
+}
+
+// The delta as WriteInputDelta writes it, {"scope.NAME(i)":number,...} with
+// no space, escape or title, applied to input_; false (input_ half applied)
+// for any other text.
+bool StoredDeltaApplier::ApplyPlain(std::string_view text) {
+  if (text.size() < 2 || text.front() != '{' || text.back() != '}') return false;
+  std::string_view rest = text.substr(1);
+  while (true) {
+    if (rest.empty() || rest.front() != '"') return false;
+    const size_t close = rest.find_first_of("\"\\", 1);
+    if (close == std::string_view::npos || rest[close] != '"') return false;
+    const std::string_view key = rest.substr(1, close - 1);
+    if (key == "title" || close + 1 >= rest.size() || rest[close + 1] != ':') return false;
+    rest.remove_prefix(close + 2);
+    const size_t length = JsonNumberLength(rest);
+    if (length == 0) return false;
+    const std::optional<double> value = JsonNumberValue(rest.substr(0, length));
+    const ParameterTarget* target = Target(key);
+    if (!value || target == nullptr) return false;
+    model::ScopeSet(input_, target->scope).Set(*target->spec, target->flat_index, *value);
+    rest.remove_prefix(length);
+    if (rest.empty()) return false;
+    if (rest.front() == '}') return rest.size() == 1;
+    if (rest.front() != ',') return false;
+    rest.remove_prefix(1);
+  }
 }
 
 }  // namespace sssp::sweep

@@ -119,4 +119,29 @@ void WriteInputDelta(const model::CaseInput& input, const model::CaseInput& base
 model::CaseInput ApplyInputDelta(const model::CaseInput& base, const nlohmann::ordered_json& delta,
                                  const std::string& where);
 
+/// ApplyInputDelta for the stored text of a delta, into an input a worker
+/// keeps from case to case: once its keys have been seen, a case allocates
+/// nothing (the runner's share of a case's allocations, docs/performance.md).
+/// The text WriteInputDelta writes (numbers, no title) is read by a strict
+/// reader of that one shape; anything else (a title, an escape, a value that
+/// is not a JSON number) goes through nlohmann and ApplyInputDelta, so the
+/// input and every error are those of ApplyInputDelta(base, parse(text)).
+class StoredDeltaApplier {
+ public:
+  /// `base` must outlive the applier.
+  explicit StoredDeltaApplier(const model::CaseInput& base);
+  /// `base` with the delta `text` applied, valid until the next call; the
+  /// base itself for an empty text. Throws input::InputError naming `where`.
+  const model::CaseInput& Apply(std::string_view text, const std::string& where);
+
+ private:
+  bool ApplyPlain(std::string_view text);
+  const ParameterTarget* Target(std::string_view key);
+
+  const model::CaseInput& base_;
+  model::CaseInput input_;
+  /// The keys met so far with their elements: a study's cases share a few.
+  std::vector<std::pair<std::string, ParameterTarget>> targets_;
+};
+
 }  // namespace sssp::sweep
