@@ -33,13 +33,17 @@ inline constexpr int kKuttaMersonTrajectoryStates = 12;
 std::array<double, kKuttaMersonTrajectoryStates> ExpandSectionTolerances(
     const std::array<double, 8>& tolerance_by_input);
 
-/// True when every element of v is finite. Each element times zero is zero
-/// unless it is a NaN or an infinity (then NaN), so the sum is zero exactly
-/// when all are finite: a few vector instructions, where Eigen's allFinite
-/// forms and compares two differences element by element.
+/// True when every element of v is finite. Each element's test is
+/// independent of the others and the results are combined with a bitwise
+/// and: neither a short-circuit nor a floating-point sum of the elements
+/// times zero, whose dependent additions made it the slower check (the
+/// integrator's share of a study, 6.9 % before, 5.4 % after:
+/// docs/performance.md).
 template <typename Derived>
-bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
-  return (v.array() * 0.0).sum() == 0.0;
+inline bool AllFinite(const Eigen::MatrixBase<Derived>& v) {
+  bool finite = true;
+  for (Eigen::Index i = 0; i < v.size(); ++i) finite &= std::isfinite(v.coeff(i));
+  return finite;
 }
 
 namespace internal {
