@@ -730,6 +730,37 @@ std::string ValidateOptions(const model::CaseInput& input, const SynthesisOption
   return "";
 }
 
+// The $DATA1 elements the hand-off (TAMPER) writes on every pass, resolved
+// once a process: a case looks none of them up by name.
+const std::vector<std::pair<const model::ParameterSpec*, int>>& HandedOffElements() {
+  static const std::vector<std::pair<const model::ParameterSpec*, int>> elements = [] {
+    std::vector<std::pair<const model::ParameterSpec*, int>> out;
+    auto handed = [&](std::string_view name, std::initializer_list<int> subscripts) {
+      const model::ParameterSpec* spec =
+          model::ParameterRegistry::Get().Find(model::Block::kData1, name);
+      const auto flat =
+          spec ? spec->FlatIndex(std::span<const int>(subscripts.begin(), subscripts.size()))
+               : std::nullopt;
+      if (flat) out.emplace_back(spec, *flat);
+    };
+    handed("WGH", {});
+    handed("JETW", {3});
+    handed("STGV", {2});
+    for (int k = 1; k <= tr::kMaxSections; ++k) {
+      handed("AREF2", {k});
+      handed("AREF3", {k});
+    }
+    for (int k : {1, 2, 5, 6, 7}) {
+      handed("TWD11", {k});
+      handed("TWD12", {k});
+      handed("TWD13", {k});
+    }
+    for (int k : {5, 6, 7}) handed("ALPDT", {k});
+    return out;
+  }();
+  return elements;
+}
+
 // The $DATA1 inputs a user gave that the synthesis does not use: those the
 // compiled ascent profile replaces, and those the hand-off writes every pass
 // (weights, thrust, flow rates, areas, the staging weight). One note each, so
@@ -737,35 +768,20 @@ std::string ValidateOptions(const model::CaseInput& input, const SynthesisOption
 void NoteOverriddenInputs(const model::ParameterSet& given, const model::ParameterSet& profile,
                           const SynthesisOptions& o, std::vector<std::string>* notes) {
   std::vector<std::string> names;
+  // Over the storage, element by element: a given value that is not its
+  // compiled one (ParameterSet::IsDefault) and that the profile replaced.
+  const std::span<const double> given_values = given.storage();
+  const std::span<const double> profile_values = profile.storage();
   for (const model::ParameterSpec& spec :
        model::ParameterRegistry::Get().Parameters(model::Block::kData1)) {
     for (int i = 0; i < spec.element_count(); ++i) {
-      if (given.IsDefault(spec, i)) continue;
-      if (given.Get(spec, i) != profile.Get(spec, i)) names.push_back(spec.ElementName(i));
+      const auto at = static_cast<size_t>(spec.offset + i);
+      if (given_values[at] == spec.defaults[static_cast<size_t>(i)]) continue;
+      if (given_values[at] != profile_values[at]) names.push_back(spec.ElementName(i));
     }
   }
-  // Written by the hand-off (TAMPER) on every pass.
-  auto handed = [&](std::string_view name, std::initializer_list<int> subscripts) {
-    const model::ParameterSpec* spec =
-        model::ParameterRegistry::Get().Find(model::Block::kData1, name);
-    const auto flat =
-        spec ? spec->FlatIndex(std::span<const int>(subscripts.begin(), subscripts.size()))
-             : std::nullopt;
-    if (flat && !given.IsDefault(*spec, *flat)) names.push_back(spec->ElementName(*flat));
-  };
-  handed("WGH", {});
-  handed("JETW", {3});
-  handed("STGV", {2});
-  for (int k = 1; k <= tr::kMaxSections; ++k) {
-    handed("AREF2", {k});
-    handed("AREF3", {k});
-  }
-  for (int k : {1, 2, 5, 6, 7}) {
-    handed("TWD11", {k});
-    handed("TWD12", {k});
-    handed("TWD13", {k});
-  }
-  for (int k : {5, 6, 7}) handed("ALPDT", {k});
+  for (const auto& [spec, flat] : HandedOffElements())
+    if (!given.IsDefault(*spec, flat)) names.push_back(spec->ElementName(flat));
   // GIS blocks 3-4 belong to the integrated booster return alone.
   const bool return_flown = o.range.FLYBCK == 5 && profile.Get<"SEC">() > 7.5;
   for (int block : {3, 4}) {
