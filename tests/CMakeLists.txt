@@ -59,6 +59,7 @@ sssp_test(decision_primitives_test
 sssp_test(optimize_test
   SOURCES sweep/optimize/design_test.cpp sweep/optimize/engine_test.cpp
           sweep/optimize/failures_test.cpp sweep/optimize/cli_test.cpp
+          sweep/optimize/shards_test.cpp
   LIBS sssp_sweep TBB::tbb LABELS cli)
 # The four-variable verification: the shipped Convair study against a
 # 10,000-point Latin hypercube of the same bounds (docs/optimize.md).

@@ -43,12 +43,41 @@ DbCommand::DbCommand(CLI::App& app) {
   merge_->footer(MergeFooter());
 }
 
+namespace {
+
+// The merge of an optimize study's shards: its evaluations, and how to finish
+// it (a run of the merged study replays them and stores the optimum). Its
+// failed cases are infeasible points, not a failure (exit 0); a shard no
+// input is exits 4.
+int ReportOptimizeMerge(const MergeResult& r, const std::string& out, size_t inputs) {
+  std::cout << "optimize study " << r.study << " in " << out << ": " << r.total << " evaluations; "
+            << r.copied << " copied from " << inputs << " databases, " << r.already
+            << " there already; " << r.failed << " failed (infeasible points); table "
+            << ResultsStore::TableName(r.study) << '\n';
+  for (int index : r.absent_shards) {
+    std::cout << "  shard " << index << "/" << *r.shard_count
+              << ": no database given (its starts' evaluations are missing)\n";
+  }
+  if (!r.absent_shards.empty()) {
+    std::cout << "run each with `sssp study run STUDY --shard I/N --db ITS-FILE`, then merge "
+                 "again\n";
+    return cli::kExitInterrupted;
+  }
+  std::cout << "not finished: run `sssp study run STUDY --db " << out
+            << "` to finish it (it replays every stored evaluation, runs the post-optimal "
+               "steps and stores the optimum)\n";
+  return cli::kExitOk;
+}
+
+}  // namespace
+
 bool DbCommand::parsed() const { return db_->parsed(); }
 
 int DbCommand::Run() const {
   std::vector<std::filesystem::path> paths(shards_.begin(), shards_.end());
   try {
     const MergeResult r = MergeShards(out_, paths);
+    if (r.optimize) return ReportOptimizeMerge(r, out_, paths.size());
     std::cout << "study " << r.study << " in " << out_ << ": " << r.total << " cases; "
               << r.copied << " copied from " << paths.size() << " databases, "
               << r.already << " there already; " << r.failed << " failed; table "

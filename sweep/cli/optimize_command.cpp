@@ -102,7 +102,7 @@ bool AcceptDesign(ResultsStore& store, const Study& study, const std::string& fi
 
 // The run's first line: the problem and what the store holds of it.
 void PrintProblem(const Study& study, const OptimizeDesign& design,
-                  const RegisterResult& registered) {
+                  const RegisterResult& registered, const Shard& shard) {
   std::cout << "study " << study.name << " (" << synthesis::EvaluationModeName(study.mode)
             << ", optimize): " << (design.sense == Sense::kMinimize ? "minimize " : "maximize ")
             << design.objective << " over " << study.variables.size() << " variable"
@@ -110,7 +110,9 @@ void PrintProblem(const Study& study, const OptimizeDesign& design,
             << " constraint" << (design.constraints.size() == 1 ? "" : "s") << ", "
             << OptimizeAlgorithmName(design.algorithm) << ", " << design.starts << " start"
             << (design.starts == 1 ? "" : "s") << " of at most " << design.max_evaluations
-            << " evaluations; " << registered.total_cases << " evaluations stored\n"
+            << " evaluations"
+            << (shard.count > 1 ? ", shard " + shard.Name() + " of its starts" : std::string())
+            << "; " << registered.total_cases << " evaluations stored\n"
             << std::flush;
 }
 
@@ -118,7 +120,7 @@ void PrintProblem(const Study& study, const OptimizeDesign& design,
 // becomes the result's store_error.
 OptimizeResult Optimize(const Study& study, const OptimizeDesign& design, ResultsStore& store,
                         const RegisterResult& registered, std::int64_t writer_id,
-                        const RunOptions& options) {
+                        const RunOptions& options, const Shard& shard) {
   OptimizeOptions run;
   run.threads = options.threads;
   run.budget = options.budget;
@@ -126,6 +128,7 @@ OptimizeResult Optimize(const Study& study, const OptimizeDesign& design, Result
   run.stop = options.stop;
   run.progress = options.progress;
   run.progress_seconds = options.progress_seconds;
+  run.shard = shard;
   OptimizeResult result;
   try {
     std::string error;
@@ -141,9 +144,36 @@ OptimizeResult Optimize(const Study& study, const OptimizeDesign& design, Result
   return result;
 }
 
+// What a shard ran (`--shard I/N`): its starts and evaluations, and how the
+// study is finished. A shard stores no result: the merged shards' run does.
+void PrintShard(const Study& study, const OptimizeDesign& design, const std::string& file,
+                const Shard& shard, const OptimizeResult& result) {
+  std::string starts;
+  for (const OptimizeStart& s : result.starts)
+    starts += (starts.empty() ? "" : ", ") + std::to_string(s.start);
+  std::cout << "shard " << shard.Name() << ": ran start" << (result.starts.size() == 1 ? " " : "s ")
+            << (starts.empty() ? "none" : starts) << " of " << design.starts
+            << " (and every start's first point, which the penalty's reference needs)\n"
+            << "evaluations: " << result.calls << " points asked for, " << result.evaluated
+            << " evaluated by this run (" << result.failed << " failed), " << result.replayed
+            << " from the store; " << result.stored_cases << " cases stored\n";
+  for (const OptimizeStart& s : result.starts) {
+    std::cout << "  start " << s.start << ": " << s.reason << " after " << s.calls << " points";
+    if (s.best_case >= 0)
+      std::cout << ", best " << design.objective << " " << Number(s.best_objective) << " (case "
+                << s.best_case << ")";
+    std::cout << '\n';
+  }
+  std::cout << "not finished: a shard holds some starts' evaluations and no optimum; merge every "
+               "shard with `sssp db merge MERGED.sqlite SHARD.sqlite...`, then run `sssp study "
+               "run "
+            << file << " --db MERGED.sqlite` to finish (it replays the stored evaluations and "
+            << "runs the post-optimal steps of study " << study.name << ")\n";
+}
+
 // The errors, or the result; the exit code.
 int ReportResult(const Study& study, const OptimizeDesign& design, const std::string& file,
-                 const std::string& db, const OptimizeResult& result) {
+                 const std::string& db, const Shard& shard, const OptimizeResult& result) {
   if (!result.store_error.empty()) {
     std::cerr << db << ": error: " << result.store_error << "; " << result.evaluated
               << " evaluations of this run are committed\n";
@@ -158,6 +188,10 @@ int ReportResult(const Study& study, const OptimizeDesign& design, const std::st
               << " evaluations committed; run again to resume from the store\n";
     return cli::kExitInterrupted;
   }
+  if (shard.count > 1) {
+    PrintShard(study, design, file, shard, result);
+    return cli::kExitOk;
+  }
   std::cout << "evaluated " << result.evaluated << " in "
             << Number(std::round(result.wall_s * 100) / 100)
             << " s: " << result.evaluated - result.failed << " converged, " << result.failed
@@ -166,18 +200,30 @@ int ReportResult(const Study& study, const OptimizeDesign& design, const std::st
   return result.found ? cli::kExitOk : cli::kExitNotConverged;
 }
 
+// An optimize study without a stored result: a shard's database (finished
+// by merging the shards and running the merged study), or a run that has
+// not ended (run it again to resume).
+void PrintUnfinished(const StudyInfo& info, std::ostream& out) {
+  const json definition = json::parse(info.definition, nullptr, false);
+  if (!definition.is_object() || !definition.contains("design") ||
+      !definition["design"].is_object() || definition["design"].value("type", "") != "optimize")
+    return;
+  if (info.shard.count > 1) {
+    out << "  optimize study shard " << info.shard.Name()
+        << ": the evaluations of its starts, not finished (no optimum here): merge every shard "
+           "with `sssp db merge`, then run `sssp study run` of the study on the merged database\n";
+  } else {
+    out << "  optimize study not finished (no stored optimum): run `sssp study run` of the study "
+           "on this database to resume or finish it\n";
+  }
+}
+
 }  // namespace
 
 int RunOptimizeStudy(const Study& study, const std::string& file, const std::string& db,
                      const RunOptions& options, const RegisterOptions& registration) {
   const OptimizeDesign design =
       ReadOptimizeDesign(study, input::ReadTextFile(file, input::kDefaultMaxFileBytes));
-  if (registration.shard.count > 1) {
-    std::cerr << file
-              << ": error: an optimize study is one sequence of evaluations per start "
-                 "and cannot be sharded: run it without --shard\n";
-    return cli::kExitBadInput;
-  }
   ResultsStore store(db);
   cli::PrintOpenNotes(store);
   const Expansion expansion(study);
@@ -191,15 +237,16 @@ int RunOptimizeStudy(const Study& study, const std::string& file, const std::str
                           ? options.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::int64_t writer_id = store.StartRun(registered.study_id, CurrentProvenance(threads, 1));
-  PrintProblem(study, design, registered);
-  OptimizeResult result = Optimize(study, design, store, registered, writer_id, options);
+  PrintProblem(study, design, registered, registration.shard);
+  OptimizeResult result =
+      Optimize(study, design, store, registered, writer_id, options, registration.shard);
   const bool clean = !result.interrupted && result.store_error.empty();
   try {
     store.FinishRun(registered.study_id, writer_id, clean && result.input_error.empty());
   } catch (const StoreError& e) {
     if (result.store_error.empty()) result.store_error = e.what();
   }
-  return ReportResult(study, design, file, db, result);
+  return ReportResult(study, design, file, db, registration.shard, result);
 }
 
 std::optional<std::int64_t> StoredOptimumCase(ResultsStore& store, const std::string& name,
@@ -227,9 +274,22 @@ void PrintOptimizeStatus(ResultsStore& store, const std::string& name, std::ostr
   const std::optional<StudyInfo> info = store.Info(name);
   if (!info) return;
   const std::optional<json> result = ReadOptimizeResult(store.connection(), info->study_id);
-  if (!result) return;
+  if (!result) {
+    PrintUnfinished(*info, out);
+    return;
+  }
   out << "  optimizer result (" << result->value("algorithm", "") << "):\n";
   PrintResult(*result, store.connection().path().string(), name, out);
+}
+
+bool AcceptOptimizeDesign(ResultsStore& store, const Study& study, const std::string& file,
+                          const RegisterResult& registered, const RegisterOptions& registration) {
+  return AcceptDesign(store, study, file, registered, registration);
+}
+
+int ReportOptimizeResult(const Study& study, const OptimizeDesign& design, const std::string& file,
+                         const std::string& db, const OptimizeResult& result) {
+  return ReportResult(study, design, file, db, Shard{}, result);
 }
 
 }  // namespace sssp::sweep

@@ -13,6 +13,8 @@
 #include <ostream>
 #include <string>
 
+#include "sweep/optimize/optimize_design.h"
+#include "sweep/optimize/optimizer.h"
 #include "sweep/runner/study_runner.h"
 #include "sweep/store/results_store.h"
 #include "sweep/study/study.h"
@@ -32,5 +34,18 @@ std::optional<std::int64_t> StoredOptimumCase(ResultsStore& store, const std::st
 
 /// Prints the stored optimization result of study `name`, when it has one.
 void PrintOptimizeStatus(ResultsStore& store, const std::string& name, std::ostream& out);
+
+/// Whether the registered optimize study may run with this design: the
+/// stored design, or (registration.extend) a changed one, which it stores,
+/// moving the stored evaluations up a block (ShiftOptimizerCases). False,
+/// after the error on standard error, for a changed design without --extend.
+/// (sssp-mpi registers an optimize study through it too.)
+bool AcceptOptimizeDesign(ResultsStore& store, const Study& study, const std::string& file,
+                          const RegisterResult& registered, const RegisterOptions& registration);
+
+/// Prints a whole run's result (or its error) as `sssp study run` does and
+/// returns its exit code (sssp-mpi's rank 0 reports through it too).
+int ReportOptimizeResult(const Study& study, const OptimizeDesign& design, const std::string& file,
+                         const std::string& db, const OptimizeResult& result);
 
 }  // namespace sssp::sweep

@@ -19,6 +19,7 @@
 #include "sweep/analysis/printed_table.h"
 #include "sweep/identity/case_identity.h"
 #include "sweep/optimize/optimizer_store.h"
+#include "sweep/store/schema_migration.h"
 #include "sweep/study/expansion.h"
 #include "sweep/study/sampling.h"
 
@@ -298,6 +299,13 @@ class Evaluations {
     Progress(false);
   }
 
+  // The starts this run runs: the design's, or those of its shard.
+  int StartsHeld() const {
+    int held = 0;
+    for (int s = 0; s < design_.starts; ++s) held += options_.shard.Holds(s) ? 1 : 0;
+    return held;
+  }
+
   // Called with store_mutex_ held.
   void Progress(bool last) {
     if (!options_.progress || options_.progress_seconds <= 0) return;
@@ -313,7 +321,7 @@ class Evaluations {
     }
     *options_.progress << "optimize " << study_.name << ": " << evaluated_ << " evaluated, "
                        << replayed_.load() << " from the store, best feasible " << best << ", "
-                       << starts_done_.load() << "/" << design_.starts << " starts done, "
+                       << starts_done_.load() << "/" << StartsHeld() << " starts done, "
                        << model::FormatNumber(std::round(Seconds(now - started_) * 10) / 10)
                        << " s\n"
                        << std::flush;
@@ -612,19 +620,25 @@ bool FirstPointReference(const Study& study, const OptimizeDesign& design, Evalu
   return has_reference;
 }
 
-// Every start, concurrently; each start's end into out->starts and its best
-// (minimized objective, unit point) into best_f and best_unit.
+// Every start of `shard` (all of them for the whole study), concurrently; each
+// start's end into out->starts (in start order) and its best (minimized
+// objective, unit point) into best_f and best_unit, indexed by start.
 void RunStarts(const Study& study, const OptimizeDesign& design, Evaluations& evaluations,
                const std::vector<std::vector<double>>& initial, double reference,
-               bool has_reference, tbb::task_arena& arena, OptimizeResult* out,
+               bool has_reference, const Shard& shard, tbb::task_arena& arena, OptimizeResult* out,
                std::vector<double>* best_f, std::vector<std::vector<double>>* best_unit) {
-  out->starts.resize(static_cast<size_t>(design.starts));
+  std::vector<int> starts;
+  for (int s = 0; s < design.starts; ++s) {
+    if (shard.Holds(s)) starts.push_back(s);
+  }
+  out->starts.resize(starts.size());
   best_f->assign(static_cast<size_t>(design.starts), 0.0);
   best_unit->assign(static_cast<size_t>(design.starts), {});
   arena.execute([&] {
-    tbb::parallel_for(0, design.starts, 1, [&](int s) {
+    tbb::parallel_for(0, static_cast<int>(starts.size()), 1, [&](int j) {
+      const int s = starts[static_cast<size_t>(j)];
       StartRun run(study, design, evaluations, s, reference, has_reference);
-      out->starts[static_cast<size_t>(s)] =
+      out->starts[static_cast<size_t>(j)] =
           run.Run(initial[static_cast<size_t>(s)], StartSeed(design.seed, s));
       (*best_f)[static_cast<size_t>(s)] = run.best_f();
       (*best_unit)[static_cast<size_t>(s)] = run.best_unit();
@@ -715,6 +729,7 @@ std::optional<OptimizeResult> RunOptimization(const Study& study, const Optimize
     return std::nullopt;
   }
   EnsureOptimizerColumns(store.connection(), info->table);
+  DeletePendingOptimizerCases(store.connection(), info->table);
   std::vector<std::string> metrics = {design.objective};
   for (const MetricConstraint& c : design.constraints) metrics.push_back(c.metric);
   const std::optional<std::vector<StoredEvaluation>> stored =
@@ -735,17 +750,18 @@ std::optional<OptimizeResult> RunOptimization(const Study& study, const Optimize
 
   std::vector<double> best_f;
   std::vector<std::vector<double>> best_unit;
-  RunStarts(study, design, evaluations, initial, reference, has_reference, arena, &out, &best_f,
-            &best_unit);
+  const bool sharded = options.shard.count > 1;
+  RunStarts(study, design, evaluations, initial, reference, has_reference, options.shard, arena,
+            &out, &best_f, &best_unit);
   PickOptimum(best_f, evaluations, &out);
-  if (out.found && !evaluations.Stopping()) {
+  if (out.found && !sharded && !evaluations.Stopping()) {
     PostOptimal(study, design, evaluations, best_unit[static_cast<size_t>(out.best_start)],
                 reference, has_reference, &out);
   }
   SettleEvaluations(evaluations, &out);
   ReadOptimumRow(store, study, design, metrics, &out);
   out.wall_s = Seconds(Clock::now() - begin);
-  if (!out.interrupted && out.store_error.empty() && out.input_error.empty()) {
+  if (!sharded && !out.interrupted && out.store_error.empty() && out.input_error.empty()) {
     try {
       StoreOptimizeResult(store.connection(), study_id, OptimizeResultJson(study, design, out));
     } catch (const StoreError& e) {

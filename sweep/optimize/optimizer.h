@@ -16,6 +16,7 @@
 #include "sweep/optimize/optimize_design.h"
 #include "sweep/runner/study_runner.h"
 #include "sweep/store/results_store.h"
+#include "sweep/study/shard.h"
 #include "sweep/study/study.h"
 
 namespace sssp::sweep {
@@ -29,6 +30,11 @@ struct OptimizeOptions {
   /// A line every progress_seconds: evaluations, best feasible so far, starts done.
   std::ostream* progress = nullptr;
   double progress_seconds = 10.0;
+  /// One shard of the starts (`--shard I/N`, docs/optimize.md): only the
+  /// starts s with s mod N = I - 1 run (every start's first point is still
+  /// evaluated, for the penalty's reference); no post-optimal step and no
+  /// stored result: the merged shards' run finishes the study.
+  Shard shard;
 };
 
 /// How one start ended.
@@ -79,7 +85,8 @@ struct OptimizeResult {
 
 /// Runs (or resumes) the optimization of `study` into the registered study
 /// `study_id` of `store`; `writer_id` (StartRun) gets a heartbeat at every
-/// commit. Stores the result (StoreOptimizeResult) unless interrupted.
+/// commit. Stores the result (StoreOptimizeResult) unless interrupted or a
+/// shard (options.shard), whose result holds only its own starts.
 /// nullopt with *error set (naming the database) when `store` holds no
 /// study named study.name; a database fault before the starts throws
 /// StoreError, one during them is the result's store_error.

@@ -10,11 +10,12 @@
 
 namespace sssp::sweep {
 
-void EnsureOptimizerColumns(Connection& db, const std::string& table) {
-  for (const char* column : {"optimizer_start", "optimizer_iteration"}) {
-    if (!HasColumn(db, table, column))
-      db.Exec("ALTER TABLE " + QuotedIdentifier(table) + " ADD COLUMN " + column + " INTEGER");
-  }
+void DeletePendingOptimizerCases(Connection& db, const std::string& table) {
+  Statement pending(db,
+                    "DELETE FROM " + QuotedIdentifier(table) + " WHERE role = ?1 AND status = ?2");
+  pending.Bind(1, std::string(RoleText(CaseRole::kOptimizer)))
+      .Bind(2, std::string(StatusText(CaseStatus::kPending)))
+      .Run();
 }
 
 std::optional<std::vector<StoredEvaluation>> ReadOptimizerEvaluations(

@@ -28,8 +28,12 @@ struct StoredEvaluation {
   std::vector<double> metrics;  ///< as asked for; NaN where NULL or not stored
 };
 
-/// Gives the study's table the optimizer's columns when it lacks them.
-void EnsureOptimizerColumns(Connection& db, const std::string& table);
+/// Deletes the study's pending evaluations. The optimizer inserts a row and
+/// writes its result in one transaction, so a pending one is what a merge
+/// stopped between placing the shards' rows and copying their results left
+/// (sweep/store/merge.h), possibly under another case_index than the start
+/// that evaluates it again would write: it goes, and is evaluated anew.
+void DeletePendingOptimizerCases(Connection& db, const std::string& table);
 
 /// The evaluations (role optimizer) of the stored study `study`, read
 /// through its StudyReader in case_index order, with `metrics` in the order

@@ -3,7 +3,8 @@
 // must hold the same study (digest) evaluated by the same engine version;
 // each finished case is copied once (a case already finished in OUT is kept),
 // so merging a shard again changes nothing; the cases no shard has finished
-// are listed with the shard they belong to.
+// are listed with the shard they belong to. An optimize study's shards hold
+// the evaluations of their starts, which are copied once per identity.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,8 @@
 #include "sweep/study/shard.h"
 
 namespace sssp::sweep {
+
+class ResultsStore;  // sweep/store/results_store.h
 
 /// The shards cannot be merged (they hold different studies or engine
 /// versions, or OUT holds another version of the study): nothing was written.
@@ -37,11 +40,25 @@ struct MergeResult {
   std::optional<int> shard_count;  ///< N, when the inputs are shards
   /// Shards of shard_count that no input is (a task whose database is absent).
   std::vector<int> absent_shards;
+  /// An optimize study (docs/optimize.md): its evaluations were copied, each
+  /// once under the lowest (start, iteration) any input holds it at; total
+  /// counts them. A run of the merged study finishes it (stores the optimum).
+  bool optimize = false;
 };
 
 /// Joins `shards` into `out` (created when absent). Throws MergeRefused, or
 /// StoreError for a file that cannot be read or written.
 MergeResult MergeShards(const std::filesystem::path& out,
                         const std::vector<std::filesystem::path>& shards);
+
+/// The optimizer's evaluations of the optimize study `study` in each of
+/// `sources` (databases that hold it, among others), copied into the study
+/// as `out` holds it, as MergeShards copies a shard's: each once, under the
+/// lowest case_index any of them (or `out`) holds it at. For copies of `out`
+/// that ran some of its starts elsewhere (sssp-mpi's worker ranks); the
+/// sources' study is not compared with out's. Returns the rows written.
+/// Throws MergeRefused when a source or `out` lacks the study, StoreError.
+std::int64_t MergeOptimizerEvaluations(ResultsStore& out, const std::string& study,
+                                       const std::vector<std::filesystem::path>& sources);
 
 }  // namespace sssp::sweep

@@ -409,6 +409,13 @@ bool HasColumn(Connection& db, const std::string& table, const std::string& colu
   return s.Step();
 }
 
+void EnsureOptimizerColumns(Connection& db, const std::string& table) {
+  for (const char* column : {"optimizer_start", "optimizer_iteration"}) {
+    if (!HasColumn(db, table, column))
+      db.Exec("ALTER TABLE " + QuotedIdentifier(table) + " ADD COLUMN " + column + " INTEGER");
+  }
+}
+
 bool ReadableAsIs(int stored_version) {
   // Schema 2 has schema 3's columns, or lacks only nullable ones its readers
   // read as NULL (HasColumn); the analysis tables are read where they exist.

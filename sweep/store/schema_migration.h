@@ -83,6 +83,10 @@ bool ReadableAsIs(int stored_version);
 std::string CanonicalStudyName(const std::string& study_name);
 /// Whether `table` has `column` (a read-only database of sssp 0.2.0 may lack one).
 bool HasColumn(Connection& db, const std::string& table, const std::string& column);
+/// Gives a study's table the optimizer's columns (optimizer_start,
+/// optimizer_iteration; docs/optimize.md) when it lacks them: the optimizer
+/// before its first evaluation, and a merge of an optimize study's shards.
+void EnsureOptimizerColumns(Connection& db, const std::string& table);
 
 /// Converts a schema-1 database in place; first writes `<file>.schema1.bak`
 /// (or .schema1.bak.2, ...) and says so on stderr. Leaves user_version to the caller.

@@ -31,7 +31,8 @@ inline std::filesystem::path WriteOptimizeStudy(const std::filesystem::path& dir
   return path;
 }
 
-/// Registers and runs (or resumes) the optimize study at `study_file` into `db`.
+/// Registers and runs (or resumes) the optimize study at `study_file` into
+/// `db`; as a shard of its starts when options.shard is one.
 inline sweep::OptimizeResult RunOptimizeFile(const std::filesystem::path& study_file,
                                              const std::filesystem::path& db,
                                              const sweep::OptimizeOptions& options = {}) {
@@ -41,6 +42,7 @@ inline sweep::OptimizeResult RunOptimizeFile(const std::filesystem::path& study_
   const sweep::Expansion expansion(study);
   sweep::RegisterOptions registration;
   registration.engine_version = "test";
+  registration.shard = options.shard;
   const sweep::RegisterResult registered = store.RegisterStudy(study, expansion, registration);
   const std::int64_t writer =
       store.StartRun(registered.study_id, sweep::CurrentProvenance(options.threads, 1));

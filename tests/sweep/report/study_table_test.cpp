@@ -10,6 +10,7 @@
 
 #include "sweep/optimize/optimizer_store.h"
 #include "sweep/report/study_table.h"
+#include "sweep/store/schema_migration.h"
 #include "sweep/store/study_registry.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_paths.h"
