@@ -75,7 +75,8 @@ set_target_properties(sssp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_
 # sssp-mpi: a study across MPI ranks (Open MPI from Debian), when MPI is found.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  add_executable(sssp-mpi cli/mpi_main.cpp cli/stop_signals.cpp distributed/mpi_study.cpp)
+  add_executable(sssp-mpi cli/mpi_main.cpp cli/stop_signals.cpp distributed/mpi_study.cpp
+    cli/mpi_optimize.cpp cli/optimize_command.cpp)
   target_link_libraries(sssp-mpi PRIVATE sssp_sweep CLI11::CLI11 TBB::tbb MPI::MPI_CXX)
   set_target_properties(sssp-mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   set(SSSP_HAVE_MPI ON PARENT_SCOPE)

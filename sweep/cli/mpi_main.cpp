@@ -1,6 +1,7 @@
 // sssp-mpi: `sssp study run` across MPI ranks, e.g.
 //   mpirun -n 5 build/sssp-mpi studies/baseline-lhs.json --db results.sqlite
-// Rank 0 stores; ranks 1..N-1 evaluate on every core. Exit codes
+// Rank 0 stores; ranks 1..N-1 evaluate on every core (an optimize study:
+// its starts, start s on rank 1 + s mod (N-1)). Exit codes
 // (sweep/cli/exit_codes.h) as `sssp study run`: 0 all converged, 1 usage,
 // 2 bad input, 3 some case failed, 4 interrupted, 5 database error.
 // docs/sweep.md §MPI.
@@ -13,6 +14,7 @@
 #include "engine/version/build_info.h"
 #include "sweep/cli/exit_codes.h"
 #include "sweep/cli/last_resort.h"
+#include "sweep/cli/mpi_optimize.h"
 #include "sweep/cli/number_option.h"
 #include "sweep/cli/path_option.h"
 #include "sweep/cli/stop_signals.h"
@@ -49,29 +51,9 @@ bool OffersFunneledThreads(int provided, int rank) {
   return false;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // SIGINT/SIGTERM/SIGHUP/SIGPIPE: hand out nothing more, finish and commit what is in
-  // flight, exit 4; a second signal exits 4 at once.
-  sssp::cli::InstallStopSignals();
-  sssp::cli::EnableGracefulStop();
-  // Only the main thread of a rank calls MPI; the oneTBB threads that
-  // evaluate cases never do.
-  int provided = MPI_THREAD_SINGLE;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (!OffersFunneledThreads(provided, rank)) {
-    MPI_Finalize();
-    return sssp::cli::kExitUsage;
-  }
-  sssp::sweep::MpiStudyOptions options;
-  options.stop = &sssp::cli::StopRequested();
-  options.messages = &std::cerr;
-  options.summary = &std::cout;
-  std::string study, db;
-  CLI::App app{"Run a study across MPI ranks: rank 0 writes the database, the others evaluate"};
+// sssp-mpi's arguments: the study file, the database and the options.
+void AddOptions(CLI::App& app, sssp::sweep::MpiStudyOptions& options, std::string& study,
+                std::string& db) {
   app.add_option("STUDY", study, "Study definition (JSON)")->required();
   app.add_option("--db", db, "Results database (SQLite)")
       ->required()
@@ -104,6 +86,37 @@ int main(int argc, char** argv) {
       "mpirun -n 5 sssp-mpi studies/baseline-lhs.json --db results.sqlite",
       {sssp::cli::kExitBadInput, sssp::cli::kExitNotConverged, sssp::cli::kExitInterrupted,
        sssp::cli::kExitDatabase}));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // SIGINT/SIGTERM/SIGHUP/SIGPIPE: hand out nothing more, finish and commit what is in
+  // flight, exit 4; a second signal exits 4 at once.
+  sssp::cli::InstallStopSignals();
+  sssp::cli::EnableGracefulStop();
+  // Only the main thread of a rank calls MPI; the oneTBB threads that
+  // evaluate cases never do.
+  int provided = MPI_THREAD_SINGLE;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (!OffersFunneledThreads(provided, rank)) {
+    MPI_Finalize();
+    return sssp::cli::kExitUsage;
+  }
+  sssp::sweep::MpiStudyOptions options;
+  options.stop = &sssp::cli::StopRequested();
+  options.messages = &std::cerr;
+  options.summary = &std::cout;
+  // An optimize study's starts are the work (sweep/cli/mpi_optimize.h).
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const sssp::sweep::MpiDatabaseSteps optimize = sssp::sweep::OptimizeStepsOnRanks(options, ranks);
+  options.optimize = &optimize;
+  std::string study, db;
+  CLI::App app{"Run a study across MPI ranks: rank 0 writes the database, the others evaluate"};
+  AddOptions(app, options, study, db);
   int code = 0;
   try {
     app.parse(argc, argv);

@@ -13,10 +13,13 @@
 #include <chrono>
 #include <climits>
 #include <cstdio>
+#include <cstring>
 #include <deque>
-#include <ostream>
+#include <fstream>
+#include <iterator>
 #include <list>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -584,19 +587,150 @@ void Evaluate(const Study& study, const MpiStudyOptions& options) {
   outbox.Drain();
 }
 
+constexpr int kTagShareOutcome = 3;   // worker -> rank 0: its share's MpiStudyOutcome (4 bytes)
+constexpr int kTagShareDatabase = 4;  // worker -> rank 0: its copy of the database (bytes)
+
+// A scratch file of this rank (its process id tells ranks on one machine
+// apart), removed with its -wal and -shm files when it goes.
+class ScratchDatabase {
+ public:
+  explicit ScratchDatabase(const std::string& what)
+      : path_(std::filesystem::temp_directory_path() /
+              ("sssp-mpi-" + std::to_string(getpid()) + "-" + what + ".sqlite")) {
+    Remove();
+  }
+  ~ScratchDatabase() { Remove(); }
+  ScratchDatabase(const ScratchDatabase&) = delete;
+  ScratchDatabase& operator=(const ScratchDatabase&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  void Remove() {
+    std::error_code ignored;
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      std::filesystem::remove(path_.string() + suffix, ignored);
+  }
+  std::filesystem::path path_;
+};
+
+// The whole database at `path` as one file's bytes (VACUUM INTO: what a WAL
+// holds included, and nothing of a transaction in flight).
+std::string DatabaseBytes(const std::filesystem::path& path) {
+  ScratchDatabase snapshot("snapshot");
+  {
+    Connection db(path, OpenMode::kReadOnly);
+    Statement vacuum(db, "VACUUM INTO ?1");
+    vacuum.Bind(1, snapshot.path().string()).Run();
+  }
+  std::ifstream in(snapshot.path(), std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void WriteBytes(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out.flush()) throw StoreError(path.string() + ": cannot write a copy of the database");
+}
+
+// A worker: its share run into a copy of rank 0's database, and the copy
+// (with the share's outcome) sent back. Empty bytes: the share never ran.
+void RunShare(const Study& study, const MpiStudyOptions& options, const std::string& image,
+              int rank, int ranks) {
+  MpiStudyOutcome outcome = MpiStudyOutcome::kDatabaseError;
+  std::string bytes;
+  {
+    ScratchDatabase copy("share");
+    try {
+      WriteBytes(copy.path(), image);
+      outcome = options.optimize->run_share(study, copy.path(), rank, ranks - 1);
+      bytes = DatabaseBytes(copy.path());
+    } catch (const StoreError& e) {
+      Messages(options) << "rank " << rank << " on " << HostName() << ": error: " << e.what()
+                        << '\n';
+      outcome = MpiStudyOutcome::kDatabaseError;
+    }
+  }
+  int code = static_cast<int>(outcome);
+  Outbox outbox;
+  outbox.SendText(std::string(reinterpret_cast<const char*>(&code), sizeof code), 0,
+                  kTagShareOutcome);
+  outbox.SendText(std::move(bytes), 0, kTagShareDatabase);
+  outbox.Drain();
+}
+
+// Rank 0: each worker's outcome and copy, written to scratch files; then the
+// study finished from them.
+MpiStudyOutcome FinishShares(const Study& study, const MpiStudyOptions& options, int ranks) {
+  std::vector<std::unique_ptr<ScratchDatabase>> copies;
+  std::vector<std::filesystem::path> paths;
+  std::vector<MpiStudyOutcome> outcomes;
+  Backoff backoff;
+  for (int worker = 1; worker < ranks; ++worker) {
+    std::string code, bytes;
+    while (!TryReceive(worker, kTagShareOutcome, MPI_CHAR, &code, nullptr)) backoff.Wait();
+    while (!TryReceive(worker, kTagShareDatabase, MPI_CHAR, &bytes, nullptr)) backoff.Wait();
+    int value = static_cast<int>(MpiStudyOutcome::kDatabaseError);
+    if (code.size() == sizeof value) std::memcpy(&value, code.data(), sizeof value);
+    if (bytes.empty()) continue;  // the worker said why
+    copies.push_back(std::make_unique<ScratchDatabase>("from-rank-" + std::to_string(worker)));
+    WriteBytes(copies.back()->path(), bytes);
+    paths.push_back(copies.back()->path());
+    outcomes.push_back(static_cast<MpiStudyOutcome>(value));
+  }
+  if (static_cast<int>(paths.size()) < ranks - 1)
+    outcomes.push_back(MpiStudyOutcome::kDatabaseError);
+  return options.optimize->finish(study, paths, outcomes);
+}
+
+// A study of MpiDatabaseSteps (an optimize study): rank 0 prepares its
+// database, every worker runs its share into a copy of it, rank 0 finishes
+// the study from their copies. Returns the outcome on rank 0 (the caller
+// broadcasts it).
+MpiStudyOutcome RunDatabaseSteps(const Study& study, const MpiStudyOptions& options, int rank,
+                                 int ranks) {
+  MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
+  std::string image;
+  if (rank == 0) {
+    outcome = options.optimize->prepare(study);
+    if (outcome == MpiStudyOutcome::kAllConverged) {
+      try {
+        image = DatabaseBytes(options.db);
+      } catch (const StoreError& e) {
+        Messages(options) << options.db.string() << ": error: " << e.what() << '\n';
+        outcome = MpiStudyOutcome::kDatabaseError;
+      }
+    }
+  }
+  BroadcastOutcome(&outcome);
+  if (outcome != MpiStudyOutcome::kAllConverged) return outcome;
+  image = BroadcastText(image);
+  if (rank != 0) {
+    RunShare(study, options, image, rank, ranks);
+    return outcome;
+  }
+  image.clear();
+  image.shrink_to_fit();
+  try {
+    return FinishShares(study, options, ranks);
+  } catch (const StoreError& e) {
+    Messages(options) << options.db.string() << ": error: " << e.what() << '\n';
+    return MpiStudyOutcome::kDatabaseError;
+  }
+}
+
 // The study as each rank reads it: an optimize study refused, a
 // --warm-start override applied. Throws input::InputError.
 Study ReadStudyForRanks(const MpiStudyOptions& options) {
   Study study = ReadStudyFile(options.study_file);
-  if (study.design.type == DesignType::kOptimize) {
+  if (study.design.type == DesignType::kOptimize && options.optimize == nullptr) {
     // Its evaluations follow one another within a start (sweep/optimize):
-    // there is no list of cases to hand out.
+    // there is no list of cases to hand out, only its starts, which the
+    // program that knows the optimizer hands to the ranks (MpiDatabaseSteps).
     throw input::InputError({{input::Severity::kError,
                               {options.study_file.string(), 0, 0},
                               "design.type",
-                              "an optimize study runs with `sssp study run` (its starts run on "
-                              "the threads of one machine); sssp-mpi runs grids, samples and "
-                              "listed cases"}});
+                              "an optimize study runs on ranks only where the program gives its "
+                              "steps (sssp-mpi does); here run it with `sssp study run`"}});
   }
   if (!options.warm_start.empty()) {
     const std::optional<WarmStartMode> mode = ParseWarmStartMode(options.warm_start);
@@ -677,7 +811,9 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
     return MpiStudyOutcome::kBadInput;
 
   MpiStudyOutcome outcome = MpiStudyOutcome::kAllConverged;
-  if (rank == 0) {
+  if (study.design.type == DesignType::kOptimize) {
+    outcome = RunDatabaseSteps(study, options, rank, ranks);
+  } else if (rank == 0) {
     outcome = Coordinate(study, *expansion, options, ranks);
   } else {
     BroadcastOutcome(&outcome);

@@ -10,13 +10,18 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "engine/synthesis/case_evaluation.h"
 
 namespace sssp::sweep {
+
+struct Study;
+struct MpiDatabaseSteps;
 
 struct MpiStudyOptions {
   std::filesystem::path study_file;
@@ -40,6 +45,9 @@ struct MpiStudyOptions {
   /// that say what ran and what was stored.
   std::ostream* messages = nullptr;
   std::ostream* summary = nullptr;
+  /// How an optimize study runs (its starts, not a list of cases, are the
+  /// work: MpiDatabaseSteps); null: such a study is refused (bad input).
+  const MpiDatabaseSteps* optimize = nullptr;
 };
 
 /// How a study on ranks ended, the same on every rank. The library says what
@@ -52,6 +60,29 @@ enum class MpiStudyOutcome {
   kSomeCaseFailed,  ///< it ran, but some case did not converge
   kInterrupted,     ///< stopped (options.stop); what was committed is kept
   kDatabaseError,   ///< the results database could not be used
+};
+
+/// A study whose work is not a list of cases (an optimize study: its starts,
+/// each a sequence of evaluations) runs on ranks as copies of the database,
+/// in steps that the layer that knows the work gives (sweep/cli/mpi_optimize.cpp);
+/// RunStudyOnRanks moves the databases between the ranks: rank 0 prepares
+/// options.db; every worker gets a copy of it as prepared (so it replays
+/// what is stored) and runs its share of the work into that copy; rank 0
+/// gets each worker's copy back and finishes the study from them. A step
+/// says how it ended; an exception it throws ends the job (MPI_Abort).
+struct MpiDatabaseSteps {
+  /// Rank 0: registers the study in options.db and stores what every share needs.
+  std::function<MpiStudyOutcome(const Study& study)> prepare;
+  /// Worker `worker` of `workers` (1-based): runs its share into `copy`.
+  std::function<MpiStudyOutcome(const Study& study, const std::filesystem::path& copy, int worker,
+                                int workers)>
+      run_share;
+  /// Rank 0: the workers' copies (in worker order; each with the outcome of
+  /// its share) into options.db, and the study's end.
+  std::function<MpiStudyOutcome(const Study& study,
+                                const std::vector<std::filesystem::path>& copies,
+                                const std::vector<MpiStudyOutcome>& outcomes)>
+      finish;
 };
 
 /// Thrown on rank 0 when the job cannot go on and the other ranks would wait

@@ -1,5 +1,6 @@
 // sssp-mpi end to end: a study on two and three MPI ranks stores the same
-// numbers, bit for bit, as `sssp study run` on one thread, and resumes; ranks
+// numbers, bit for bit, as `sssp study run` on one thread, and resumes (an
+// optimize study too: its rows and optimum); ranks
 // that read different studies are refused; a worker killed mid-way loses
 // nothing a rerun does not finish; SIGTERM to the ranks and SIGINT to mpirun
 // commit what finished and leave the study "interrupted"; rank 0 keeps its
@@ -14,8 +15,10 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "tests/support/child_process.h"
+#include "tests/support/stored_rows.h"
 #include "tests/support/test_paths.h"
 
 namespace sssp::sweep {
@@ -170,19 +173,98 @@ TEST(MpiStudy, OneRankIsAUsageErrorAndABadStudyIsBadInput) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
 
-// An optimize study places its cases as its starts go, one after another:
-// sssp-mpi refuses it, saying what runs it, instead of storing nothing.
-TEST(MpiStudy, AnOptimizeStudyIsRefusedWithWhatRunsIt) {
+// Every row of `table` but wall_s, in case_index order, REAL values as their
+// bits, with the columns of `reference`'s table in its order (a merged table
+// may have added its metric columns in another order).
+std::vector<std::vector<std::string>> RowsAsIn(const std::filesystem::path& db,
+                                               const std::filesystem::path& reference,
+                                               const std::string& table) {
+  const std::vector<std::string> columns = testing::ComparedColumns(reference, table);
+  EXPECT_EQ(testing::ComparedColumns(db, table).size(), columns.size());
+  std::string sql = "SELECT ";
+  for (size_t i = 0; i < columns.size(); ++i) sql += (i ? ", \"" : "\"") + columns[i] + "\"";
+  sql += " FROM \"" + table + "\" ORDER BY case_index";
+  sqlite3* handle = nullptr;
+  std::vector<std::vector<std::string>> rows;
+  if (sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    std::string error;
+    rows = testing::RowsOf(handle, sql, &error);
+    EXPECT_TRUE(error.empty()) << error;
+  }
+  sqlite3_close(handle);
+  return rows;
+}
+
+// The stored optimizer result but its counts of points evaluated by the run
+// that stored it and replayed from the store.
+std::string ResultWithoutCounts(const std::filesystem::path& db) {
+  return testing::QueryValue(
+      db, "SELECT json_remove(result, '$.evaluated', '$.replayed') FROM optimizer_results");
+}
+
+// Four starts of the exact synthesis under a max-q cap (a few hundred cases).
+std::filesystem::path WriteCappedStudy(const std::filesystem::path& dir) {
+  const auto path = dir / "capped.json";
+  std::ofstream(path) << "{\"name\": \"capped\", \"base\": \""
+                      << (SourceDir() / "studies/decks/baseline-25klb.deck").string() << "\", "
+                      << R"v("variables": [
+      {"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
+      {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}],
+    "design": {"type": "optimize", "minimize": "glow_lb", "starts": 4, "seed": 11,
+               "constraints": [{"metric": "max_q_psf", "max": 820}]}})v";
+  return path;
+}
+
+// An optimize study's starts are the work: on 2 and 3 ranks (1 and 2
+// workers, start s on rank 1 + s mod workers) it stores every row and the
+// optimum of one `sssp study run`, bit for bit; run again it evaluates
+// nothing; over a database that holds some starts' evaluations (a merged
+// shard), the worker of those starts replays them and evaluates nothing.
+TEST(MpiStudy, AnOptimizeStudyOnTwoAndThreeRanksStoresTheRowsAndOptimumOfOneStudyRun) {
   const auto dir = testing::ScratchDir();
-  const std::string study = (SourceDir() / "studies" / "convair-1970-min-glow.json").string();
-  const auto db = dir / "o.sqlite";
-  const auto run = RunCommand(MpiRun(2, study + " --db " + db.string() + " --threads 1"));
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(
-      run.output.find(study + ": error: design.type: an optimize study runs with `sssp study run`"),
-      std::string::npos)
-      << run.output;
-  EXPECT_FALSE(std::filesystem::exists(db));
+  const auto study = WriteCappedStudy(dir);
+  const auto whole = dir / "whole.sqlite";
+  const testing::CommandResult one =
+      testing::Sssp("study run " + study.string() + " --db " + whole.string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const auto rows = RowsAsIn(whole, whole, "study_capped");
+  ASSERT_GT(rows.size(), 100u);
+  for (int ranks : {2, 3}) {
+    SCOPED_TRACE(std::to_string(ranks) + " ranks");
+    const auto db = dir / ("ranks" + std::to_string(ranks) + ".sqlite");
+    const auto run = RunCommand(MpiRun(
+        ranks, study.string() + " --db " + db.string() + " --threads 1 --progress-seconds 0"));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_NE(run.output.find("rank " + std::to_string(ranks - 1) + ": start"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("optimum (start "), std::string::npos) << run.output;
+    EXPECT_EQ(RowsAsIn(db, whole, "study_capped"), rows);
+    EXPECT_EQ(ResultWithoutCounts(db), ResultWithoutCounts(whole));
+    EXPECT_FALSE(ResultWithoutCounts(db).empty());
+    const auto again = RunCommand(MpiRun(
+        ranks, study.string() + " --db " + db.string() + " --threads 1 --progress-seconds 0"));
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(again.output.find(" 0 evaluated by this run"), std::string::npos) << again.output;
+    const std::string starts = ranks == 2 ? "0, 1, 2, 3" : "0, 2";
+    EXPECT_NE(again.output.find("rank 1: starts " + starts + ": 0 evaluated"), std::string::npos)
+        << again.output;
+  }
+  // Shard 1 of 2 (starts 0 and 2) merged into a database: on 3 ranks, rank 1
+  // runs those starts from the store and evaluates nothing.
+  const auto shard = dir / "shard.sqlite", part = dir / "part.sqlite";
+  ASSERT_EQ(
+      testing::Sssp("study run " + study.string() + " --db " + shard.string() + " --shard 1/2")
+          .exit_code,
+      0);
+  ASSERT_EQ(testing::Sssp("db merge " + part.string() + " " + shard.string()).exit_code, 4)
+      << "shard 2 is absent";
+  const auto resumed = RunCommand(
+      MpiRun(3, study.string() + " --db " + part.string() + " --threads 1 --progress-seconds 0"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("rank 1: starts 0, 2: 0 evaluated"), std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(RowsAsIn(part, whole, "study_capped"), rows);
+  EXPECT_EQ(ResultWithoutCounts(part), ResultWithoutCounts(whole));
 }
 
 TEST(MpiStudy, RanksThatReadDifferentStudiesAreRefusedBeforeAnythingIsStored) {
