@@ -41,10 +41,7 @@ MpiStudyOutcome OutcomeOfExit(int code) {
 OptimizeOptions RankOptions(const Study& study, const MpiStudyOptions& options, bool progress) {
   OptimizeOptions run;
   run.threads = options.threads;
-  run.budget = study.budget;
-  if (options.max_steps > 0) run.budget.max_integration_steps = options.max_steps;
-  if (options.max_rhs > 0) run.budget.max_rhs_evaluations = options.max_rhs;
-  if (options.max_wall_s >= 0) run.budget.max_wall_s = options.max_wall_s;
+  run.budget = MpiCaseBudget(study, options);
   run.stop = options.stop;
   run.progress = progress ? options.messages : nullptr;
   run.progress_seconds = options.progress_seconds;

@@ -189,10 +189,7 @@ std::int64_t Finished(const std::optional<StudyReport>& report) {
 RunOptions CaseOptions(const Study& study, const MpiStudyOptions& options) {
   RunOptions run;
   run.mode = study.mode;
-  run.budget = study.budget;
-  if (options.max_steps > 0) run.budget.max_integration_steps = options.max_steps;
-  if (options.max_rhs > 0) run.budget.max_rhs_evaluations = options.max_rhs;
-  if (options.max_wall_s >= 0) run.budget.max_wall_s = options.max_wall_s;
+  run.budget = MpiCaseBudget(study, options);
   return run;
 }
 
@@ -821,6 +818,14 @@ MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options) {
   }
   BroadcastOutcome(&outcome);
   return outcome;
+}
+
+synthesis::CaseBudget MpiCaseBudget(const Study& study, const MpiStudyOptions& options) {
+  synthesis::CaseBudget budget = study.budget;
+  if (options.max_steps > 0) budget.max_integration_steps = options.max_steps;
+  if (options.max_rhs > 0) budget.max_rhs_evaluations = options.max_rhs;
+  if (options.max_wall_s >= 0) budget.max_wall_s = options.max_wall_s;
+  return budget;
 }
 
 }  // namespace sssp::sweep

@@ -103,4 +103,7 @@ class MpiStudyAborted : public std::runtime_error {
 /// least two ranks). Returns the outcome, the same on every rank.
 MpiStudyOutcome RunStudyOnRanks(const MpiStudyOptions& options);
 
+/// A case's budget on the ranks: the study's, with the options' overrides.
+synthesis::CaseBudget MpiCaseBudget(const Study& study, const MpiStudyOptions& options);
+
 }  // namespace sssp::sweep

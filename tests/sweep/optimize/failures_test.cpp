@@ -20,32 +20,11 @@
 namespace sssp::sweep {
 namespace {
 
+using testing::Parabola;
 using testing::QueryValue;
 using testing::RunOptimizeFile;
 using testing::ScratchDir;
 using testing::WriteOptimizeStudy;
-
-// GLOW a parabola in T/W about 1.31 with q rising in it; T/W above
-// `fail_above` fails as the engine's subterranean flights do.
-CaseEvaluator Parabola(double fail_above, std::atomic<int>* calls = nullptr) {
-  return
-      [=](const model::CaseInput& input, const synthesis::CaseBudget&, synthesis::EvaluationMode) {
-        if (calls) calls->fetch_add(1);
-        const double tw = input.booster.Get("CTHRST");
-        const double mr = input.booster.Get("MR", {3});
-        synthesis::CaseResult r;
-        if (tw > fail_above) {
-          r.failure_code = "subterranean_flight";
-          r.message = "the stand-in fails here";
-          r.metrics = {{"glow_lb", std::nan("")}};
-          return r;
-        }
-        r.metrics = {
-            {"glow_lb", 2.5e6 + 4e6 * (tw - 1.31) * (tw - 1.31) + 1e5 * (mr - 2.7) * (mr - 2.7)},
-            {"max_q_psf", 600 + 200 * tw}};
-        return r;
-      };
-}
 
 const char* kVariables =
     R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -29,6 +31,30 @@ inline std::filesystem::path WriteOptimizeStudy(const std::filesystem::path& dir
                       << (SourceDir() / "studies/decks" / deck).string()
                       << "\", \"variables\": " << variables << ", \"design\": " << design << "}";
   return path;
+}
+
+/// A stand-in for the engine: GLOW a parabola in liftoff T/W (booster
+/// CTHRST) about 1.31 and booster MR(3) about 2.7, max q rising with T/W; a
+/// T/W above `fail_above` fails as the engine's subterranean flights do.
+/// Counts its calls into `calls` when given.
+inline sweep::CaseEvaluator Parabola(double fail_above, std::atomic<int>* calls = nullptr) {
+  return
+      [=](const model::CaseInput& input, const synthesis::CaseBudget&, synthesis::EvaluationMode) {
+        if (calls) calls->fetch_add(1);
+        const double tw = input.booster.Get("CTHRST");
+        const double mr = input.booster.Get("MR", {3});
+        synthesis::CaseResult r;
+        if (tw > fail_above) {
+          r.failure_code = "subterranean_flight";
+          r.message = "the stand-in fails here";
+          r.metrics = {{"glow_lb", std::nan("")}};
+          return r;
+        }
+        r.metrics = {
+            {"glow_lb", 2.5e6 + 4e6 * (tw - 1.31) * (tw - 1.31) + 1e5 * (mr - 2.7) * (mr - 2.7)},
+            {"max_q_psf", 600 + 200 * tw}};
+        return r;
+      };
 }
 
 /// Registers and runs (or resumes) the optimize study at `study_file` into

@@ -67,28 +67,6 @@ int RowCount(const std::filesystem::path& db, const std::string& table) {
   return std::stoi(QueryValue(db, "SELECT COUNT(*) FROM " + table));
 }
 
-// GLOW a parabola in T/W about 1.31 and MR about 2.7, max q rising with T/W;
-// T/W above 1.32 fails as the engine's subterranean flights do.
-sweep::CaseEvaluator Parabola(std::atomic<int>* calls) {
-  return
-      [=](const model::CaseInput& input, const synthesis::CaseBudget&, synthesis::EvaluationMode) {
-        calls->fetch_add(1);
-        const double tw = input.booster.Get("CTHRST");
-        const double mr = input.booster.Get("MR", {3});
-        synthesis::CaseResult r;
-        if (tw > 1.32) {
-          r.failure_code = "subterranean_flight";
-          r.message = "the stand-in fails here";
-          r.metrics = {{"glow_lb", std::nan("")}};
-          return r;
-        }
-        r.metrics = {
-            {"glow_lb", 2.5e6 + 4e6 * (tw - 1.31) * (tw - 1.31) + 1e5 * (mr - 2.7) * (mr - 2.7)},
-            {"max_q_psf", 600 + 200 * tw}};
-        return r;
-      };
-}
-
 std::filesystem::path ParabolaStudy(const std::filesystem::path& dir) {
   return WriteOptimizeStudy(
       dir, "sharded", "baseline-25klb.deck",
@@ -104,7 +82,7 @@ TEST(OptimizeShards, MergedShardsFinishToTheRowsAndOptimumOfOneRunEvaluatingNoCa
   std::atomic<int> whole_calls{0};
   sweep::OptimizeOptions whole;
   whole.threads = 2;
-  whole.evaluator = Parabola(&whole_calls);
+  whole.evaluator = Parabola(1.32, &whole_calls);
   const sweep::OptimizeResult reference = RunOptimizeFile(study, dir / "whole.sqlite", whole);
   ASSERT_TRUE(reference.found);
   ASSERT_GT(reference.failed, 0) << "the test needs failed points";
@@ -115,7 +93,7 @@ TEST(OptimizeShards, MergedShardsFinishToTheRowsAndOptimumOfOneRunEvaluatingNoCa
     for (int index = 1; index <= count; ++index) {
       std::atomic<int> calls{0};
       sweep::OptimizeOptions options = whole;
-      options.evaluator = Parabola(&calls);
+      options.evaluator = Parabola(1.32, &calls);
       options.shard = {index, count};
       shards.push_back(
           dir / ("shard" + std::to_string(index) + "of" + std::to_string(count) + ".sqlite"));
@@ -133,7 +111,7 @@ TEST(OptimizeShards, MergedShardsFinishToTheRowsAndOptimumOfOneRunEvaluatingNoCa
 
     std::atomic<int> finish_calls{0};
     sweep::OptimizeOptions finish = whole;
-    finish.evaluator = Parabola(&finish_calls);
+    finish.evaluator = Parabola(1.32, &finish_calls);
     const sweep::OptimizeResult finished = RunOptimizeFile(study, merged, finish);
     ASSERT_TRUE(finished.found);
     // Only the post-optimal steps are new: every merged evaluation is replayed.
@@ -156,7 +134,7 @@ TEST(OptimizeShards, AnEvaluationAStoppedMergeLeftPendingIsEvaluatedAnewIntoItsR
   const auto study = ParabolaStudy(dir);
   std::atomic<int> calls{0};
   sweep::OptimizeOptions options;
-  options.evaluator = Parabola(&calls);
+  options.evaluator = Parabola(1.32, &calls);
   ASSERT_TRUE(RunOptimizeFile(study, dir / "whole.sqlite", options).found);
   const Rows rows = RowsAsIn(dir / "whole.sqlite", dir / "whole.sqlite", "study_sharded");
   const auto stopped = dir / "stopped.sqlite";
