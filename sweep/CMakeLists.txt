@@ -45,6 +45,7 @@ add_library(sssp_sweep
   optimize/optimizer.cpp
   optimize/optimizer_store.cpp
   report/charts.cpp
+  report/label_placement.cpp
   report/name_units.cpp
   report/case_history.cpp
   report/html_report.cpp

@@ -140,6 +140,7 @@ add_subdirectory(package)
 sssp_test(html_report_test
   SOURCES sweep/report/html_report_test.cpp
           sweep/report/study_table_test.cpp
+          sweep/report/carpet_labels_test.cpp
   LIBS sssp_sweep LABELS cli)
 # `sssp report` rendered in headless Chromium (tests/browser; scripts/setup
 # installs chromium and puppeteer-core). Screenshots of every figure land in

@@ -7,6 +7,8 @@
 #include <set>
 #include <tuple>
 
+#include "sweep/report/label_placement.h"
+
 namespace sssp::sweep {
 namespace {
 
@@ -359,13 +361,22 @@ struct CarpetAbscissa {
   }
 };
 
-// The carpet's data: the line vertices of both families, their labels and
-// the nodes. Lines of constant a are labelled at their last node (the
-// right-hand edge), lines of constant b at their first (the left-hand edge),
-// so that no two labels share a node.
+// A labelled end of a line: its end node, the node next to it on the line
+// (none on a line of one node) and the level the line holds.
+struct LineEnd {
+  double x = 0.0, y = 0.0;
+  std::optional<std::pair<double, double>> before;
+  double value = 0.0;
+};
+// Both ends of a line: its first node and its last.
+struct LineEnds {
+  LineEnd first, last;
+};
+// The carpet's data: the line vertices of both families, the nodes and the
+// ends of each line, where its label goes.
 struct CarpetMarks {
-  Json lines = Json::array(), end_labels = Json::array(), start_labels = Json::array();
-  Json nodes = Json::array();
+  Json lines = Json::array(), nodes = Json::array();
+  std::vector<LineEnds> a_ends, b_ends;
 };
 
 // One line of a family (a fixed, along b; or b fixed, along a), split where
@@ -375,7 +386,7 @@ void AddCarpetLine(const GridData& g, const CarpetAbscissa& abscissa, const std:
   const size_t n = along_b ? abscissa.nb : abscissa.na;
   int segment = 0;
   bool open = false;
-  std::optional<Json> first, last;
+  std::vector<std::pair<double, double>> drawn;  // every node of the line, in order
   for (size_t k = 0; k < n; ++k) {
     const size_t i = along_b ? fixed : k, j = along_b ? k : fixed;
     if (!g.m[i][j]) {
@@ -385,22 +396,20 @@ void AddCarpetLine(const GridData& g, const CarpetAbscissa& abscissa, const std:
     }
     open = true;
     const std::string id = family + std::to_string(fixed) + "-" + std::to_string(segment);
-    Json p = {{"x", abscissa(i, j)}, {"y", *g.m[i][j]}, {"line", id}, {"family", family}};
-    marks.lines.push_back(p);
-    if (!first) first = p;
-    last = p;
+    marks.lines.push_back(
+        {{"x", abscissa(i, j)}, {"y", *g.m[i][j]}, {"line", id}, {"family", family}});
+    drawn.push_back({abscissa(i, j), *g.m[i][j]});
   }
-  // Lines of constant a are labelled right of their last node; lines of
-  // constant b below their first, the first of them with its variable's
-  // name and the others with their value alone (they sit close together).
-  const std::optional<Json>& at = along_b ? last : first;
-  if (at) {
-    Json label = *at;
-    label["text"] = along_b || fixed == 0 ? LevelLabel(along_b ? g.a_label : g.b_label,
-                                                       along_b ? g.a[fixed] : g.b[fixed])
-                                          : Number(g.b[fixed]);
-    (along_b ? marks.end_labels : marks.start_labels).push_back(label);
+  if (drawn.empty()) return;
+  // Each end and its neighbour: the direction the line leaves the carpet there.
+  const double value = along_b ? g.a[fixed] : g.b[fixed];
+  LineEnds ends{{drawn.front().first, drawn.front().second, std::nullopt, value},
+                {drawn.back().first, drawn.back().second, std::nullopt, value}};
+  if (drawn.size() > 1) {
+    ends.first.before = drawn[1];
+    ends.last.before = drawn[drawn.size() - 2];
   }
+  (along_b ? marks.a_ends : marks.b_ends).push_back(ends);
 }
 
 CarpetMarks MakeCarpetMarks(const GridData& g, const CarpetAbscissa& abscissa) {
@@ -420,20 +429,24 @@ CarpetMarks MakeCarpetMarks(const GridData& g, const CarpetAbscissa& abscissa) {
   return marks;
 }
 
-// The two families' lines, the nodes and the lines' labels.
-Json CarpetLineLayers(const GridData& g, const CarpetMarks& marks, const Json& x, const Json& y) {
-  const Json family_colour = {
+const Json& FamilyColour() {
+  static const Json colour = {
       {"field", "family"},
       {"type", "nominal"},
       {"legend", nullptr},
       {"scale",
        {{"domain", Json::array({"a", "b"})}, {"range", Json::array({kConstantA, kConstantB})}}}};
+  return colour;
+}
+
+// The two families' lines and the nodes.
+Json CarpetLineLayers(const GridData& g, const CarpetMarks& marks, const Json& x, const Json& y) {
   Json layers = Json::array();
   layers.push_back(
       {{"data", {{"values", marks.lines}}},
        {"mark", {{"type", "line"}, {"strokeWidth", 2}}},
        {"encoding",
-        {{"x", x}, {"y", y}, {"detail", {{"field", "line"}}}, {"color", family_colour}}}});
+        {{"x", x}, {"y", y}, {"detail", {{"field", "line"}}}, {"color", FamilyColour()}}}});
   layers.push_back(
       {{"data", {{"values", marks.nodes}}},
        {"mark", {{"type", "point"}, {"filled", true}, {"size", 30}, {"color", "#222"}}},
@@ -443,46 +456,13 @@ Json CarpetLineLayers(const GridData& g, const CarpetMarks& marks, const Json& x
          {"tooltip", Json::array({{{"field", "a"}, {"title", g.a_label}},
                                   {{"field", "b"}, {"title", g.b_label}},
                                   {{"field", "value"}, {"title", g.metric_label}}})}}}});
-  for (const auto& [labels, align, dx, dy] :
-       {std::tuple<const Json&, const char*, int, int>{marks.end_labels, "left", 7, 0},
-        std::tuple<const Json&, const char*, int, int>{marks.start_labels, "center", 0, 16}}) {
-    layers.push_back(
-        {{"data", {{"values", labels}}},
-         {"mark",
-          {{"type", "text"},
-           {"align", align},
-           {"dx", dx},
-           {"dy", dy},
-           {"fontSize", 11},
-           {"fontWeight", "bold"}}},
-         {"encoding",
-          {{"x", x}, {"y", y}, {"text", {{"field", "text"}}}, {"color", family_colour}}}});
-  }
   return layers;
 }
 
-// Each constraint's contour named at its highest point.
-Json ContourNames(const Json& contours) {
-  std::map<std::string, Json> tops;
-  for (const Json& c : contours) {
-    const std::string name = c["constraint"].get<std::string>();
-    const bool second = c["y2"].get<double>() > c["y"].get<double>();
-    Json top = {{"x", second ? c["x2"] : c["x"]},
-                {"y", second ? c["y2"] : c["y"]},
-                {"text", name + " (met where shaded)"}};
-    if (!tops.count(name) || top["y"].get<double>() > tops[name]["y"].get<double>())
-      tops[name] = top;
-  }
-  Json names = Json::array();
-  for (auto& [name, top] : tops) names.push_back(top);
-  return names;
-}
-
-// The constraints' layers added to `layers`: the feasible shading under the
-// lines, the contours and their names over them.
-void AddCarpetConstraintLayers(const GridData& g, const CarpetConstraints& constraints,
-                               const CarpetAbscissa& abscissa, const Json& x, Json& layers) {
-  const auto [shade, contours] = CarpetFeasibility(g, constraints, abscissa);
+// The feasible shading (under everything) and the dashed contours (over the
+// lines) of the constraints, from CarpetFeasibility.
+void AddCarpetConstraintLayers(const GridData& g, const Json& shade, const Json& contours,
+                               const Json& x, Json& layers) {
   Json shading = {{"data", {{"values", shade}}},
                   {"mark", {{"type", "area"}, {"color", "#2ca02c"}, {"opacity", 0.22}}},
                   {"encoding",
@@ -504,18 +484,294 @@ void AddCarpetConstraintLayers(const GridData& g, const CarpetConstraints& const
                       {"x2", {{"field", "x2"}}},
                       {"y2", {{"field", "y2"}}},
                       {"tooltip", {{"field", "constraint"}}}}}});
-  layers.push_back({{"data", {{"values", ContourNames(contours)}}},
-                    {"mark",
-                     {{"type", "text"},
-                      {"align", "left"},
-                      {"dx", 6},
-                      {"dy", -4},
-                      {"fontSize", 11},
-                      {"color", "#111"}}},
-                    {"encoding",
-                     {{"x", x},
-                      {"y", {{"field", "y"}, {"type", "quantitative"}}},
-                      {"text", {{"field", "text"}}}}}});
+}
+
+// d3's nice() of a linear domain with 10 ticks, as Vega's "nice": true: the
+// y extent the carpet is drawn on, for placing its labels in pixels.
+std::pair<double, double> NiceDomain(double lo, double hi) {
+  double previous = 0.0;
+  for (int pass = 0; pass < 10 && hi > lo; ++pass) {
+    const double step = (hi - lo) / 10, power = std::floor(std::log10(step));
+    const double error = step / std::pow(10.0, power);
+    const double factor = error >= std::sqrt(50.0)   ? 10
+                          : error >= std::sqrt(10.0) ? 5
+                          : error >= std::sqrt(2.0)  ? 2
+                                                     : 1;
+    const double increment =
+        power >= 0 ? factor * std::pow(10.0, power) : -std::pow(10.0, -power) / factor;
+    if (increment == previous) break;
+    if (increment > 0) {
+      lo = std::floor(lo / increment) * increment;
+      hi = std::ceil(hi / increment) * increment;
+    } else {
+      lo = std::ceil(lo * increment) / increment;
+      hi = std::floor(hi * increment) / increment;
+    }
+    previous = increment;
+  }
+  return {lo, hi};
+}
+
+// The carpet's plot area in pixels (y down) over its x and y domains.
+constexpr double kCarpetWidthPx = 640, kCarpetHeightPx = 380;
+constexpr double kCarpetXLow = -0.3, kCarpetXHigh = 1.0 + kCarpetShear + 0.55;
+struct CarpetFrame {
+  double y_low = 0.0, y_high = 1.0;
+  PixelPoint At(double x, double y) const {
+    return {(x - kCarpetXLow) / (kCarpetXHigh - kCarpetXLow) * kCarpetWidthPx,
+            kCarpetHeightPx - (y - y_low) / (y_high - y_low) * kCarpetHeightPx};
+  }
+};
+
+CarpetFrame MakeCarpetFrame(const CarpetMarks& marks) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Json& p : marks.nodes) {
+    lo = std::min(lo, p["y"].get<double>());
+    hi = std::max(hi, p["y"].get<double>());
+  }
+  if (!(hi > lo)) return {lo - 1.0, lo + 1.0};  // one value (or none): any frame will do
+  const auto [nice_lo, nice_hi] = NiceDomain(lo, hi);
+  return {nice_lo, nice_hi};
+}
+
+// Every drawn line of the carpet in pixels: both families and the contours.
+std::vector<PixelSegment> CarpetSegments(const CarpetFrame& frame, const CarpetMarks& marks,
+                                         const Json& contours) {
+  std::vector<PixelSegment> segments;
+  for (size_t k = 1; k < marks.lines.size(); ++k) {
+    const Json &p = marks.lines[k - 1], &q = marks.lines[k];
+    if (p["line"] != q["line"]) continue;
+    segments.push_back({frame.At(p["x"], p["y"]), frame.At(q["x"], q["y"])});
+  }
+  for (const Json& c : contours)
+    segments.push_back({frame.At(c["x"], c["y"]), frame.At(c["x2"], c["y2"])});
+  return segments;
+}
+
+// A label datum: anchored at the data point (x, y) and drawn centred on
+// `box`, dx and dy being the pixels from the point to the box's centre.
+Json PlacedLabel(const CarpetFrame& frame, double x, double y, const LabelBox& box,
+                 const std::string& text, const std::string& family) {
+  const PixelPoint anchor = frame.At(x, y), centre = box.Centre();
+  return {
+      {"x", x},       {"y", y},          {"dx", centre.x - anchor.x}, {"dy", centre.y - anchor.y},
+      {"text", text}, {"family", family}};
+}
+
+// The labels' font and their gaps: a line's end to its label, a row of
+// values to their variable's name.
+constexpr double kLabelFontPx = 11, kLabelGapPx = 6, kNameGapPx = 3;
+
+// The direction a line leaves the carpet at its labelled end, in pixels;
+// a line of one node leaves along `alone`.
+PixelPoint Outward(const CarpetFrame& frame, const LineEnd& end, PixelPoint alone) {
+  if (!end.before) return alone;
+  const PixelPoint at = frame.At(end.x, end.y);
+  const PixelPoint before = frame.At(end.before->first, end.before->second);
+  return {at.x - before.x, at.y - before.y};
+}
+
+// A label beyond the end of every line of one family; the values alone
+// (with their variable's name once, see below) where `values_only`.
+Json FamilyEndLabels(const CarpetFrame& frame, LabelPlacer& placer,
+                     const std::vector<LineEnd>& ends, const std::string& axis_label,
+                     const std::string& family, bool values_only, PixelPoint alone,
+                     std::vector<LabelBox>* boxes) {
+  Json labels = Json::array();
+  for (const LineEnd& end : ends) {
+    const std::string text = values_only ? Number(end.value) : LevelLabel(axis_label, end.value);
+    const LabelBox box =
+        placer.PlaceBeyond(frame.At(end.x, end.y), Outward(frame, end, alone),
+                           EstimateTextSize(text, kLabelFontPx, true), kLabelGapPx);
+    boxes->push_back(box);
+    labels.push_back(PlacedLabel(frame, end.x, end.y, box, text, family));
+  }
+  return labels;
+}
+
+// "liftoff T/W (-)" -> "liftoff T/W"; "orbiter vacuum Isp (s)" keeps its unit.
+std::string FamilyName(const std::string& axis_label) {
+  const std::string dimensionless = " (-)";
+  const bool plain = axis_label.size() > dimensionless.size() &&
+                     axis_label.compare(axis_label.size() - dimensionless.size(),
+                                        dimensionless.size(), dimensionless) == 0;
+  return plain ? axis_label.substr(0, axis_label.size() - dimensionless.size()) : axis_label;
+}
+
+// The box around every value label of a family.
+LabelBox Around(const std::vector<LabelBox>& boxes) {
+  LabelBox all = boxes.front();
+  for (const LabelBox& b : boxes) {
+    all = {std::min(all.left, b.left), std::min(all.top, b.top), std::max(all.right, b.right),
+           std::max(all.bottom, b.bottom)};
+  }
+  return all;
+}
+
+// The name of the lines labelled by their values alone, said once: before
+// the first value, continuing the row of value labels outward ("liftoff
+// T/W: 1.2 1.3 ..."); else as a title line beside the row, on the side the
+// lines leave the carpet; else after the last value (the far end).
+Json FamilyNameLabel(const CarpetFrame& frame, LabelPlacer& placer,
+                     const std::vector<LineEnd>& ends, const std::vector<LabelBox>& boxes,
+                     const std::string& axis_label, const std::string& family) {
+  const PixelPoint first = boxes.front().Centre(), second = boxes[1].Centre();
+  const PixelPoint last = boxes.back().Centre(), next_to_last = boxes[boxes.size() - 2].Centre();
+  const PixelPoint back{first.x - second.x, first.y - second.y};
+  const PixelPoint on{last.x - next_to_last.x, last.y - next_to_last.y};
+  // The title line: beyond the row's box, across the row towards its lines' outward side.
+  PixelPoint outward{0, 0};
+  for (const LineEnd& end : ends) {
+    const PixelPoint o = Outward(frame, end, {0, 1});
+    const double length = std::hypot(o.x, o.y);
+    if (length > 0) outward = {outward.x + o.x / length, outward.y + o.y / length};
+  }
+  const PixelPoint across = std::abs(outward.y) >= std::abs(outward.x)
+                                ? PixelPoint{0, outward.y < 0 ? -1.0 : 1.0}
+                                : PixelPoint{outward.x < 0 ? -1.0 : 1.0, 0};
+  const LabelBox row = Around(boxes);
+  const PixelPoint row_centre = row.Centre();
+  const PixelPoint row_edge{row_centre.x + across.x * 0.5 * (row.right - row.left),
+                            row_centre.y + across.y * 0.5 * (row.bottom - row.top)};
+  // Before the first value and after the last, the name starts past half of
+  // that value's own box along the row.
+  const auto past = [](PixelPoint centre, PixelPoint along, const LabelBox& value) {
+    const double length = std::hypot(along.x, along.y);
+    const double half = 0.5 *
+                        (std::abs(along.x) * (value.right - value.left) +
+                         std::abs(along.y) * (value.bottom - value.top)) /
+                        std::max(length, 1e-9);
+    return PixelPoint{centre.x + along.x / std::max(length, 1e-9) * half,
+                      centre.y + along.y / std::max(length, 1e-9) * half};
+  };
+  const std::string text = FamilyName(axis_label);
+  const LabelBox box =
+      placer.PlaceBeyondAny({{past(first, back, boxes.front()), back},
+                             {row_edge, across},
+                             {past(last, on, boxes.back()), on}},
+                            EstimateTextSize(text + ":", kLabelFontPx, true), kNameGapPx);
+  const PixelPoint c = box.Centre();
+  const bool before_first = std::hypot(c.x - first.x, c.y - first.y) <
+                            std::min(std::hypot(c.x - last.x, c.y - last.y),
+                                     std::hypot(c.x - row_edge.x, c.y - row_edge.y));
+  const LineEnd& at = before_first ? ends.front() : ends.back();
+  return PlacedLabel(frame, at.x, at.y, box, before_first ? text + ":" : text, family);
+}
+
+// Each constraint's name beyond the top end of its contour, or its bottom end.
+Json ContourNames(const CarpetFrame& frame, LabelPlacer& placer, const Json& contours) {
+  std::map<std::string, std::pair<Json, Json>> ends;  // name -> top and bottom segment
+  for (const Json& c : contours) {
+    const std::string name = c["constraint"].get<std::string>();
+    const double high = std::max(c["y"].get<double>(), c["y2"].get<double>());
+    const double low = std::min(c["y"].get<double>(), c["y2"].get<double>());
+    auto [it, fresh] = ends.try_emplace(name, c, c);
+    if (fresh) continue;
+    const Json& top = it->second.first;
+    if (high > std::max(top["y"].get<double>(), top["y2"].get<double>())) it->second.first = c;
+    const Json& bottom = it->second.second;
+    if (low < std::min(bottom["y"].get<double>(), bottom["y2"].get<double>()))
+      it->second.second = c;
+  }
+  // The end of segment c that is higher (or lower) and the way out through it.
+  auto end_of = [&frame](const Json& c, bool upper) {
+    const bool second = (c["y2"].get<double>() > c["y"].get<double>()) == upper;
+    const PixelPoint p = frame.At(c["x"], c["y"]), q = frame.At(c["x2"], c["y2"]);
+    return second ? std::pair{q, PixelPoint{q.x - p.x, q.y - p.y}}
+                  : std::pair{p, PixelPoint{p.x - q.x, p.y - q.y}};
+  };
+  Json names = Json::array();
+  for (const auto& [name, top_bottom] : ends) {
+    const std::string text = name + " (met where shaded)";
+    const auto top = end_of(top_bottom.first, true), bottom = end_of(top_bottom.second, false);
+    const LabelBox box = placer.PlaceBeyondAny(
+        {top, bottom}, EstimateTextSize(text, kLabelFontPx, false), kLabelGapPx);
+    const Json& c = top_bottom.first;
+    const bool second = c["y2"].get<double>() > c["y"].get<double>();
+    names.push_back(
+        PlacedLabel(frame, second ? c["x2"] : c["x"], second ? c["y2"] : c["y"], box, text, ""));
+  }
+  return names;
+}
+
+// A text layer of placed labels, centred on their boxes, with its halo.
+void AddLabelLayer(const Json& labels, const Json& x, const Json& y, const Json& mark_extra,
+                   const Json& colour, Json& layers) {
+  if (labels.empty()) return;
+  Json mark = {{"type", "text"},
+               {"align", "center"},
+               {"baseline", "middle"},
+               {"dx", {{"expr", "datum.dx"}}},
+               {"dy", {{"expr", "datum.dy"}}},
+               {"fontSize", kLabelFontPx}};
+  mark.update(mark_extra);
+  Json encoding = {{"x", x}, {"y", y}, {"text", {{"field", "text"}}}};
+  if (!colour.is_null()) encoding["color"] = colour;
+  AddHaloedText(layers, {{"data", {{"values", labels}}}, {"mark", mark}, {"encoding", encoding}});
+}
+
+// One way to label a family: at the lines' last ends (else their first),
+// each with its variable, or with its value alone and the name once.
+struct FamilyLayout {
+  bool at_last = false, values_only = false;
+};
+
+Json LabelFamily(const CarpetFrame& frame, LabelPlacer& placer, const std::vector<LineEnds>& lines,
+                 const std::string& axis_label, const std::string& family, FamilyLayout layout,
+                 PixelPoint alone) {
+  std::vector<LineEnd> ends;
+  for (const LineEnds& line : lines) ends.push_back(layout.at_last ? line.last : line.first);
+  std::vector<LabelBox> boxes;
+  Json labels =
+      FamilyEndLabels(frame, placer, ends, axis_label, family, layout.values_only, alone, &boxes);
+  if (layout.values_only)
+    labels.push_back(FamilyNameLabel(frame, placer, ends, boxes, axis_label, family));
+  return labels;
+}
+
+// A family's labels in the first of `layouts` that runs into the fewest
+// lines, labels and plot edges; `placer` then holds them. `alone` is the
+// way out of a line of one node at its last end.
+Json BestFamilyLabels(const CarpetFrame& frame, LabelPlacer& placer,
+                      const std::vector<LineEnds>& lines, const std::string& axis_label,
+                      const std::string& family, const std::vector<FamilyLayout>& layouts,
+                      PixelPoint alone) {
+  std::optional<LabelPlacer> best;
+  Json best_labels;
+  for (FamilyLayout layout : layouts) {
+    if (layout.values_only && lines.size() < 2) continue;  // one line: its label says all
+    LabelPlacer trial = placer;
+    const PixelPoint way = layout.at_last ? alone : PixelPoint{-alone.x, -alone.y};
+    Json labels = LabelFamily(frame, trial, lines, axis_label, family, layout, way);
+    if (!best || trial.PlacedCollisions() < best->PlacedCollisions()) {
+      best = std::move(trial);
+      best_labels = std::move(labels);
+    }
+  }
+  if (best) placer = std::move(*best);
+  return best_labels.is_null() ? Json::array() : best_labels;
+}
+
+// Every label of the carpet placed clear of its lines, over everything else.
+// Lines of constant a are labelled at their last node (the right-hand
+// edge), each with its variable and value, lines of constant b at their
+// first (the lower edge) with their values and the variable's name once (they
+// sit close together); each family turns to its other end, or to values
+// alone, where that runs into less.
+void AddCarpetLabels(const GridData& g, const CarpetMarks& marks, const Json& contours,
+                     const Json& x, const Json& y, Json& layers) {
+  const CarpetFrame frame = MakeCarpetFrame(marks);
+  LabelPlacer placer(kCarpetWidthPx, kCarpetHeightPx, CarpetSegments(frame, marks, contours));
+  Json lines =
+      BestFamilyLabels(frame, placer, marks.a_ends, g.a_label, "a",
+                       {{true, false}, {true, true}, {false, false}, {false, true}}, {1, 0});
+  const Json values = BestFamilyLabels(frame, placer, marks.b_ends, g.b_label, "b",
+                                       {{false, true}, {true, true}}, {0, -1});
+  for (const Json& v : values) lines.push_back(v);
+  const Json names = contours.empty() ? Json::array() : ContourNames(frame, placer, contours);
+  AddLabelLayer(lines, x, y, {{"fontWeight", "bold"}}, FamilyColour(), layers);
+  AddLabelLayer(names, x, {{"field", "y"}, {"type", "quantitative"}}, {{"color", "#111"}}, nullptr,
+                layers);
 }
 
 }  // namespace
@@ -524,22 +780,26 @@ Json CarpetSpec(const std::string& title, const GridData& g, const CarpetConstra
   const CarpetAbscissa abscissa{g.a.size(), g.b.size()};
   const CarpetMarks marks = MakeCarpetMarks(g, abscissa);
   Json spec = Base(title);
-  spec["width"] = 640;
-  spec["height"] = 380;
+  spec["width"] = kCarpetWidthPx;
+  spec["height"] = kCarpetHeightPx;
   const Json x = {
       {"field", "x"},
       {"type", "quantitative"},
       {"title", "carpet abscissa, no scale: read values along the labelled lines"},
       {"axis", {{"labels", false}, {"ticks", false}, {"grid", false}, {"domain", true}}},
-      // Room for the labels: the constant-b ones above-left of their top
+      // Room for the labels: the constant-b ones below-left of their lowest
       // node, the constant-a ones right of their last.
-      {"scale", {{"domain", Json::array({-0.3, 1.0 + kCarpetShear + 0.55})}}}};
+      {"scale", {{"domain", Json::array({kCarpetXLow, kCarpetXHigh})}}}};
   const Json y = {{"field", "y"},
                   {"type", "quantitative"},
                   {"title", g.metric_label},
                   {"scale", {{"zero", false}, {"nice", true}}}};
   Json layers = CarpetLineLayers(g, marks, x, y);
-  if (!constraints.texts.empty()) AddCarpetConstraintLayers(g, constraints, abscissa, x, layers);
+  Json shade = Json::array(), contours = Json::array();
+  if (!constraints.texts.empty())
+    std::tie(shade, contours) = CarpetFeasibility(g, constraints, abscissa);
+  AddCarpetConstraintLayers(g, shade, contours, x, layers);
+  AddCarpetLabels(g, marks, contours, x, y, layers);
   spec["layer"] = layers;
   return spec;
 }
