@@ -93,11 +93,8 @@ TEST(OptimizeCli, ShippedMinimumGlowStudyRunsShowsItsStatusAndPrintsItsOptimum) 
 // Four starts of a constrained problem: long enough (a few hundred cases)
 // to be killed mid-way.
 std::filesystem::path ResumeStudy(const std::filesystem::path& dir) {
-  return WriteOptimizeStudy(
-      dir, "resume", "baseline-25klb.deck",
-      R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
-          {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v",
-      R"({"type": "optimize", "minimize": "glow_lb", "starts": 4, "seed": 11,
+  return WriteOptimizeStudy(dir, "resume", "baseline-25klb.deck", kLiftoffTwAndBoosterMrVariables,
+                            R"({"type": "optimize", "minimize": "glow_lb", "starts": 4, "seed": 11,
           "constraints": [{"metric": "max_q_psf", "max": 820}]})");
 }
 
@@ -191,9 +188,7 @@ TEST(OptimizeCli, AnExtendedDesignStoresEveryEvaluationAndNamesItsOptimumsRow) {
   const auto dir = ScratchDir();
   auto write = [&](int seed) {
     return WriteOptimizeStudy(
-        dir, "reseeded", "baseline-25klb.deck",
-        R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
-            {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v",
+        dir, "reseeded", "baseline-25klb.deck", kLiftoffTwAndBoosterMrVariables,
         R"({"type": "optimize", "minimize": "glow_lb", "starts": 3, "seed": )" +
             std::to_string(seed) + "}");
   };

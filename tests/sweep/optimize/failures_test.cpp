@@ -26,9 +26,7 @@ using testing::RunOptimizeFile;
 using testing::ScratchDir;
 using testing::WriteOptimizeStudy;
 
-const char* kVariables =
-    R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
-        {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v";
+const char* const kVariables = testing::kLiftoffTwAndBoosterMrVariables;
 
 TEST(OptimizeFailures, FailedCasesAreStoredInfeasiblePointsAndTheOptimumAvoidsThem) {
   const auto dir = ScratchDir();

@@ -33,6 +33,12 @@ inline std::filesystem::path WriteOptimizeStudy(const std::filesystem::path& dir
   return path;
 }
 
+/// The two variables most of the optimizer's tests search: liftoff T/W
+/// (booster CTHRST, 1.15-1.45) and the booster's mass ratio MR(3) (2.3-3.2).
+inline constexpr const char* kLiftoffTwAndBoosterMrVariables =
+    R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
+        {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v";
+
 /// A stand-in for the engine: GLOW a parabola in liftoff T/W (booster
 /// CTHRST) about 1.31 and booster MR(3) about 2.7, max q rising with T/W; a
 /// T/W above `fail_above` fails as the engine's subterranean flights do.

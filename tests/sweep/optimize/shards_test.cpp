@@ -68,11 +68,8 @@ int RowCount(const std::filesystem::path& db, const std::string& table) {
 }
 
 std::filesystem::path ParabolaStudy(const std::filesystem::path& dir) {
-  return WriteOptimizeStudy(
-      dir, "sharded", "baseline-25klb.deck",
-      R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
-          {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v",
-      R"({"type": "optimize", "minimize": "glow_lb", "starts": 5, "seed": 7,
+  return WriteOptimizeStudy(dir, "sharded", "baseline-25klb.deck", kLiftoffTwAndBoosterMrVariables,
+                            R"({"type": "optimize", "minimize": "glow_lb", "starts": 5, "seed": 7,
           "constraints": [{"metric": "max_q_psf", "max": 861}]})");
 }
 
@@ -217,11 +214,8 @@ TEST(OptimizeShards, APointTwoShardsAskForIsKeptUnderTheLowestStartInEitherMerge
 
 // Four starts of the exact synthesis under a max-q cap, through the CLI.
 std::filesystem::path CappedStudy(const std::filesystem::path& dir) {
-  return WriteOptimizeStudy(
-      dir, "capped", "baseline-25klb.deck",
-      R"v([{"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
-          {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}])v",
-      R"({"type": "optimize", "minimize": "glow_lb", "starts": 4, "seed": 11,
+  return WriteOptimizeStudy(dir, "capped", "baseline-25klb.deck", kLiftoffTwAndBoosterMrVariables,
+                            R"({"type": "optimize", "minimize": "glow_lb", "starts": 4, "seed": 11,
           "constraints": [{"metric": "max_q_psf", "max": 820}]})");
 }
 
