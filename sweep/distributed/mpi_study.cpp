@@ -619,6 +619,13 @@ std::string DatabaseBytes(const std::filesystem::path& path) {
     Statement vacuum(db, "VACUUM INTO ?1");
     vacuum.Bind(1, snapshot.path().string()).Run();
   }
+  // One MPI message carries it, and a message counts its bytes in an int.
+  const std::uintmax_t size = std::filesystem::file_size(snapshot.path());
+  if (size > static_cast<std::uintmax_t>(INT_MAX)) {
+    throw StoreError(path.string() + ": a copy of this database is " + std::to_string(size) +
+                     " bytes, more than the " + std::to_string(INT_MAX) +
+                     " one MPI message carries: run the optimize study in a database of its own");
+  }
   std::ifstream in(snapshot.path(), std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
