@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/capped_optimize_study.h"
 #include "tests/support/child_process.h"
 #include "tests/support/stored_rows.h"
 #include "tests/support/test_paths.h"
@@ -202,19 +203,6 @@ std::string ResultWithoutCounts(const std::filesystem::path& db) {
       db, "SELECT json_remove(result, '$.evaluated', '$.replayed') FROM optimizer_results");
 }
 
-// Four starts of the exact synthesis under a max-q cap (a few hundred cases).
-std::filesystem::path WriteCappedStudy(const std::filesystem::path& dir) {
-  const auto path = dir / "capped.json";
-  std::ofstream(path) << "{\"name\": \"capped\", \"base\": \""
-                      << (SourceDir() / "studies/decks/baseline-25klb.deck").string() << "\", "
-                      << R"v("variables": [
-      {"name": "liftoff_tw", "parameter": "booster.CTHRST", "range": {"from": 1.15, "to": 1.45}},
-      {"name": "booster_mr", "parameter": "booster.MR(3)", "range": {"from": 2.3, "to": 3.2}}],
-    "design": {"type": "optimize", "minimize": "glow_lb", "starts": 4, "seed": 11,
-               "constraints": [{"metric": "max_q_psf", "max": 820}]}})v";
-  return path;
-}
-
 // An optimize study's starts are the work: on 2 and 3 ranks (1 and 2
 // workers, start s on rank 1 + s mod workers) it stores every row and the
 // optimum of one `sssp study run`, bit for bit; run again it evaluates
@@ -222,7 +210,7 @@ std::filesystem::path WriteCappedStudy(const std::filesystem::path& dir) {
 // shard), the worker of those starts replays them and evaluates nothing.
 TEST(MpiStudy, AnOptimizeStudyOnTwoAndThreeRanksStoresTheRowsAndOptimumOfOneStudyRun) {
   const auto dir = testing::ScratchDir();
-  const auto study = WriteCappedStudy(dir);
+  const auto study = testing::WriteCappedOptimizeStudy(dir);
   const auto whole = dir / "whole.sqlite";
   const testing::CommandResult one =
       testing::Sssp("study run " + study.string() + " --db " + whole.string());

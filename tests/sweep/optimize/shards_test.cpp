@@ -16,6 +16,7 @@
 
 #include "sweep/store/merge.h"
 #include "sweep/store/sqlite.h"
+#include "tests/support/capped_optimize_study.h"
 #include "tests/support/child_process.h"
 #include "tests/support/stored_rows.h"
 #include "tests/support/test_paths.h"
@@ -212,13 +213,6 @@ TEST(OptimizeShards, APointTwoShardsAskForIsKeptUnderTheLowestStartInEitherMerge
   }
 }
 
-// Four starts of the exact synthesis under a max-q cap, through the CLI.
-std::filesystem::path CappedStudy(const std::filesystem::path& dir) {
-  return WriteOptimizeStudy(dir, "capped", "baseline-25klb.deck", kLiftoffTwAndBoosterMrVariables,
-                            R"({"type": "optimize", "minimize": "glow_lb", "starts": 4, "seed": 11,
-          "constraints": [{"metric": "max_q_psf", "max": 820}]})");
-}
-
 // The "N evaluated by this run, M from the store" of a run's output.
 std::pair<int, int> EvaluatedAndReplayed(const std::string& output) {
   std::smatch match;
@@ -262,7 +256,7 @@ std::string RunAndMergeShards(const std::filesystem::path& study,
 
 TEST(OptimizeShardsCli, TwoAndThreeShardsMergedAndFinishedStoreTheUnshardedRowsAndOptimum) {
   const auto dir = ScratchDir();
-  const auto study = CappedStudy(dir);
+  const auto study = WriteCappedOptimizeStudy(dir);
   const auto whole = dir / "whole.sqlite";
   const CommandResult one = Sssp("study run " + Quoted(study) + " --db " + Quoted(whole));
   ASSERT_EQ(one.exit_code, 0) << one.output;
