@@ -196,13 +196,6 @@ std::vector<std::vector<std::string>> RowsAsIn(const std::filesystem::path& db,
   return rows;
 }
 
-// The stored optimizer result but its counts of points evaluated by the run
-// that stored it and replayed from the store.
-std::string ResultWithoutCounts(const std::filesystem::path& db) {
-  return testing::QueryValue(
-      db, "SELECT json_remove(result, '$.evaluated', '$.replayed') FROM optimizer_results");
-}
-
 // An optimize study's starts are the work: on 2 and 3 ranks (1 and 2
 // workers, start s on rank 1 + s mod workers) it stores every row and the
 // optimum of one `sssp study run`, bit for bit; run again it evaluates
@@ -227,8 +220,8 @@ TEST(MpiStudy, AnOptimizeStudyOnTwoAndThreeRanksStoresTheRowsAndOptimumOfOneStud
         << run.output;
     EXPECT_NE(run.output.find("optimum (start "), std::string::npos) << run.output;
     EXPECT_EQ(RowsAsIn(db, whole, "study_capped"), rows);
-    EXPECT_EQ(ResultWithoutCounts(db), ResultWithoutCounts(whole));
-    EXPECT_FALSE(ResultWithoutCounts(db).empty());
+    EXPECT_EQ(testing::ResultWithoutCounts(db), testing::ResultWithoutCounts(whole));
+    EXPECT_FALSE(testing::ResultWithoutCounts(db).empty());
     const auto again = RunCommand(MpiRun(
         ranks, study.string() + " --db " + db.string() + " --threads 1 --progress-seconds 0"));
     ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -252,7 +245,7 @@ TEST(MpiStudy, AnOptimizeStudyOnTwoAndThreeRanksStoresTheRowsAndOptimumOfOneStud
   EXPECT_NE(resumed.output.find("rank 1: starts 0, 2: 0 evaluated"), std::string::npos)
       << resumed.output;
   EXPECT_EQ(RowsAsIn(part, whole, "study_capped"), rows);
-  EXPECT_EQ(ResultWithoutCounts(part), ResultWithoutCounts(whole));
+  EXPECT_EQ(testing::ResultWithoutCounts(part), testing::ResultWithoutCounts(whole));
 }
 
 TEST(MpiStudy, RanksThatReadDifferentStudiesAreRefusedBeforeAnythingIsStored) {

@@ -55,15 +55,6 @@ Rows RowsAsIn(const std::filesystem::path& db, const std::filesystem::path& refe
   return rows;
 }
 
-// The stored result without the counts that say how a run got its points
-// (evaluated by it, or replayed from the store), which differ between a
-// finishing run over merged shards and one run from nothing.
-std::string ResultWithoutCounts(const std::filesystem::path& db) {
-  return QueryValue(db,
-                    "SELECT json_remove(result, '$.evaluated', '$.replayed') FROM"
-                    " optimizer_results");
-}
-
 int RowCount(const std::filesystem::path& db, const std::string& table) {
   return std::stoi(QueryValue(db, "SELECT COUNT(*) FROM " + table));
 }
